@@ -1,0 +1,65 @@
+# fixel — the one entry point. `make help` lists the targets.
+#
+# Builds are non-recursive: each part of the tree adds its rules through a mk fragment
+# (firmware/core/core.mk, tests/tests.mk, sim/sim.mk, ...). Every output goes under $(B)/.
+
+SHELL := /bin/bash
+.DEFAULT_GOAL := help
+B ?= build
+VENV := .venv
+PY := $(VENV)/bin/python
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+
+HOST_CC  ?= gcc
+HOST_CXX ?= g++
+ARM_PREFIX ?= arm-none-eabi-
+
+# The core's language contract: C99, every warning an error.
+C99_STRICT := -std=c99 -Wall -Wextra -Wpedantic -Werror
+CORE_INC   := -Ifirmware/core/include
+
+# Build profiles. host: what users run; san: ASan + UBSan with signed-overflow trapping
+# and no recovery, so any undefined behaviour fails the test that triggers it.
+HOST_OPT := -O2 -g
+SAN_OPT  := -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+
+# Cortex-M profiles: the core compiled as a port would compile it.
+M0PLUS_FLAGS := -mcpu=cortex-m0plus -mthumb -mfloat-abi=soft
+M3_FLAGS     := -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
+M4F_FLAGS    := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
+ARM_OPT      := -O2 -ffunction-sections -fdata-sections
+
+include mk/core.mk
+include tests/tests.mk
+-include sim/sim.mk
+-include firmware/firmware.mk
+
+BOOTSTRAP_STAMP := $(VENV)/.fixel-bootstrap
+
+.PHONY: help bootstrap build test run bench firmware fuzz clean distclean
+
+help: ## list the targets
+	@echo "fixel — make targets:"
+	@grep -hE '^[a-zA-Z0-9_.-]+:.*## ' $(MAKEFILE_LIST) | sort -u | \
+	  awk 'BEGIN{FS=":.*## "}{printf "  %-14s %s\n", $$1, $$2}'
+	@echo "Variables: B=$(B) (build folder), JOBS=$(JOBS)"
+
+bootstrap: ## install Debian packages (when missing) and the Python venv .venv/
+	@bash scripts/bootstrap.sh
+
+build: ## build the core for every profile, the tools and the tests
+	@bash scripts/bootstrap.sh
+	@$(MAKE) --no-print-directory -j$(JOBS) all-builds
+
+all-builds: $(ALL_BUILDS)
+
+test: ## install what is needed, build, run every test; ends with "N passed, N failed"
+	@bash scripts/bootstrap.sh
+	@$(MAKE) --no-print-directory -j$(JOBS) all-builds
+	@$(PY) scripts/run_tests.py --build $(B) $(TEST_SUITES)
+
+clean: ## remove build outputs
+	rm -rf $(B)
+
+distclean: clean ## also remove the Python venv
+	rm -rf $(VENV)

@@ -1,0 +1,3 @@
+"""fixel host tools: convert glTF models into firmware assets, inspect them, stream frames."""
+
+__version__ = "0.1.0"

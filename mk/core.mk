@@ -1,0 +1,25 @@
+# The renderer core (firmware/core) built once per profile into $(B)/<profile>/libfixel.a.
+# A profile is: name, C compiler, flags, archiver.
+
+CORE_SRCS := $(wildcard firmware/core/src/*.c)
+
+# $(call core_profile,NAME,CC,FLAGS,AR)
+define core_profile
+CORE_OBJS_$(1) := $$(CORE_SRCS:firmware/core/src/%.c=$(B)/$(1)/core/%.o)
+$(B)/$(1)/core/%.o: firmware/core/src/%.c
+	@mkdir -p $$(@D)
+	$(2) $(3) $(C99_STRICT) $(CORE_INC) -MMD -MP -c $$< -o $$@
+$(B)/$(1)/libfixel.a: $$(CORE_OBJS_$(1))
+	@rm -f $$@
+	$(4) rcs $$@ $$^
+-include $$(CORE_OBJS_$(1):.o=.d)
+endef
+
+$(eval $(call core_profile,host,$(HOST_CC),$(HOST_OPT),ar))
+$(eval $(call core_profile,san,$(HOST_CC),$(SAN_OPT),ar))
+$(eval $(call core_profile,m0plus,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OPT),$(ARM_PREFIX)ar))
+$(eval $(call core_profile,m3,$(ARM_PREFIX)gcc,$(M3_FLAGS) $(ARM_OPT),$(ARM_PREFIX)ar))
+$(eval $(call core_profile,m4f,$(ARM_PREFIX)gcc,$(M4F_FLAGS) $(ARM_OPT),$(ARM_PREFIX)ar))
+
+CORE_LIBS := $(foreach p,host san m0plus m3 m4f,$(B)/$(p)/libfixel.a)
+ALL_BUILDS += $(CORE_LIBS)

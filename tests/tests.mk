@@ -1,0 +1,40 @@
+# Native tests: every tests/unit/test_*.cpp is a GoogleTest binary, built twice —
+# $(B)/host/tests/NAME (optimised) and $(B)/san/tests/NAME (ASan + UBSan).
+# tests/reference/*.cpp is the float oracle (GLM, double precision), linked into each.
+# A test that needs more libraries sets LDLIBS_<name> (e.g. LDLIBS_test_mesa := -lOSMesa);
+# one that cannot run under the sanitizers is listed in SAN_SKIP with the reason beside it.
+
+TEST_CXXFLAGS := -std=c++17 -Wall -Wextra -Werror $(CORE_INC) -Itests -I/usr/include/stb
+UNIT_SRCS := $(wildcard tests/unit/test_*.cpp)
+UNIT_NAMES := $(UNIT_SRCS:tests/unit/%.cpp=%)
+REF_SRCS := $(wildcard tests/reference/*.cpp)
+SAN_SKIP ?=
+
+# $(call test_profile,PROFILE,OPTFLAGS)
+define test_profile
+REF_OBJS_$(1) := $$(REF_SRCS:tests/reference/%.cpp=$(B)/$(1)/ref/%.o)
+$(B)/$(1)/ref/%.o: tests/reference/%.cpp
+	@mkdir -p $$(@D)
+	$(HOST_CXX) $(2) $(TEST_CXXFLAGS) -MMD -MP -c $$< -o $$@
+$(B)/$(1)/libfxref.a: $$(REF_OBJS_$(1))
+	@rm -f $$@
+	ar rcs $$@ $$^
+$(B)/$(1)/tests/%.o: tests/unit/%.cpp
+	@mkdir -p $$(@D)
+	$(HOST_CXX) $(2) $(TEST_CXXFLAGS) -MMD -MP -c $$< -o $$@
+$(B)/$(1)/tests/%: $(B)/$(1)/tests/%.o $(B)/$(1)/libfxref.a $(B)/$(1)/libfixel.a
+	$(HOST_CXX) $(2) -o $$@ $$< $(B)/$(1)/libfxref.a $(B)/$(1)/libfixel.a $$(LDLIBS_$$*) -lgtest -lgtest_main -pthread
+-include $$(REF_OBJS_$(1):.o=.d) $$(UNIT_NAMES:%=$(B)/$(1)/tests/%.d)
+endef
+
+$(eval $(call test_profile,host,$(HOST_OPT)))
+$(eval $(call test_profile,san,$(SAN_OPT)))
+
+HOST_TESTS := $(UNIT_NAMES:%=$(B)/host/tests/%)
+SAN_TESTS := $(filter-out $(SAN_SKIP:%=$(B)/san/tests/%),$(UNIT_NAMES:%=$(B)/san/tests/%))
+.SECONDARY: $(UNIT_NAMES:%=$(B)/host/tests/%.o) $(UNIT_NAMES:%=$(B)/san/tests/%.o)
+
+ALL_BUILDS += $(HOST_TESTS) $(SAN_TESTS)
+CHECK_SCRIPTS := $(sort $(wildcard tests/checks/*.sh))
+TEST_SUITES += $(HOST_TESTS:%=--gtest %) $(SAN_TESTS:%=--gtest %) \
+               $(CHECK_SCRIPTS:%=--check %) --pytest tests/python
