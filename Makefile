@@ -32,7 +32,7 @@ ARM_OPT      := -O2 -ffunction-sections -fdata-sections
 include mk/core.mk
 include tests/tests.mk
 -include sim/sim.mk
--include firmware/firmware.mk
+-include mk/apps.mk
 
 BOOTSTRAP_STAMP := $(VENV)/.fixel-bootstrap
 
