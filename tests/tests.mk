@@ -38,3 +38,6 @@ ALL_BUILDS += $(HOST_TESTS) $(SAN_TESTS)
 CHECK_SCRIPTS := $(sort $(wildcard tests/checks/*.sh))
 TEST_SUITES += $(HOST_TESTS:%=--gtest %) $(SAN_TESTS:%=--gtest %) \
                $(CHECK_SCRIPTS:%=--check %) --pytest tests/python
+
+# Conformance suites (oracle helper): Mesa llvmpipe through OSMesa as the independent reference.
+LDLIBS_test_mesa_coverage := -lOSMesa
