@@ -1,0 +1,74 @@
+# Apps (firmware/apps: the anchor scene, the demo) and their host runners (sim/headless):
+#   make run    the demo, headless: $(B)/out/demo.png and frame statistics
+#   make bench  instruction counts of the anchor scene: $(B)/bench/results.json
+#
+# The app code is portable C99 like the core, so it is compiled with the core's strict
+# flags for the host (-O2, and the sanitizer profile for the tests) and, as a check that
+# it stays integer-only and portable, for Cortex-M0+ too.
+
+APPS_INC := -Ifirmware/apps/scenes -Ifirmware/apps/demo -Isim/common
+APP_SRCS := $(wildcard firmware/apps/scenes/*.c) $(wildcard firmware/apps/demo/*.c)
+
+# $(call apps_profile,PROFILE,CC,FLAGS,AR): $(B)/PROFILE/libfxapps.a
+define apps_profile
+APP_OBJS_$(1) := $$(APP_SRCS:firmware/apps/%.c=$(B)/$(1)/apps/%.o)
+$(B)/$(1)/apps/%.o: firmware/apps/%.c
+	@mkdir -p $$(@D)
+	$(2) $(3) $(C99_STRICT) $(CORE_INC) $(APPS_INC) -MMD -MP -c $$< -o $$@
+$(B)/$(1)/libfxapps.a: $$(APP_OBJS_$(1))
+	@rm -f $$@
+	$(4) rcs $$@ $$^
+-include $$(APP_OBJS_$(1):.o=.d)
+endef
+
+$(eval $(call apps_profile,host,$(HOST_CC),$(HOST_OPT),ar))
+$(eval $(call apps_profile,san,$(HOST_CC),$(SAN_OPT),ar))
+$(eval $(call apps_profile,m0plus,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OPT),$(ARM_PREFIX)ar))
+
+# Host runners: C99 with POSIX, warnings as errors, linked with the host profile.
+RUNNER_CFLAGS := $(HOST_OPT) -std=c99 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Werror \
+                 $(CORE_INC) $(APPS_INC) -I/usr/include/stb
+FX_PNG_SRC := $(wildcard sim/common/fx_png.c)
+
+$(B)/host/runners/%.o: sim/%.c
+	@mkdir -p $(@D)
+	$(HOST_CC) $(RUNNER_CFLAGS) -MMD -MP -c $< -o $@
+-include $(wildcard $(B)/host/runners/*/*.d)
+
+$(B)/bin/fixel-bench: $(B)/host/runners/headless/fixel_bench.o $(B)/host/libfxapps.a $(B)/host/libfixel.a
+	@mkdir -p $(@D)
+	$(HOST_CC) $(HOST_OPT) -o $@ $^
+
+$(B)/bin/fixel-demo: $(B)/host/runners/headless/fixel_demo.o $(FX_PNG_SRC:sim/%.c=$(B)/host/runners/%.o) \
+                     $(B)/host/libfxapps.a $(B)/host/libfixel.a
+	@mkdir -p $(@D)
+	$(HOST_CC) $(HOST_OPT) -o $@ $^ -lstb -lm
+
+# The core at -Os, only for the code-size line of the bench report.
+$(eval $(call core_profile,host-Os,$(HOST_CC),-Os,ar))
+
+# Tests of the scene link the apps library of their own profile.
+$(B)/host/tests/test_scene_anchor: $(B)/host/libfxapps.a
+$(B)/host/tests/test_scene_anchor: LDLIBS_test_scene_anchor := $(B)/host/libfxapps.a $(B)/host/libfixel.a
+$(B)/san/tests/test_scene_anchor: $(B)/san/libfxapps.a
+$(B)/san/tests/test_scene_anchor: LDLIBS_test_scene_anchor := $(B)/san/libfxapps.a $(B)/san/libfixel.a
+
+APPS_BUILDS := $(B)/host/libfxapps.a $(B)/m0plus/libfxapps.a $(B)/bin/fixel-bench $(B)/bin/fixel-demo
+# Until the core links (the raster stage is being written), only the app libraries are
+# part of every build; the runners are built by `make run` / `make bench`.
+ALL_BUILDS += $(B)/host/libfxapps.a $(B)/m0plus/libfxapps.a
+
+.PHONY: run bench apps
+apps: $(APPS_BUILDS)
+
+run: ## render the demo headless: $(B)/out/demo.png (+ a few frames) and frame statistics
+	@bash scripts/bootstrap.sh
+	@$(MAKE) --no-print-directory -j$(JOBS) $(B)/bin/fixel-demo
+	@mkdir -p $(B)/out
+	$(B)/bin/fixel-demo --out $(B)/out
+
+bench: ## count instructions per frame of the anchor scene (callgrind): $(B)/bench/results.json
+	@bash scripts/bootstrap.sh
+	@$(MAKE) --no-print-directory -j$(JOBS) $(B)/bin/fixel-bench $(B)/m0plus/libfixel.a \
+	  $(B)/m4f/libfixel.a $(B)/host-Os/libfixel.a
+	@$(PY) scripts/bench_report.py --build $(B)

@@ -1,0 +1,171 @@
+#!/usr/bin/env python3
+"""`make bench`: instruction counts of the anchor scene (shared/BENCH-SCENE.md), Gouraud variant.
+
+For each of the eight poses it runs the host benchmark program twice: natively for the frame
+statistics (covered pixels, triangles) and under `valgrind --tool=callgrind
+--toggle-collect=<frame function>` for the instructions the frame function executes (the
+whole frame, clear of colour and depth included). It adds code sizes (arm-none-eabi-size of
+the Cortex-M libraries, size of a host -Os build) and the RAM the frame needs, prints a table
+beside the other renderers' figures and writes everything to BUILD/bench/results.json
+(keys documented in docs/bench.md).
+"""
+
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+
+# shared/BENCH-SCENE.md, instructions per frame (millions). None: not measured there.
+REFERENCE = [
+    # name, variant, x86_64, cortex-m4f, cortex-m0plus
+    ("small3dlib (integer)", "gouraud", 5.67, 2.86, 5.98),
+    ("small3dlib", "texture", 6.33, 3.02, 6.88),
+    ("TinyGL", "gouraud", 4.85, 3.10, 32.4),
+    ("TinyGL", "texture", 6.32, 3.91, 42.2),
+    ("raylib rlsw", "gouraud", 5.97, 4.56, 82.0),
+    ("PortableGL", "gouraud", 18.9, 9.73, 237.0),
+    ("tgx (float)", "lit gouraud", 3.27, 1.48, 30.7),
+    ("tgx", "lit texture", 4.98, 2.19, 53.3),
+]
+GOURAUD_VARIANTS = ("gouraud", "lit gouraud")
+TARGETS = ("x86_64", "cortex-m4f", "cortex-m0plus")
+POSES = 8
+
+
+def run_json(cmd):
+    out = subprocess.run(cmd, check=True, stdout=subprocess.PIPE, text=True).stdout
+    return json.loads(out)
+
+
+def callgrind_count(bench, pose, function, outfile):
+    """Instructions executed inside `function` (callees included) for one pose's frame."""
+    cmd = ["valgrind", "--tool=callgrind", f"--toggle-collect={function}",
+           f"--callgrind-out-file={outfile}", bench, "--pose", str(pose)]
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    with open(outfile) as fh:
+        for line in fh:
+            m = re.match(r"(summary|totals):\s+(\d+)", line)
+            if m:
+                return int(m.group(2))
+    raise RuntimeError(f"no instruction total in {outfile}")
+
+
+def size_of(tool, archive):
+    """text/data/bss summed over an archive's objects, or None when it cannot be measured."""
+    if not os.path.exists(archive):
+        return None
+    try:
+        out = subprocess.run([tool, "-t", archive], check=True, stdout=subprocess.PIPE,
+                             stderr=subprocess.DEVNULL, text=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    for line in out.splitlines():
+        if "(TOTALS)" in line:
+            text, data, bss = (int(v) for v in line.split()[:3])
+            return {"text": text, "data": data, "bss": bss, "archive": archive}
+    return None
+
+
+def reference_table():
+    rows = []
+    for name, variant, *figures in REFERENCE:
+        rows.append({"renderer": name, "variant": variant,
+                     **{t: f * 1e6 for t, f in zip(TARGETS, figures)}})
+    return rows
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--build", default="build")
+    ap.add_argument("--bench", help="the benchmark program (default BUILD/bin/fixel-bench)")
+    ap.add_argument("--out", help="results file (default BUILD/bench/results.json)")
+    args = ap.parse_args()
+    bench = args.bench or os.path.join(args.build, "bin", "fixel-bench")
+    outdir = os.path.join(args.build, "bench")
+    os.makedirs(outdir, exist_ok=True)
+    out = args.out or os.path.join(outdir, "results.json")
+
+    info = run_json([bench, "--info"])
+    function = info["frame_function"]
+    poses = []
+    for k in range(POSES):
+        stats = run_json([bench, "--pose", str(k), "--json"])
+        stats["instructions"] = {"x86_64": callgrind_count(
+            bench, k, function, os.path.join(outdir, f"callgrind.pose{k}.out"))}
+        poses.append(stats)
+        print(f"pose {k}: {stats['instructions']['x86_64']:>10,} instructions, "
+              f"{stats['covered_pixels']:>6,} pixels", flush=True)
+    again = callgrind_count(bench, 0, function, os.path.join(outdir, "callgrind.repeat.out"))
+    repeatable = again == poses[0]["instructions"]["x86_64"]
+
+    per_frame = sum(p["instructions"]["x86_64"] for p in poses) / POSES
+    pixels = sum(p["covered_pixels"] for p in poses) / POSES
+    refs = reference_table()
+    gouraud = [r for r in refs if r["variant"] in GOURAUD_VARIANTS]
+    best = min(gouraud, key=lambda r: r["x86_64"])
+    target = best["x86_64"] / 2
+
+    results = {
+        "scene": "anchor",
+        "variant": "gouraud",
+        "frame_function": function,
+        "width": info["width"], "height": info["height"], "format": info["format"],
+        "poses": poses,
+        "covered_pixels_mean": pixels,
+        "targets": {
+            "x86_64": {
+                "tool": "valgrind --tool=callgrind --toggle-collect=" + function,
+                "compiler": info.get("compiler", "gcc -O2"),
+                "instructions_per_frame": per_frame,
+                "instructions_per_pixel": per_frame / pixels,
+                "per_pose": [p["instructions"]["x86_64"] for p in poses],
+                "repeatable": repeatable,
+                "best_reference": {"renderer": best["renderer"], "instructions_per_frame": best["x86_64"]},
+                "ratio_to_best": per_frame / best["x86_64"],
+                "target_instructions_per_frame": target,
+                "meets_target": per_frame <= target,
+            },
+            # Counted under QEMU by a later issue; left empty rather than guessed.
+            "cortex-m4f": None,
+            "cortex-m0plus": None,
+        },
+        "reference": refs,
+        "code_size": {
+            "m0plus_O2": size_of("arm-none-eabi-size", os.path.join(args.build, "m0plus", "libfixel.a")),
+            "m4f_O2": size_of("arm-none-eabi-size", os.path.join(args.build, "m4f", "libfixel.a")),
+            "host_Os": size_of("size", os.path.join(args.build, "host-Os", "libfixel.a")),
+        },
+        "ram": info["ram"],
+    }
+    with open(out, "w") as fh:
+        json.dump(results, fh, indent=2)
+        fh.write("\n")
+
+    x86 = results["targets"]["x86_64"]
+    print()
+    print("anchor scene, Gouraud, 320x240 RGB565 + 16-bit depth: instructions per frame (x86-64)")
+    print(f"  {'renderer':<24}{'variant':<14}{'x86-64':>10}{'vs fixel':>10}")
+    print(f"  {'fixel':<24}{'gouraud':<14}{per_frame / 1e6:>9.3f}M{1.0:>9.2f}x")
+    for r in refs:
+        if r["variant"] in GOURAUD_VARIANTS:
+            print(f"  {r['renderer']:<24}{r['variant']:<14}{r['x86_64'] / 1e6:>9.2f}M"
+                  f"{r['x86_64'] / per_frame:>9.2f}x")
+    print(f"  per covered pixel: {x86['instructions_per_pixel']:.1f} instructions "
+          f"({pixels:,.0f} pixels on average)")
+    print(f"  best other: {best['renderer']} {best['x86_64'] / 1e6:.2f}M; fixel / best = "
+          f"{x86['ratio_to_best']:.3f}; target (half the best) {target / 1e6:.3f}M: "
+          f"{'met' if x86['meets_target'] else 'NOT met'}")
+    print(f"  repeatable (pose 0 counted twice): {'yes' if repeatable else 'NO'}")
+    for key, s in results["code_size"].items():
+        if s:
+            print(f"  core code {key}: text {s['text']:,} B, data {s['data']:,} B, bss {s['bss']:,} B")
+    ram = info["ram"]
+    print("  RAM for the frame: " + ", ".join(f"{k.replace('_bytes', '')} {v:,} B" for k, v in ram.items()))
+    print(f"  results: {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,124 @@
+/*
+ * fixel-bench — the host side of `make bench`: renders the anchor scene
+ * (shared/BENCH-SCENE.md, Gouraud variant) full-frame into a 320x240 RGB565 buffer with
+ * a 16-bit depth buffer, one pose per run, through anchor_render_frame(), the function
+ * scripts/bench_report.py counts with valgrind --toggle-collect.
+ *
+ *   fixel-bench --pose K [--json] [--frame-out FILE]   render pose K (0..7)
+ *   fixel-bench --info                                  sizes, as JSON
+ *
+ * --json prints the frame's statistics; --frame-out writes the raw frame (320*240
+ * little-endian RGB565 words) for tests. Buffers are static and aligned, so every run
+ * executes exactly the same instructions (memset and friends branch on alignment).
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "anchor_scene.h"
+#include "fixel/fx_pipeline.h"
+#include "fixel/fx_render.h"
+
+#define W ANCHOR_WIDTH
+#define H ANCHOR_HEIGHT
+#define CACHE_SLOTS ANCHOR_SPHERE_VERTICES
+
+static uint16_t color_buf[W * H] __attribute__((aligned(64)));
+static uint16_t depth_buf[W * H] __attribute__((aligned(64)));
+static fx_pipeline_vertex cache[CACHE_SLOTS] __attribute__((aligned(64)));
+static fx_context ctx;
+static fx_pipeline pipe;
+
+static int usage(void)
+{
+    fprintf(stderr, "usage: fixel-bench --pose K [--json] [--frame-out FILE] | --info\n");
+    return 2;
+}
+
+static int setup(void)
+{
+    fx_target_config cfg;
+    memset(&cfg, 0, sizeof cfg);
+    cfg.width = W;
+    cfg.height = H;
+    cfg.band_height = H; /* full frame: one band */
+    cfg.format = FX_FMT_RGB565_LE;
+    cfg.color[0] = color_buf;
+    cfg.depth = depth_buf;
+    if (fx_context_init(&ctx, &cfg) != FX_OK || fx_pipeline_init(&pipe, &ctx, cache, CACHE_SLOTS) != FX_OK ||
+        anchor_setup(&ctx, &pipe, ANCHOR_GOURAUD) != FX_OK) {
+        fprintf(stderr, "fixel-bench: set-up failed\n");
+        return -1;
+    }
+    return 0;
+}
+
+static uint32_t crc32(const uint8_t *p, size_t n)
+{
+    uint32_t c = 0xFFFFFFFFu;
+    for (size_t i = 0; i < n; i++) {
+        c ^= p[i];
+        for (int k = 0; k < 8; k++)
+            c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+    }
+    return ~c;
+}
+
+static void print_info(void)
+{
+    size_t color = sizeof color_buf, depth = sizeof depth_buf;
+    printf("{\"frame_function\": \"anchor_render_frame\", \"width\": %d, \"height\": %d, "
+           "\"format\": \"RGB565\", \"compiler\": \"%s\", \"ram\": {\"color_bytes\": %zu, "
+           "\"depth_bytes\": %zu, \"context_bytes\": %zu, \"pipeline_bytes\": %zu, "
+           "\"vertex_cache_bytes\": %zu, \"vertex_cache_slots\": %d, \"total_bytes\": %zu}}\n",
+           W, H, "gcc " __VERSION__ " -O2", color, depth, sizeof ctx, sizeof pipe, sizeof cache,
+           CACHE_SLOTS, color + depth + sizeof ctx + sizeof pipe + sizeof cache);
+}
+
+int main(int argc, char **argv)
+{
+    int pose = -1, json = 0, info = 0;
+    const char *frame_out = NULL;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--pose") && i + 1 < argc)
+            pose = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--json"))
+            json = 1;
+        else if (!strcmp(argv[i], "--info"))
+            info = 1;
+        else if (!strcmp(argv[i], "--frame-out") && i + 1 < argc)
+            frame_out = argv[++i];
+        else
+            return usage();
+    }
+    if (info) {
+        print_info();
+        return 0;
+    }
+    if (pose < 0 || pose >= ANCHOR_POSES)
+        return usage();
+    if (setup() != 0)
+        return 1;
+    if (anchor_render_frame(&ctx, &pipe, pose) != FX_OK) {
+        fprintf(stderr, "fixel-bench: drawing failed\n");
+        return 1;
+    }
+    if (json) {
+        long covered = 0;
+        for (int i = 0; i < W * H; i++)
+            covered += depth_buf[i] != 0xFFFF;
+        printf("{\"pose\": %d, \"covered_pixels\": %ld, \"triangles\": %d, "
+               "\"rejected\": %u, \"frame_crc32\": \"%08x\"}\n",
+               pose, covered, ANCHOR_SPHERE_TRIANGLES + ANCHOR_CUBE_TRIANGLES,
+               (unsigned)fx_context_rejected(&ctx),
+               (unsigned)crc32((const uint8_t *)color_buf, sizeof color_buf));
+    }
+    if (frame_out) {
+        FILE *f = fopen(frame_out, "wb");
+        if (!f || fwrite(color_buf, sizeof color_buf, 1, f) != 1 || fclose(f) != 0) {
+            fprintf(stderr, "fixel-bench: cannot write %s\n", frame_out);
+            return 1;
+        }
+    }
+    return 0;
+}

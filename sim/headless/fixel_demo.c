@@ -1,0 +1,216 @@
+/*
+ * fixel-demo — `make run` without a window: renders the demo (firmware/apps/demo) through
+ * the real band path — 40-row bands, two ping-pong colour buffers, a flush callback that
+ * assembles the frame as a panel would receive it — and writes PNGs:
+ *   OUT/demo.png            the last frame
+ *   OUT/demo_000.png ...    every --every'th frame (default 12)
+ * then prints frame statistics.
+ *
+ *   fixel-demo [--out DIR] [--frames N] [--every K] [--band-height H] [--size WxH]
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "demo.h"
+#include "fx_png.h"
+
+#define MAX_W 1024
+#define MAX_H 1024
+#define MAX_BAND_PIXELS (MAX_W * 64)
+
+typedef struct flush_log {
+    int width, height;
+    uint8_t *rgb;           /* the assembled frame, RGB888 */
+    uint16_t clear565;
+    long bands, bytes, waits, covered;
+} flush_log;
+
+static uint16_t band_color[2][MAX_BAND_PIXELS];
+static uint16_t band_depth[MAX_BAND_PIXELS];
+static uint8_t frame_rgb[MAX_W * MAX_H * 3];
+static fx_pipeline_vertex cache[ANCHOR_SPHERE_VERTICES];
+
+/* What a panel driver would do with the band: here, unpack RGB565 into the frame. */
+static void on_flush(void *user, int x, int y, int w, int h, const void *pixels)
+{
+    flush_log *log = (flush_log *)user;
+    const uint16_t *src = (const uint16_t *)pixels;
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++) {
+            uint16_t p = src[j * w + i];
+            uint8_t *d = &log->rgb[((size_t)(y + j) * log->width + x + i) * 3];
+            unsigned r = p >> 11, g = (p >> 5) & 63, b = p & 31;
+            d[0] = (uint8_t)((r << 3) | (r >> 2));
+            d[1] = (uint8_t)((g << 2) | (g >> 4));
+            d[2] = (uint8_t)((b << 3) | (b >> 2));
+            log->covered += p != log->clear565;
+        }
+    log->bands++;
+    log->bytes += (long)w * h * 2;
+}
+
+static void on_wait(void *user, const void *pixels)
+{
+    (void)pixels;
+    ((flush_log *)user)->waits++;
+}
+
+/* The triangles of one frame as the vertex stage sees them (a host-side recount, since
+ * the core keeps no counters): rejected (outside one clip plane), clipped (crossing the
+ * near or far plane), back-facing (culled) or drawn. */
+typedef struct tri_counts {
+    long submitted, rejected, clipped, culled, drawn;
+} tri_counts;
+
+static void count_mesh(tri_counts *c, const fx_pipeline *pipe, const anchor_mesh *m, const fx_mat4 *mvp)
+{
+    for (int t = 0; t < m->triangle_count; t++) {
+        fx_clip_vertex v[3];
+        fx_raster_vertex r[3];
+        unsigned all_out = 0x3F, any_near_far = 0;
+        for (int k = 0; k < 3; k++) {
+            const fx32 *p = &m->position[3 * m->index[3 * t + k]];
+            fx_vec4 q = fx_mat4_mul_vec4(mvp, fx_vec4_make(p[0], p[1], p[2], FX_ONE));
+            unsigned out = (q.x < -q.w) | (q.x > q.w) << 1 | (q.y < -q.w) << 2 | (q.y > q.w) << 3 |
+                           (q.z < -q.w) << 4 | (q.z > q.w) << 5;
+            all_out &= out;
+            any_near_far |= out & 0x30;
+            memset(&v[k], 0, sizeof v[k]);
+            v[k].x = q.x;
+            v[k].y = q.y;
+            v[k].z = q.z;
+            v[k].w = q.w;
+        }
+        c->submitted++;
+        if (all_out) {
+            c->rejected++;
+        } else if (any_near_far) {
+            c->clipped++;
+        } else {
+            int ok = 1;
+            for (int k = 0; k < 3; k++)
+                ok &= fx_pipeline_project(pipe, &v[k], &r[k], NULL, NULL) == FX_OK;
+            if (!ok) {
+                c->clipped++;
+                continue;
+            }
+            /* y down: counter-clockwise on screen has a negative shoelace sum. */
+            int64_t area = (int64_t)(r[1].x - r[0].x) * (r[2].y - r[0].y) -
+                           (int64_t)(r[2].x - r[0].x) * (r[1].y - r[0].y);
+            if (area >= 0)
+                c->culled++;
+            else
+                c->drawn++;
+        }
+    }
+}
+
+static int usage(void)
+{
+    fprintf(stderr, "usage: fixel-demo [--out DIR] [--frames N] [--every K] [--band-height H] [--size WxH]\n");
+    return 2;
+}
+
+int main(int argc, char **argv)
+{
+    const char *out = "build/out";
+    int frames = DEMO_FRAMES_PER_TURN, every = 12, band_h = 40, width = 320, height = 240;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--out") && i + 1 < argc)
+            out = argv[++i];
+        else if (!strcmp(argv[i], "--frames") && i + 1 < argc)
+            frames = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--every") && i + 1 < argc)
+            every = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--band-height") && i + 1 < argc)
+            band_h = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--size") && i + 1 < argc) {
+            if (sscanf(argv[++i], "%dx%d", &width, &height) != 2)
+                return usage();
+        } else
+            return usage();
+    }
+    if (frames < 1 || width < 1 || height < 1 || width > MAX_W || height > MAX_H || band_h < 1 ||
+        band_h > height || (long)width * band_h > MAX_BAND_PIXELS)
+        return usage();
+
+    flush_log log;
+    memset(&log, 0, sizeof log);
+    log.width = width;
+    log.height = height;
+    log.rgb = frame_rgb;
+    log.clear565 = (uint16_t)((ANCHOR_CLEAR_R >> 3) << 11 | (ANCHOR_CLEAR_G >> 2) << 5 | ANCHOR_CLEAR_B >> 3);
+
+    fx_target_config cfg;
+    memset(&cfg, 0, sizeof cfg);
+    cfg.width = width;
+    cfg.height = height;
+    cfg.band_height = band_h;
+    cfg.format = FX_FMT_RGB565_LE;
+    cfg.color[0] = band_color[0];
+    cfg.color[1] = band_color[1];
+    cfg.depth = band_depth;
+    cfg.flush = on_flush;
+    cfg.wait = on_wait;
+    cfg.user = &log;
+    static fx_context ctx;
+    static fx_pipeline pipe;
+    if (fx_context_init(&ctx, &cfg) != FX_OK ||
+        fx_pipeline_init(&pipe, &ctx, cache, ANCHOR_SPHERE_VERTICES) != FX_OK ||
+        demo_setup(&ctx, &pipe, width, height) != FX_OK) {
+        fprintf(stderr, "fixel-demo: set-up failed\n");
+        return 1;
+    }
+
+    tri_counts tc;
+    memset(&tc, 0, sizeof tc);
+    long covered_total = 0, last_covered = 0;
+    int written = 0;
+    char path[4096];
+    clock_t start = clock();
+    for (int n = 0; n < frames; n++) {
+        log.covered = 0;
+        if (demo_render_frame(&ctx, &pipe, width, height, n) != FX_OK) {
+            fprintf(stderr, "fixel-demo: frame %d failed\n", n);
+            return 1;
+        }
+        last_covered = log.covered;
+        covered_total += log.covered;
+        demo_frame f;
+        demo_animate(&f, width, height, n);
+        count_mesh(&tc, &pipe, &anchor_sphere, &f.sphere_mvp);
+        count_mesh(&tc, &pipe, &anchor_cube, &f.cube_mvp);
+        if (every > 0 && n % every == 0) {
+            snprintf(path, sizeof path, "%s/demo_%03d.png", out, n);
+            if (fx_png_write_rgb8(path, width, height, frame_rgb) != 0) {
+                fprintf(stderr, "fixel-demo: cannot write %s\n", path);
+                return 1;
+            }
+            written++;
+        }
+    }
+    double secs = (double)(clock() - start) / CLOCKS_PER_SEC;
+    snprintf(path, sizeof path, "%s/demo.png", out);
+    if (fx_png_write_rgb8(path, width, height, frame_rgb) != 0) {
+        fprintf(stderr, "fixel-demo: cannot write %s\n", path);
+        return 1;
+    }
+
+    int bands_per_frame = (height + band_h - 1) / band_h;
+    printf("fixel demo: %d frames of %dx%d RGB565, %d bands of %d rows (2 ping-pong buffers)\n",
+           frames, width, height, bands_per_frame, band_h);
+    printf("  triangles per frame: %.1f submitted, %.1f drawn, %.1f culled (back), %.1f clipped, "
+           "%.1f rejected; each band re-runs the draw calls (%d passes a frame)\n",
+           (double)tc.submitted / frames, (double)tc.drawn / frames, (double)tc.culled / frames,
+           (double)tc.clipped / frames, (double)tc.rejected / frames, bands_per_frame);
+    printf("  covered pixels: %.1f per frame on average, %ld in the last frame\n",
+           (double)covered_total / frames, last_covered);
+    printf("  bands flushed: %ld (%ld bytes, %.0f per frame), waits before reuse: %ld\n",
+           log.bands, log.bytes, (double)log.bytes / frames, log.waits);
+    printf("  primitives rejected outside the guard band: %u\n", (unsigned)fx_context_rejected(&ctx));
+    printf("  host time: %.2f ms per frame (instructions: see `make bench`)\n", 1000.0 * secs / frames);
+    printf("  wrote %s (last frame) and %d frame(s) %s/demo_NNN.png\n", path, written, out);
+    return 0;
+}
