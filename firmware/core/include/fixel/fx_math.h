@@ -3,11 +3,13 @@
  *
  * fx32 is a signed Q16.16 number: value = raw / 65536, range [-32768, 32768).
  * Every function states its worst-case error over its whole domain, in units of
- * one LSB (2^-16), and tests/unit/test_math.cpp asserts those bounds against GLM/libm
- * in double precision.
+ * one LSB (2^-16), measured against the exact result for the exact fx32 inputs;
+ * tests/unit/test_math.cpp asserts those bounds against GLM/libm in double precision
+ * on random and edge-case inputs and prints the worst error it saw.
  *
  * Functions that can overflow saturate to FX32_MAX / FX32_MIN instead of wrapping;
  * the ones named _fast do not check and are only for operands known to be in range.
+ * Rounding is to nearest everywhere unless a comment says otherwise.
  */
 #ifndef FIXEL_FX_MATH_H
 #define FIXEL_FX_MATH_H
@@ -35,17 +37,44 @@ typedef int32_t fx32;
 #define FX_Q(num, den) ((fx32)(((int64_t)(num) * 65536 + ((den) / 2)) / (den)))
 #define FX_TO_INT_FLOOR(x) ((int32_t)((x) >> FX_SHIFT))
 
-/* Implemented in src/fx_math.c; bounds are stated beside each declaration there and here. */
-fx32 fx_mul(fx32 a, fx32 b);        /* a*b rounded to nearest, saturating; error <= 0.5 LSB */
-fx32 fx_div(fx32 a, fx32 b);        /* a/b rounded, saturating; b == 0 gives +-MAX; <= 0.5 LSB */
-fx32 fx_recip(fx32 a);              /* 1/a; see fx_math.c for the bound */
-fx32 fx_sqrt(fx32 a);               /* sqrt(a), a >= 0 (negative gives 0) */
-fx32 fx_rsqrt(fx32 a);              /* 1/sqrt(a), a > 0 */
+/* Clamp a 64-bit intermediate to the fx32 range. */
+static inline fx32 fx_sat64(int64_t v)
+{
+    return v > INT32_MAX ? FX32_MAX : (v < INT32_MIN ? FX32_MIN : (fx32)v);
+}
+
+/* Saturating add and subtract. Exact when the result is in range. */
+static inline fx32 fx_add(fx32 a, fx32 b) { return fx_sat64((int64_t)a + b); }
+static inline fx32 fx_sub(fx32 a, fx32 b) { return fx_sat64((int64_t)a - b); }
+
+/* a*b rounded to nearest (halves up), NOT saturating: the caller guarantees |a*b| < 32768.
+ * Error <= 0.5 LSB. Inlined for per-vertex code; fx_mul is the checked version. */
+static inline fx32 fx_mul_fast(fx32 a, fx32 b)
+{
+    return (fx32)(((int64_t)a * b + 0x8000) >> FX_SHIFT);
+}
+
+/* Implemented in src/fx_math.c. Bounds below are over the whole fx32 domain. */
+fx32 fx_mul(fx32 a, fx32 b);   /* a*b rounded to nearest, saturating; error <= 0.5 LSB */
+/* fx_div and fx_recip use no divide instruction and no 64-bit divide (a 256-entry
+ * reciprocal table, two Newton steps, then an exact integer correction), so they are
+ * cheap per vertex on cores without a divider (Cortex-M0+) and still exactly rounded. */
+fx32 fx_div(fx32 a, fx32 b);   /* a/b rounded (halves away from 0), saturating; b == 0 gives
+                                  +-MAX by the sign of a (0/0: MAX); error <= 0.5 LSB */
+fx32 fx_recip(fx32 a);         /* 1/a == fx_div(FX_ONE, a); a == 0 gives MAX; <= 0.5 LSB */
+fx32 fx_sqrt(fx32 a);          /* sqrt(a), a >= 0 (negative gives 0); <= 0.5 LSB */
+fx32 fx_rsqrt(fx32 a);         /* 1/sqrt(a), a > 0 (a <= 0 gives MAX); <= 0.51 LSB */
+/* Sine and cosine of any fx32 angle in radians (reduced exactly mod 2*pi):
+ * a 65-entry quarter-wave table (260 bytes) with a third-order Taylor step; <= 0.51 LSB. */
 fx32 fx_sin(fx32 radians);
 fx32 fx_cos(fx32 radians);
-void fx_sincos(fx32 radians, fx32 *s, fx32 *c);
-fx32 fx_atan2(fx32 y, fx32 x);      /* radians in (-pi, pi] */
-fx32 fx_acos(fx32 x);               /* radians in [0, pi], x clamped to [-1, 1] */
+void fx_sincos(fx32 radians, fx32 *s, fx32 *c);   /* same bound as fx_sin / fx_cos */
+/* atan2 by a 30-step CORDIC; radians in [-pi, pi] (-pi only when the exact value is
+ * within half an LSB of it); atan2(0, 0) == 0; <= 0.51 LSB. */
+fx32 fx_atan2(fx32 y, fx32 x);
+fx32 fx_acos(fx32 x);          /* radians in [0, pi], x clamped to [-1, 1]; <= 0.51 LSB */
+fx32 fx_asin(fx32 x);          /* radians in [-pi/2, pi/2], x clamped to [-1, 1]; <= 0.51 LSB */
+/* a + (b - a) * t, rounded, saturating; t is not clamped; error <= 0.5 LSB. */
 fx32 fx_lerp(fx32 a, fx32 b, fx32 t);
 
 #ifdef __cplusplus

@@ -1,0 +1,13 @@
+/*
+ * fixel.h — the umbrella header: every public fixel header.
+ */
+#ifndef FIXEL_FIXEL_H
+#define FIXEL_FIXEL_H
+
+#include "fixel/fx_math.h"
+#include "fixel/fx_vec.h"
+#include "fixel/fx_mat.h"
+#include "fixel/fx_quat.h"
+#include "fixel/fx_render.h"
+
+#endif
