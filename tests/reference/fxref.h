@@ -124,8 +124,8 @@ struct ClipVertex {
     glm::dvec2 uv{0, 0};
 };
 
-// Clip a triangle against the near plane z >= -w in homogeneous space (double precision,
-// attributes interpolated linearly in clip space), perspective-divide, map to a
+// Clip a triangle against the near plane z >= -w (and, as GL does, the far plane z <= w)
+// in homogeneous space (double precision, attributes interpolated linearly in clip space), perspective-divide, map to a
 // width x height viewport (NDC x -1 = left, NDC y +1 = top, depth (z/w + 1) / 2).
 // Returns the polygon fan as screen triangles (possibly none, at most two).
 std::vector<Vertex> clip_near_project(const ClipVertex &a, const ClipVertex &b, const ClipVertex &c,

@@ -33,6 +33,8 @@ std::vector<Vertex> clip_near_polygon(const ClipVertex &a, const ClipVertex &b, 
                                       int width, int height) {
     std::vector<ClipVertex> poly = {a, b, c};
     poly = clip_plane(poly, [](const ClipVertex &v) { return v.pos.z + v.pos.w; });
+    // GL clips the far plane z <= w as well; so does fixel's vertex stage.
+    poly = clip_plane(poly, [](const ClipVertex &v) { return v.pos.w - v.pos.z; });
     // Belt and braces: nothing at or behind the eye survives (w > 0), whatever z says.
     poly = clip_plane(poly, [](const ClipVertex &v) { return v.pos.w - 1e-9; });
     std::vector<Vertex> out;
