@@ -83,7 +83,7 @@ int tri_file_read(FILE *f, const char *name, tri_list *list, char *err, size_t e
             }
             const char *why = check_range(n % 10, v);
             if (why) {
-                fail(err, err_size, name, line, "vertex %d: %s = %.17g %s", n / 10 + 1, field_names[n % 10], v, why);
+                fail(err, err_size, name, line, "vertex %d: %s = %.40s %s", n / 10 + 1, field_names[n % 10], tok, why);
                 rc = -1;
                 goto done;
             }
