@@ -1,0 +1,43 @@
+/*
+ * fx_pipeline_internal.h — shared between fx_pipeline.c (assembly, cache), fx_clip.c
+ * (outcodes, clipping, fanning) and fx_project.c (divide, viewport, snapping).
+ */
+#ifndef FIXEL_FX_PIPELINE_INTERNAL_H
+#define FIXEL_FX_PIPELINE_INTERNAL_H
+
+#include "fixel/fx_pipeline.h"
+
+/* Outcode bits. The first group needs clipping; the second only rejects (a primitive
+ * wholly outside one view plane is invisible, one crossing it is left to the guard band). */
+#define FX_CLIP_WMIN  (1u << 0)  /* w < FX_PIPELINE_W_MIN */
+#define FX_CLIP_NEAR  (1u << 1)  /* z < -w */
+#define FX_CLIP_FAR   (1u << 2)  /* z > w */
+#define FX_CLIP_GL    (1u << 3)  /* x < -kx*w: left of the guard band */
+#define FX_CLIP_GR    (1u << 4)  /* x > kx*w */
+#define FX_CLIP_GB    (1u << 5)  /* y < -ky*w */
+#define FX_CLIP_GT    (1u << 6)  /* y > ky*w */
+#define FX_CLIP_PLANES 7
+#define FX_CLIP_MASK  ((1u << FX_CLIP_PLANES) - 1u)
+#define FX_VIEW_L     (1u << 7)  /* x < -w */
+#define FX_VIEW_R     (1u << 8)  /* x > w */
+#define FX_VIEW_B     (1u << 9)  /* y < -w */
+#define FX_VIEW_T     (1u << 10) /* y > w */
+/* A point is drawn only with none of these (GL drops points outside the view volume). */
+#define FX_POINT_REJECT (FX_CLIP_MASK | FX_VIEW_L | FX_VIEW_R | FX_VIEW_B | FX_VIEW_T)
+
+/* fx_clip.c */
+uint32_t fxp_outcode(const fx_pipeline *p, const fx_clip_vertex *v);
+/* Triangle / line / point whose vertices are cache entries (outcode and, for
+ * unclipped vertices, the projected out filled in). */
+void fxp_triangle(fx_pipeline *p, const fx_pipeline_vertex *a, const fx_pipeline_vertex *b,
+                  const fx_pipeline_vertex *c);
+void fxp_line(fx_pipeline *p, const fx_pipeline_vertex *a, const fx_pipeline_vertex *b);
+void fxp_point(fx_pipeline *p, const fx_pipeline_vertex *a, int size);
+/* Fills e from a clip-space vertex: outcode, and the projection when it needs no clipping. */
+void fxp_entry_from_clip(const fx_pipeline *p, const fx_clip_vertex *v, fx_pipeline_vertex *e);
+
+/* fx_project.c: v must have w >= FX_PIPELINE_W_MIN; x, y inside the guard band. */
+void fxp_project(const fx_pipeline *p, const fx_clip_vertex *v, fx_raster_vertex *out,
+                 int32_t *fine_x, int32_t *fine_y);
+
+#endif
