@@ -111,6 +111,14 @@ void fx_set_state(fx_context *ctx, const fx_state *state);
 void fx_state_default(fx_state *state);
 void fx_set_clear_color(fx_context *ctx, uint8_t r, uint8_t g, uint8_t b);
 void fx_set_clear_depth(fx_context *ctx, uint16_t depth);
+/* The w-buffer maps view distance w in [near, far] (fx32, near < far) linearly to depth
+ * 0..65535; outside that range it clamps. Default [FX_ONE/2, 100*FX_ONE]. */
+fx_status fx_set_wbuffer_range(fx_context *ctx, fx32 near_w, fx32 far_w);
+
+/* Builds the RGB444 -> index table that FX_FMT_I8 needs: lut[(r>>4)<<8 | (g>>4)<<4 | b>>4]
+ * is the palette entry nearest (squared RGB distance, lowest index on a tie) to the
+ * colour (17*r4, 17*g4, 17*b4) of that RGB444 cell. palette: 256 RGB triplets. */
+void fx_palette_build_lut(const uint8_t palette[768], uint8_t lut[4096]);
 
 void fx_frame_begin(fx_context *ctx);
 int fx_frame_next(fx_context *ctx);

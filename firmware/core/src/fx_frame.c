@@ -1,0 +1,90 @@
+/*
+ * fx_frame.c — the frame loop: bands, ping-pong buffers, the picture loop and bin mode.
+ * See the top of fixel/fx_render.h for the contract.
+ */
+#include "fx_raster_internal.h"
+
+void fx__band_start(fx_context *ctx, int band)
+{
+    int buf = ctx->color[1] ? (band & 1) : 0;
+    int rows;
+    ctx->band = band;
+    ctx->band_y0 = band * ctx->band_height;
+    ctx->band_y1 = ctx->band_y0 + ctx->band_height;
+    if (ctx->band_y1 > ctx->height)
+        ctx->band_y1 = ctx->height;
+    ctx->cur_buf = buf;
+    /* The app's DMA may still be reading this buffer from an earlier band. */
+    if (ctx->pending[buf] && ctx->wait)
+        ctx->wait(ctx->user, ctx->color[buf]);
+    ctx->pending[buf] = 0;
+    rows = ctx->band_y1 - ctx->band_y0;
+    fx_band_clear(ctx, ctx->color[buf], rows);
+}
+
+void fx__band_finish(fx_context *ctx)
+{
+    int buf = ctx->cur_buf;
+    if (ctx->flush)
+        ctx->flush(ctx->user, 0, ctx->band_y0, ctx->width, ctx->band_y1 - ctx->band_y0,
+                   ctx->color[buf]);
+    ctx->pending[buf] = 1;
+}
+
+void fx_frame_begin(fx_context *ctx)
+{
+    ctx->status = FX_OK;
+    ctx->arena_used = 0;
+    ctx->arena_full = 0;
+    ctx->bin_state_dirty = 1;
+#if FX_CONFIG_BIN
+    if (ctx->arena) {
+        ctx->mode = FX_MODE_RECORD;
+        ctx->band = 0;
+        ctx->band_y0 = 0;
+        ctx->band_y1 = ctx->height;
+        return;
+    }
+#endif
+    ctx->mode = FX_MODE_PICTURE;
+    fx__band_start(ctx, 0);
+}
+
+int fx_frame_next(fx_context *ctx)
+{
+    switch (ctx->mode) {
+    case FX_MODE_PICTURE:
+        fx__band_finish(ctx);
+        if (ctx->band_y1 < ctx->height) {
+            fx__band_start(ctx, ctx->band + 1);
+            return 1;
+        }
+        ctx->mode = FX_MODE_IDLE;
+        return 0;
+#if FX_CONFIG_BIN
+    case FX_MODE_RECORD:
+        if (ctx->arena_full) {
+            /* Fall back: the app redraws once per band. */
+            ctx->mode = FX_MODE_PICTURE;
+            fx__band_start(ctx, 0);
+            return 1;
+        }
+        ctx->mode = FX_MODE_REPLAY;
+        {
+            int band = 0;
+            for (;;) {
+                fx__band_start(ctx, band);
+                fx__bin_replay(ctx);
+                fx__band_finish(ctx);
+                if (ctx->band_y1 >= ctx->height)
+                    break;
+                band++;
+            }
+        }
+        ctx->mode = FX_MODE_IDLE;
+        return 0;
+#endif
+    default:
+        return 0;
+    }
+}

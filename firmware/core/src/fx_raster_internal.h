@@ -1,0 +1,82 @@
+/*
+ * fx_raster_internal.h — what the rasteriser's modules share (not public API).
+ *
+ * Attribute representation inside the span loops (all uint32, stepped modulo 2^32, so
+ * stepping can never be undefined behaviour; the value at every drawn pixel is in range
+ * because it is an interpolation inside the triangle):
+ *   colour r, g, b, a: Q8.16 plus a bias of 1/2, so (v >> 16) is the channel rounded;
+ *   depth z: buffer units Q16.16 plus 1/2, so (v >> 16) is the rounded 16-bit depth.
+ */
+#ifndef FIXEL_FX_RASTER_INTERNAL_H
+#define FIXEL_FX_RASTER_INTERNAL_H
+
+#include <stdint.h>
+
+#include "fixel/fx_context.h"
+
+enum { FX_MODE_IDLE = 0, FX_MODE_PICTURE, FX_MODE_RECORD, FX_MODE_REPLAY };
+
+/* One span (or one run of a span): the loop draws n pixels from (x, y) rightwards. */
+typedef struct fx_span {
+    uint8_t *color;          /* address of the first pixel (MONO1: its byte in the page) */
+    uint16_t *depth;         /* its depth entry, or NULL for no depth test */
+    int n;                   /* pixels, > 0 */
+    int x, y;                /* absolute frame coordinates of the first pixel */
+    uint32_t z, r, g, b, a;  /* values at the first pixel centre */
+    uint32_t dz, dr, dg, db, da; /* per-pixel steps */
+    const fx_context *ctx;   /* palette, LUT, depth mask, dither, ... (generic path) */
+} fx_span;
+
+typedef void (*fx_span_fn)(fx_span *s);
+
+/* Span loop selection: fx_span_index() once per state change, fx_span_table[] per triangle. */
+uint8_t fx_span_index(const fx_context *ctx, const fx_state *st);
+fx_span_fn fx_span_get(uint8_t index);
+
+/* The ordered-dither thresholds, 4x4 Bayer, values 0..15, indexed [y & 3][x & 3]. */
+extern const uint8_t fx_bayer4[4][4];
+
+/* Pixel format helpers (fx_pixel_format.c). */
+int fx_format_bytes_pp(int format);
+uint32_t fx_pack_pixel(const fx_context *ctx, int x, int y, unsigned r, unsigned g,
+                       unsigned b, int dither);
+void fx_band_clear(fx_context *ctx, void *buf, int rows);
+
+/* Draw into the current band without culling or recording (the triangle may have either
+ * winding). Vertices must be inside the guard band. */
+void fx__draw_triangle(fx_context *ctx, const fx_state *st, const fx_raster_vertex *v0,
+                       const fx_raster_vertex *v1, const fx_raster_vertex *v2);
+void fx__draw_line(fx_context *ctx, const fx_state *st, const fx_raster_vertex *v0,
+                   const fx_raster_vertex *v1);
+void fx__draw_point(fx_context *ctx, const fx_state *st, const fx_raster_vertex *v, int size);
+
+/* Bin mode (fx_bin.c). Each returns 0 when the arena is full. */
+int fx__bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
+                     const fx_raster_vertex *v2);
+int fx__bin_line(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1);
+int fx__bin_point(fx_context *ctx, const fx_raster_vertex *v, int size);
+void fx__bin_replay(fx_context *ctx);
+
+/* Band bookkeeping (fx_frame.c). */
+void fx__band_start(fx_context *ctx, int band);
+void fx__band_finish(fx_context *ctx);
+
+/* 1 when every vertex is inside the guard band. */
+static inline int fx__in_guard(const fx_raster_vertex *v)
+{
+    return v->x >= -FX_GUARD_SUB && v->x <= FX_GUARD_SUB && v->y >= -FX_GUARD_SUB &&
+           v->y <= FX_GUARD_SUB;
+}
+
+/* floor(n / d) and ceil(n / d) for d > 0, any sign of n. */
+static inline int64_t fx__floor_div64(int64_t n, int64_t d)
+{
+    int64_t q = n / d;
+    return (n % d != 0 && n < 0) ? q - 1 : q;
+}
+static inline int32_t fx__ceil16(int32_t n) /* ceil(n / 16) */
+{
+    return (int32_t)((n + 15) >> 4);
+}
+
+#endif

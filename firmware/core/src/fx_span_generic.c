@@ -1,0 +1,40 @@
+/*
+ * fx_span_generic.c — the generic span loops, one per (format, blend), and their table.
+ * Left out entirely (NULL table) with FX_CONFIG_GENERIC=0.
+ */
+#include "fx_pixel_pack.h"
+#include "fx_raster_internal.h"
+#include "fx_span_table.h"
+
+#if FX_CONFIG_GENERIC
+
+#define FX_SG_CAT(f, b) fx_sg_##f##_##b
+#define FX_SG_NAME(f, b) FX_SG_CAT(f, b)
+
+/* The format numbers of fx_format, as literals for token pasting. */
+#define FX_G_FMT 0
+#include "fx_span_generic_blends.inc"
+#define FX_G_FMT 1
+#include "fx_span_generic_blends.inc"
+#define FX_G_FMT 2
+#include "fx_span_generic_blends.inc"
+#define FX_G_FMT 3
+#include "fx_span_generic_blends.inc"
+#define FX_G_FMT 4
+#include "fx_span_generic_blends.inc"
+#define FX_G_FMT 5
+#include "fx_span_generic_blends.inc"
+#define FX_G_FMT 6
+#include "fx_span_generic_blends.inc"
+
+#define FX_SG_ROW(f) FX_SG_NAME(f, 0), FX_SG_NAME(f, 1), FX_SG_NAME(f, 2)
+const fx_span_fn fx_spangen_table[FX_SPANGEN_COUNT] = {
+    FX_SG_ROW(0), FX_SG_ROW(1), FX_SG_ROW(2), FX_SG_ROW(3),
+    FX_SG_ROW(4), FX_SG_ROW(5), FX_SG_ROW(6),
+};
+
+#else
+
+const fx_span_fn fx_spangen_table[FX_SPANGEN_COUNT] = {NULL};
+
+#endif
