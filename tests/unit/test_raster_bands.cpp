@@ -1,0 +1,198 @@
+// Bands: every band height, in the picture loop and in bin mode, with one or two colour
+// buffers, gives the byte-identical frame; the wait/flush order lets DMA overlap drawing;
+// a full bin arena falls back to the picture loop with FX_ERR_ARENA_FULL and never writes
+// past the arena.
+#include <gtest/gtest.h>
+
+#include "raster_util.h"
+
+using rt::Target;
+using rt::V;
+
+namespace {
+
+const int W = 160, H = 120;
+
+struct Scene {
+    std::vector<fx_raster_vertex> tris, lines, points;
+    explicit Scene(unsigned seed, int ntri = 120) {
+        std::mt19937 rng(seed);
+        std::uniform_int_distribution<int> pos(-300, 16 * W + 300), col(0, 255), sz(-600, 600);
+        std::uniform_int_distribution<uint32_t> z(0, 65535u << 16);
+        for (int i = 0; i < ntri; i++) {
+            int cx = pos(rng), cy = pos(rng) * H / W;
+            for (int k = 0; k < 3; k++)
+                tris.push_back(V(cx + sz(rng), cy + sz(rng), col(rng), col(rng), col(rng), col(rng), z(rng)));
+        }
+        for (int i = 0; i < 40; i++)
+            lines.push_back(V(pos(rng), pos(rng) * H / W, col(rng), col(rng), col(rng), 255, z(rng)));
+        for (int i = 0; i < 10; i++)
+            points.push_back(V(pos(rng), pos(rng) * H / W, col(rng), col(rng), col(rng), 255, z(rng)));
+    }
+    void draw(fx_context *ctx) const {
+        fx_state st;
+        fx_state_default(&st);
+        fx_set_state(ctx, &st);
+        for (size_t i = 0; i + 2 < tris.size(); i += 3) {
+            // switch state now and then: flat / blended / depth-less
+            st.shade = (i / 3) % 5 == 1 ? FX_SHADE_FLAT : FX_SHADE_GOURAUD;
+            st.blend = (i / 3) % 7 == 2 ? FX_BLEND_ALPHA : (i / 3) % 11 == 3 ? FX_BLEND_ADD : FX_BLEND_OFF;
+            st.cull = (i / 3) % 13 == 4 ? FX_CULL_BACK : FX_CULL_NONE;
+            fx_set_state(ctx, &st);
+            fx_raster_triangle(ctx, &tris[i], &tris[i + 1], &tris[i + 2]);
+        }
+        fx_state_default(&st);
+        fx_set_state(ctx, &st);
+        for (size_t i = 0; i + 1 < lines.size(); i += 2)
+            fx_raster_line(ctx, &lines[i], &lines[i + 1]);
+        for (size_t i = 0; i < points.size(); i++)
+            fx_raster_point(ctx, &points[i], 1 + (int)i % 4);
+    }
+};
+
+std::vector<uint8_t> render(const Scene &sc, int band_h, size_t arena, bool two, fx_format fmt,
+                            fx_status *status = nullptr, int *passes = nullptr,
+                            bool *guards = nullptr) {
+    Target t(W, H, band_h, fmt, two, arena);
+    EXPECT_EQ(t.init_status, FX_OK);
+    fx_set_clear_color(&t.ctx, 10, 20, 30);
+    int p = t.run([&](fx_context *ctx) { sc.draw(ctx); });
+    if (status)
+        *status = fx_frame_status(&t.ctx);
+    if (passes)
+        *passes = p;
+    if (guards)
+        *guards = t.guards_ok();
+    EXPECT_TRUE(t.guards_ok());
+    return t.frame;
+}
+
+}  // namespace
+
+TEST(RasterBands, AllBandHeightsAndModesGiveTheSameFrame) {
+    for (fx_format fmt : {FX_FMT_RGB565_LE, FX_FMT_RGB888, FX_FMT_MONO1_PAGE}) {
+        Scene sc(42);
+        std::vector<uint8_t> ref = render(sc, H, 0, false, fmt);
+        // The scene must actually draw something for the comparison to mean anything.
+        std::vector<uint8_t> empty = render(Scene(1, 0), H, 0, false, fmt);
+        ASSERT_NE(ref, empty);
+        const int heights[] = {1, 7, 16, 60, H};
+        for (int bh : heights) {
+            if (fmt == FX_FMT_MONO1_PAGE && bh % 8)
+                continue;
+            for (bool two : {false, true}) {
+                fx_status st;
+                int passes;
+                EXPECT_EQ(render(sc, bh, 0, two, fmt, &st, &passes), ref)
+                    << "picture loop, band " << bh << " fmt " << fmt;
+                EXPECT_EQ(st, FX_OK);
+                EXPECT_EQ(passes, (H + bh - 1) / bh);
+                EXPECT_EQ(render(sc, bh, 1 << 20, two, fmt, &st, &passes), ref)
+                    << "bin mode, band " << bh << " fmt " << fmt;
+                EXPECT_EQ(st, FX_OK);
+                EXPECT_EQ(passes, 1);
+            }
+        }
+    }
+}
+
+TEST(RasterBands, FullArenaFallsBackToThePictureLoop) {
+    Scene sc(77);
+    std::vector<uint8_t> ref = render(sc, H, 0, false, FX_FMT_RGB565_LE);
+    for (size_t arena : {4u, 64u, 200u, 1000u, 5000u}) {
+        fx_status st;
+        int passes;
+        bool guards;
+        EXPECT_EQ(render(sc, 16, arena, true, FX_FMT_RGB565_LE, &st, &passes, &guards), ref)
+            << arena;
+        EXPECT_EQ(st, FX_ERR_ARENA_FULL) << arena;
+        EXPECT_EQ(passes, 1 + (H + 15) / 16) << arena;
+        EXPECT_TRUE(guards) << arena;
+    }
+}
+
+TEST(RasterBands, ArenaUseIsBoundedAndReported) {
+    Scene sc(78, 30);
+    Target t(W, H, 20, FX_FMT_RGB565_LE, false, 1 << 16);
+    t.run([&](fx_context *ctx) { sc.draw(ctx); });
+    EXPECT_EQ(fx_frame_status(&t.ctx), FX_OK);
+    size_t used = fx_context_arena_used(&t.ctx);
+    EXPECT_GT(used, 30u * 3 * sizeof(fx_raster_vertex) / 2);
+    EXPECT_LE(used, (size_t)1 << 16);
+    // Exactly that many bytes are enough; one fewer is not.
+    Target t2(W, H, 20, FX_FMT_RGB565_LE, false, used);
+    t2.run([&](fx_context *ctx) { sc.draw(ctx); });
+    EXPECT_EQ(fx_frame_status(&t2.ctx), FX_OK);
+    EXPECT_EQ(t2.frame, t.frame);
+    Target t3(W, H, 20, FX_FMT_RGB565_LE, false, used - 4);
+    t3.run([&](fx_context *ctx) { sc.draw(ctx); });
+    EXPECT_EQ(fx_frame_status(&t3.ctx), FX_ERR_ARENA_FULL);
+    EXPECT_EQ(t3.frame, t.frame);
+    EXPECT_TRUE(t3.guards_ok());
+}
+
+TEST(RasterBands, PingPongWaitsBeforeReuseAndFlushesEachBand) {
+    Scene sc(3, 20);
+    for (bool two : {false, true}) {
+        Target t(W, H, 40, FX_FMT_RGB565_BE, two);
+        for (int frame = 0; frame < 2; frame++)
+            t.run([&](fx_context *ctx) { sc.draw(ctx); });
+        const void *b0 = t.color[0].data(), *b1 = two ? t.color[1].data() : b0;
+        // Three bands per frame, two frames.
+        std::vector<rt::FlushEvent> want;
+        if (!two) {
+            want = {{'f', 0, 40, b0}, {'w', 0, 0, b0}, {'f', 40, 40, b0}, {'w', 0, 0, b0},
+                    {'f', 80, 40, b0}, {'w', 0, 0, b0}, {'f', 0, 40, b0}, {'w', 0, 0, b0},
+                    {'f', 40, 40, b0}, {'w', 0, 0, b0}, {'f', 80, 40, b0}};
+        } else {
+            want = {{'f', 0, 40, b0},  {'f', 40, 40, b1}, {'w', 0, 0, b0}, {'f', 80, 40, b0},
+                    {'w', 0, 0, b0},   {'f', 0, 40, b0},  {'w', 0, 0, b1}, {'f', 40, 40, b1},
+                    {'w', 0, 0, b0},   {'f', 80, 40, b0}};
+        }
+        ASSERT_EQ(t.events.size(), want.size()) << two;
+        for (size_t i = 0; i < want.size(); i++) {
+            EXPECT_EQ(t.events[i].kind, want[i].kind) << i;
+            EXPECT_EQ(t.events[i].y, want[i].y) << i;
+            EXPECT_EQ(t.events[i].h, want[i].h) << i;
+            EXPECT_EQ(t.events[i].buf, want[i].buf) << i;
+        }
+    }
+}
+
+TEST(RasterBands, LastBandMayBeShorter) {
+    Target t(W, 50, 16, FX_FMT_L8, false);
+    t.run([](fx_context *) {});
+    ASSERT_EQ(t.events.size(), 4u + 3u);  // 4 flushes, 3 waits (one buffer)
+    EXPECT_EQ(t.events.back().y, 48);
+    EXPECT_EQ(t.events.back().h, 2);
+}
+
+TEST(RasterContext, InitValidatesTheConfiguration) {
+    auto status = [](auto edit) {
+        static uint16_t color[64 * 64], depth[64 * 64];
+        fx_target_config c{};
+        c.width = 64, c.height = 64, c.band_height = 16, c.format = FX_FMT_RGB565_LE;
+        c.color[0] = color, c.depth = depth;
+        edit(c);
+        fx_context ctx;
+        return fx_context_init(&ctx, &c);
+    };
+    EXPECT_EQ(status([](fx_target_config &) {}), FX_OK);
+    EXPECT_EQ(status([](fx_target_config &c) { c.width = 0; }), FX_ERR_ARG);
+    EXPECT_EQ(status([](fx_target_config &c) { c.height = -3; }), FX_ERR_ARG);
+    EXPECT_EQ(status([](fx_target_config &c) { c.band_height = 0; }), FX_ERR_ARG);
+    EXPECT_EQ(status([](fx_target_config &c) { c.band_height = 65; }), FX_ERR_ARG);
+    EXPECT_EQ(status([](fx_target_config &c) { c.color[0] = nullptr; }), FX_ERR_ARG);
+    EXPECT_EQ(status([](fx_target_config &c) { c.format = FX_FMT_COUNT; }), FX_ERR_ARG);
+    EXPECT_EQ(status([](fx_target_config &c) { c.format = FX_FMT_I8; }), FX_ERR_FORMAT);
+    EXPECT_EQ(status([](fx_target_config &c) { c.format = FX_FMT_MONO1_PAGE; c.band_height = 12; }),
+              FX_ERR_FORMAT);
+    EXPECT_EQ(status([](fx_target_config &c) { c.format = FX_FMT_MONO1_PAGE; }), FX_OK);
+    EXPECT_EQ(status([](fx_target_config &c) { c.width = 9000; }), FX_ERR_RANGE);
+    static uint32_t arena[16];
+    EXPECT_EQ(status([](fx_target_config &c) { c.bin_arena = (uint8_t *)arena + 1; c.bin_arena_bytes = 32; }),
+              FX_ERR_ARG);
+    EXPECT_EQ(status([](fx_target_config &c) { c.bin_arena = arena; c.bin_arena_bytes = 64; }), FX_OK);
+    EXPECT_EQ(status([](fx_target_config &c) { c.color[0] = (uint8_t *)c.color[0] + 1; }), FX_ERR_ARG);
+    EXPECT_EQ(fx_context_init(nullptr, nullptr), FX_ERR_ARG);
+}
