@@ -102,9 +102,10 @@ fx32 fx_quat_dot(fx_quat a, fx_quat b)
 static void rot_q30(const int32_t u[4], int64_t r[3][3])
 {
     int64_t x = u[0], y = u[1], z = u[2], w = u[3];
-    int64_t xx = (x * x) >> 29, yy = (y * y) >> 29, zz = (z * z) >> 29;   /* 2xx, Q30 */
-    int64_t xy = (x * y) >> 29, xz = (x * z) >> 29, yz = (y * z) >> 29;
-    int64_t wx = (w * x) >> 29, wy = (w * y) >> 29, wz = (w * z) >> 29;
+    const int64_t h = (int64_t)1 << 28;   /* rounding for the >> 29 (2ab in Q30) */
+    int64_t xx = (x * x + h) >> 29, yy = (y * y + h) >> 29, zz = (z * z + h) >> 29;
+    int64_t xy = (x * y + h) >> 29, xz = (x * z + h) >> 29, yz = (y * z + h) >> 29;
+    int64_t wx = (w * x + h) >> 29, wy = (w * y + h) >> 29, wz = (w * z + h) >> 29;
     r[0][0] = Q30_ONE - yy - zz;
     r[1][0] = xy + wz;
     r[2][0] = xz - wy;

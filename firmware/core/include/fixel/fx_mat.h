@@ -23,14 +23,17 @@
  *
  * Out-pointer functions may be called with out aliasing an input.
  *
- * ERRORS (vs the double-precision result for the same fx32 inputs, per element):
- *   mul, mul_vec4, mvp: <= 0.5 LSB per product stage (exact sum, one rounding);
- *   scale, translate, transpose, identity: exact;
- *   rotate_x/y/z: <= 0.51 LSB (the sin/cos bound); rotate (any axis): <= 2 LSB;
- *   frustum, ortho, perspective: each element <= 0.5 LSB of the exact quotient
- *   (perspective's f: <= 1 LSB + f * 2^-28);
- *   look_at: <= 3 LSB on the rotation part; translation <= 3 LSB * |eye| + 1;
- *   inverse: see below.
+ * ERRORS (vs GLM in double precision on the same fx32 inputs, per element; asserted by
+ * tests/unit/test_transform.cpp, which prints the worst error seen):
+ *   mul, mul_vec4, mul_point3, mul_dir3: <= 0.5 LSB (exact sum of products, one rounding);
+ *   mvp: <= 0.5 + 0.5 * (largest absolute row sum of the projection) LSB (two roundings);
+ *   scale, translate, transpose, identity, object, basis: exact;
+ *   rotate_x/y/z: <= 0.51 LSB (the sin/cos bound); rotate (any axis): <= 0.6 LSB;
+ *   frustum, ortho: <= 0.5 LSB (each element an exactly rounded quotient);
+ *   perspective: <= 0.6 LSB for fovy in (0, pi);
+ *   look_at: <= 0.6 LSB (vectors kept in Q30 until the final rounding);
+ *   perspective_divide, viewport_apply: <= 0.5 LSB;
+ *   inverse, normal_matrix: see fx_mat4_inverse.
  */
 #ifndef FIXEL_FX_MAT_H
 #define FIXEL_FX_MAT_H
@@ -56,11 +59,12 @@ fx_vec3 fx_mat4_mul_point3(const fx_mat4 *m, fx_vec3 p);
 /* The upper 3x3 of m times d: directions and normals (with the inverse transpose). */
 fx_vec3 fx_mat4_mul_dir3(const fx_mat4 *m, fx_vec3 d);
 void fx_mat4_transpose(fx_mat4 *out, const fx_mat4 *m);
-/* Inverse. Returns 0 (out set to identity) when m is singular (determinant exactly 0).
- * Affine m (last row 0 0 0 1): the exact adjugate / determinant of the 3x3, each element
- * within 1 LSB of the exact inverse of m as given, translation within 1 LSB + 2^-30 * |t|
- * in relative terms. General m: elements larger than 8.0 are rounded to 19 significant
- * bits first; results are within ~1 LSB + 2^-17 * cond(m) * |inverse| of the exact one.
+/* Inverse. Returns 0 (out set to identity) when m is singular (determinant 0).
+ * Affine m (last row 0 0 0 1) whose 3x3 elements are below 8.0: the exact adjugate and
+ * determinant of the 3x3 in integers, then one rounding: <= 1 LSB per element, the
+ * translation included. (Larger elements are first rounded to 19 significant bits.)
+ * General m: the same with 4x4 cofactors and the determinant rounded to 2^-37 of its
+ * scale: <= 1 + 0.5 * |m| * |m^-1|^2 LSB (infinity norms, in real units).
  * Results beyond the fx32 range saturate. */
 int fx_mat4_inverse(fx_mat4 *out, const fx_mat4 *m);
 /* The inverse transpose of the upper 3x3 of m (the normal matrix), placed in a 4x4 with

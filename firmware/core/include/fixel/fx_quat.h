@@ -2,10 +2,12 @@
  * fx_quat.h — unit quaternions for rotations, GLM's conventions: q = (x, y, z, w) with w
  * the scalar part; q1 * q2 applies q2 first; rotating v is q v q*.
  *
- * ERRORS (vs double precision on the same fx32 inputs, per component):
- *   from_axis_angle <= 1 LSB; mul, conjugate <= 0.5 LSB; normalize <= 0.51 LSB;
- *   rotate_vec3 <= 2 LSB * (1 + |v|) for unit q; to_mat4 <= 1 LSB for unit q;
- *   nlerp <= 1 LSB; slerp <= 4 LSB (unit inputs).
+ * ERRORS (vs GLM in double precision on the same fx32 inputs, per component; asserted by
+ * tests/unit/test_transform.cpp):
+ *   from_axis_angle <= 0.51 LSB; mul, dot, conjugate <= 0.5 LSB; normalize <= 0.51 LSB;
+ *   rotate_vec3 <= 0.5 LSB + |v| * 2^-26 (|v| in raw LSB; i.e. <= 1.5 LSB for |v| < 1024.0),
+ *   to_mat4 <= 0.51 LSB, both for the rotation of q's direction (q is normalised inside);
+ *   nlerp <= 0.51 LSB; slerp <= 1 LSB (against glm::slerp of the normalised inputs).
  */
 #ifndef FIXEL_FX_QUAT_H
 #define FIXEL_FX_QUAT_H
