@@ -54,9 +54,7 @@ $(B)/san/tests/test_scene_anchor: $(B)/san/libfxapps.a
 $(B)/san/tests/test_scene_anchor: LDLIBS_test_scene_anchor := $(B)/san/libfxapps.a $(B)/san/libfixel.a
 
 APPS_BUILDS := $(B)/host/libfxapps.a $(B)/m0plus/libfxapps.a $(B)/bin/fixel-bench $(B)/bin/fixel-demo
-# Until the core links (the raster stage is being written), only the app libraries are
-# part of every build; the runners are built by `make run` / `make bench`.
-ALL_BUILDS += $(B)/host/libfxapps.a $(B)/m0plus/libfxapps.a
+ALL_BUILDS += $(APPS_BUILDS)
 
 .PHONY: run bench apps
 apps: $(APPS_BUILDS)

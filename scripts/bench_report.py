@@ -162,7 +162,8 @@ def main():
         if s:
             print(f"  core code {key}: text {s['text']:,} B, data {s['data']:,} B, bss {s['bss']:,} B")
     ram = info["ram"]
-    print("  RAM for the frame: " + ", ".join(f"{k.replace('_bytes', '')} {v:,} B" for k, v in ram.items()))
+    print("  RAM for the frame: " + ", ".join(f"{k[:-6]} {v:,} B" for k, v in ram.items()
+                                            if k.endswith("_bytes")))
     print(f"  results: {out}")
     return 0
 

@@ -1,0 +1,60 @@
+"""The benchmark harness (sim/headless/fixel_bench.c) run natively, without valgrind: the
+frame it renders for a pose is the frame whose statistics it reports, and it is the same
+frame every run (the instruction counts of `make bench` rely on that)."""
+
+import json
+import os
+import subprocess
+
+import pytest
+
+BUILD = os.environ.get("B", "build")
+BENCH = os.path.join(BUILD, "bin", "fixel-bench")
+W, H = 320, 240
+CLEAR565 = (24 >> 3) << 11 | (28 >> 2) << 5 | (24 >> 3)
+
+pytestmark = pytest.mark.skipif(not os.access(BENCH, os.X_OK), reason=f"{BENCH} not built")
+
+
+def render(pose, tmp_path):
+    frame = tmp_path / f"pose{pose}.raw"
+    out = subprocess.run([BENCH, "--pose", str(pose), "--json", "--frame-out", str(frame)],
+                         check=True, capture_output=True, text=True, timeout=60).stdout
+    return json.loads(out), frame.read_bytes()
+
+
+def test_frame_matches_reported_coverage(tmp_path):
+    stats, raw = render(0, tmp_path)
+    assert len(raw) == W * H * 2
+    pixels = [raw[i] | raw[i + 1] << 8 for i in range(0, len(raw), 2)]
+    drawn = sum(1 for p in pixels if p != CLEAR565)
+    assert drawn == stats["covered_pixels"]
+    # The page: about 18,100-18,600 covered pixels; the exact scene gives 18,2xx-18,8xx.
+    assert 18100 <= stats["covered_pixels"] <= 18900
+    assert stats["triangles"] == 1472 + 12
+    assert stats["rejected"] == 0
+    # The sphere sits right of centre, the cube up left: both are in the picture.
+    cube_px = pixels[(80 * W) + 110]
+    sphere_px = pixels[(130 * W) + 190]
+    assert cube_px != CLEAR565 and sphere_px != CLEAR565 and cube_px != sphere_px
+
+
+def test_same_binary_same_frame(tmp_path):
+    a, raw_a = render(5, tmp_path)
+    b, raw_b = render(5, tmp_path)
+    assert a == b and raw_a == raw_b
+
+
+def test_info_reports_the_ram_of_the_frame():
+    info = json.loads(subprocess.run([BENCH, "--info"], check=True, capture_output=True,
+                                     text=True, timeout=30).stdout)
+    ram = info["ram"]
+    assert ram["color_bytes"] == W * H * 2 and ram["depth_bytes"] == W * H * 2
+    parts = sum(v for k, v in ram.items() if k.endswith("_bytes") and k != "total_bytes")
+    assert ram["total_bytes"] == parts
+    assert info["frame_function"] == "anchor_render_frame"
+
+
+def test_bad_pose_is_refused():
+    proc = subprocess.run([BENCH, "--pose", "8"], capture_output=True, text=True, timeout=30)
+    assert proc.returncode != 0 and "usage" in proc.stderr
