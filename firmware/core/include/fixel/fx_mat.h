@@ -23,7 +23,7 @@
  *
  * Out-pointer functions may be called with out aliasing an input.
  *
- * ERRORS (vs GLM in double precision on the same fx32 inputs, per element; asserted by
+ * ERRORS (vs GLM (IEEE binary64) on the same fx32 inputs, per element; asserted by
  * tests/unit/test_transform.cpp, which prints the worst error seen):
  *   mul, mul_vec4, mul_point3, mul_dir3: <= 0.5 LSB (exact sum of products, one rounding);
  *   mvp: <= 0.5 + 0.5 * (largest absolute row sum of the projection) LSB (two roundings);

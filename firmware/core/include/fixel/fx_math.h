@@ -4,7 +4,7 @@
  * fx32 is a signed Q16.16 number: value = raw / 65536, range [-32768, 32768).
  * Every function states its worst-case error over its whole domain, in units of
  * one LSB (2^-16), measured against the exact result for the exact fx32 inputs;
- * tests/unit/test_math.cpp asserts those bounds against GLM/libm in double precision
+ * tests/unit/test_math.cpp asserts those bounds against GLM/libm (binary64 / x87 extended)
  * on random and edge-case inputs and prints the worst error it saw.
  *
  * Functions that can overflow saturate to FX32_MAX / FX32_MIN instead of wrapping;

@@ -2,7 +2,7 @@
  * fx_quat.h — unit quaternions for rotations, GLM's conventions: q = (x, y, z, w) with w
  * the scalar part; q1 * q2 applies q2 first; rotating v is q v q*.
  *
- * ERRORS (vs GLM in double precision on the same fx32 inputs, per component; asserted by
+ * ERRORS (vs GLM (IEEE binary64) on the same fx32 inputs, per component; asserted by
  * tests/unit/test_transform.cpp):
  *   from_axis_angle <= 0.51 LSB; mul, dot, conjugate <= 0.5 LSB; normalize <= 0.51 LSB;
  *   rotate_vec3 <= 0.5 LSB + |v| * 2^-26 (|v| in raw LSB; i.e. <= 1.5 LSB for |v| < 1024.0),
