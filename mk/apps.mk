@@ -35,11 +35,13 @@ $(B)/host/runners/%.o: sim/%.c
 	$(HOST_CC) $(RUNNER_CFLAGS) -MMD -MP -c $< -o $@
 -include $(wildcard $(B)/host/runners/*/*.d)
 
-$(B)/bin/fixel-bench: $(B)/host/runners/headless/fixel_bench.o $(B)/host/libfxapps.a $(B)/host/libfixel.a
+$(B)/bin/fixel-bench: $(B)/host/runners/headless/fixel_bench.o $(B)/host/runners/headless/tri_count.o \
+                      $(B)/host/libfxapps.a $(B)/host/libfixel.a
 	@mkdir -p $(@D)
 	$(HOST_CC) $(HOST_OPT) -o $@ $^
 
-$(B)/bin/fixel-demo: $(B)/host/runners/headless/fixel_demo.o $(FX_PNG_SRC:sim/%.c=$(B)/host/runners/%.o) \
+$(B)/bin/fixel-demo: $(B)/host/runners/headless/fixel_demo.o $(B)/host/runners/headless/tri_count.o \
+                     $(FX_PNG_SRC:sim/%.c=$(B)/host/runners/%.o) \
                      $(B)/host/libfxapps.a $(B)/host/libfixel.a
 	@mkdir -p $(@D)
 	$(HOST_CC) $(HOST_OPT) -o $@ $^ -lstb -lm

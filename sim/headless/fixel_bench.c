@@ -18,6 +18,7 @@
 #include "anchor_scene.h"
 #include "fixel/fx_pipeline.h"
 #include "fixel/fx_render.h"
+#include "tri_count.h"
 
 #define W ANCHOR_WIDTH
 #define H ANCHOR_HEIGHT
@@ -107,9 +108,19 @@ int main(int argc, char **argv)
         long covered = 0;
         for (int i = 0; i < W * H; i++)
             covered += depth_buf[i] != 0xFFFF;
-        printf("{\"pose\": %d, \"covered_pixels\": %ld, \"triangles\": %d, "
-               "\"rejected\": %u, \"frame_crc32\": \"%08x\"}\n",
-               pose, covered, ANCHOR_SPHERE_TRIANGLES + ANCHOR_CUBE_TRIANGLES,
+        fx_mat4 proj, cube_mv, sphere_mv, mvp;
+        tri_counts tc;
+        memset(&tc, 0, sizeof tc);
+        anchor_projection_matrix(&proj);
+        anchor_pose_modelview(pose, &cube_mv, &sphere_mv);
+        fx_mat4_mul(&mvp, &proj, &sphere_mv);
+        tri_count_mesh(&tc, &pipe, &anchor_sphere, &mvp);
+        fx_mat4_mul(&mvp, &proj, &cube_mv);
+        tri_count_mesh(&tc, &pipe, &anchor_cube, &mvp);
+        printf("{\"pose\": %d, \"covered_pixels\": %ld, \"triangles\": %ld, \"front_facing\": %ld, "
+               "\"back_facing\": %ld, \"clipped\": %ld, \"rejected\": %ld, "
+               "\"guard_band_rejected\": %u, \"frame_crc32\": \"%08x\"}\n",
+               pose, covered, tc.submitted, tc.drawn, tc.culled, tc.clipped, tc.rejected,
                (unsigned)fx_context_rejected(&ctx),
                (unsigned)crc32((const uint8_t *)color_buf, sizeof color_buf));
     }

@@ -15,6 +15,7 @@
 
 #include "demo.h"
 #include "fx_png.h"
+#include "tri_count.h"
 
 #define MAX_W 1024
 #define MAX_H 1024
@@ -55,56 +56,6 @@ static void on_wait(void *user, const void *pixels)
 {
     (void)pixels;
     ((flush_log *)user)->waits++;
-}
-
-/* The triangles of one frame as the vertex stage sees them (a host-side recount, since
- * the core keeps no counters): rejected (outside one clip plane), clipped (crossing the
- * near or far plane), back-facing (culled) or drawn. */
-typedef struct tri_counts {
-    long submitted, rejected, clipped, culled, drawn;
-} tri_counts;
-
-static void count_mesh(tri_counts *c, const fx_pipeline *pipe, const anchor_mesh *m, const fx_mat4 *mvp)
-{
-    for (int t = 0; t < m->triangle_count; t++) {
-        fx_clip_vertex v[3];
-        fx_raster_vertex r[3];
-        unsigned all_out = 0x3F, any_near_far = 0;
-        for (int k = 0; k < 3; k++) {
-            const fx32 *p = &m->position[3 * m->index[3 * t + k]];
-            fx_vec4 q = fx_mat4_mul_vec4(mvp, fx_vec4_make(p[0], p[1], p[2], FX_ONE));
-            unsigned out = (q.x < -q.w) | (q.x > q.w) << 1 | (q.y < -q.w) << 2 | (q.y > q.w) << 3 |
-                           (q.z < -q.w) << 4 | (q.z > q.w) << 5;
-            all_out &= out;
-            any_near_far |= out & 0x30;
-            memset(&v[k], 0, sizeof v[k]);
-            v[k].x = q.x;
-            v[k].y = q.y;
-            v[k].z = q.z;
-            v[k].w = q.w;
-        }
-        c->submitted++;
-        if (all_out) {
-            c->rejected++;
-        } else if (any_near_far) {
-            c->clipped++;
-        } else {
-            int ok = 1;
-            for (int k = 0; k < 3; k++)
-                ok &= fx_pipeline_project(pipe, &v[k], &r[k], NULL, NULL) == FX_OK;
-            if (!ok) {
-                c->clipped++;
-                continue;
-            }
-            /* y down: counter-clockwise on screen has a negative shoelace sum. */
-            int64_t area = (int64_t)(r[1].x - r[0].x) * (r[2].y - r[0].y) -
-                           (int64_t)(r[2].x - r[0].x) * (r[1].y - r[0].y);
-            if (area >= 0)
-                c->culled++;
-            else
-                c->drawn++;
-        }
-    }
 }
 
 static int usage(void)
@@ -180,8 +131,8 @@ int main(int argc, char **argv)
         covered_total += log.covered;
         demo_frame f;
         demo_animate(&f, width, height, n);
-        count_mesh(&tc, &pipe, &anchor_sphere, &f.sphere_mvp);
-        count_mesh(&tc, &pipe, &anchor_cube, &f.cube_mvp);
+        tri_count_mesh(&tc, &pipe, &anchor_sphere, &f.sphere_mvp);
+        tri_count_mesh(&tc, &pipe, &anchor_cube, &f.cube_mvp);
         if (every > 0 && n % every == 0) {
             snprintf(path, sizeof path, "%s/demo_%03d.png", out, n);
             if (fx_png_write_rgb8(path, width, height, frame_rgb) != 0) {

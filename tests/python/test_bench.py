@@ -32,7 +32,9 @@ def test_frame_matches_reported_coverage(tmp_path):
     # The page: about 18,100-18,600 covered pixels; the exact scene gives 18,2xx-18,8xx.
     assert 18100 <= stats["covered_pixels"] <= 18900
     assert stats["triangles"] == 1472 + 12
-    assert stats["rejected"] == 0
+    assert stats["front_facing"] + stats["back_facing"] == stats["triangles"]
+    assert 355 <= stats["front_facing"] <= 395  # the page: about 374
+    assert stats["clipped"] == stats["rejected"] == stats["guard_band_rejected"] == 0
     # The sphere sits right of centre, the cube up left: both are in the picture.
     cube_px = pixels[(80 * W) + 110]
     sphere_px = pixels[(130 * W) + 190]
