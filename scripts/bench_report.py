@@ -52,6 +52,22 @@ def callgrind_count(bench, pose, function, outfile):
     raise RuntimeError(f"no instruction total in {outfile}")
 
 
+def profile(outfile, top=12):
+    """The functions that executed most instructions themselves (callgrind_annotate)."""
+    try:
+        text = subprocess.run(["callgrind_annotate", "--inclusive=no", outfile], check=True,
+                              stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return []
+    rows = []
+    for line in text.splitlines():
+        m = re.match(r"\s*([\d,]+)\s+\(\s*[\d.]+%\)\s+(\S+?):(\S+)", line)
+        if m and m.group(3) != "TOTALS":
+            rows.append({"function": m.group(3), "file": m.group(2),
+                         "instructions": int(m.group(1).replace(",", ""))})
+    return rows[:top]
+
+
 def size_of(tool, archive):
     """text/data/bss summed over an archive's objects, or None when it cannot be measured."""
     if not os.path.exists(archive):
@@ -131,6 +147,7 @@ def main():
             "cortex-m4f": None,
             "cortex-m0plus": None,
         },
+        "profile_pose0": profile(os.path.join(outdir, "callgrind.pose0.out")),
         "reference": refs,
         "code_size": {
             "m0plus_O2": size_of("arm-none-eabi-size", os.path.join(args.build, "m0plus", "libfixel.a")),
@@ -158,6 +175,10 @@ def main():
           f"{x86['ratio_to_best']:.3f}; target (half the best) {target / 1e6:.3f}M: "
           f"{'met' if x86['meets_target'] else 'NOT met'}")
     print(f"  repeatable (pose 0 counted twice): {'yes' if repeatable else 'NO'}")
+    if results["profile_pose0"]:
+        print("  where pose 0's instructions go (self, callgrind_annotate):")
+        for row in results["profile_pose0"][:8]:
+            print(f"    {row['instructions']:>9,}  {row['function']}  ({row['file']})")
     for key, s in results["code_size"].items():
         if s:
             print(f"  core code {key}: text {s['text']:,} B, data {s['data']:,} B, bss {s['bss']:,} B")
