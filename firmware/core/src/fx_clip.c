@@ -28,13 +28,23 @@ static int64_t plane_dist(const fx_pipeline *p, int plane, const fx_clip_vertex 
     }
 }
 
+/* The signs of plane_dist for all eleven planes (same inequalities, fewer products). */
 uint32_t fxp_outcode(const fx_pipeline *p, const fx_clip_vertex *v)
 {
+    int64_t w = v->w, gx = (int64_t)p->guard_kx * v->w, gy = (int64_t)p->guard_ky * v->w;
+    int64_t x = Q32(v->x), y = Q32(v->y);
     uint32_t code = 0;
-    int i;
-    for (i = 0; i <= 10; i++)
-        if (plane_dist(p, i, v) < 0)
-            code |= 1u << i;
+    if (w < FX_PIPELINE_W_MIN) code |= FX_CLIP_WMIN;
+    if (v->z < -w) code |= FX_CLIP_NEAR;
+    if (v->z > w) code |= FX_CLIP_FAR;
+    if (gx + x < 0) code |= FX_CLIP_GL;
+    if (gx - x < 0) code |= FX_CLIP_GR;
+    if (gy + y < 0) code |= FX_CLIP_GB;
+    if (gy - y < 0) code |= FX_CLIP_GT;
+    if (v->x < -w) code |= FX_VIEW_L;
+    if (v->x > w) code |= FX_VIEW_R;
+    if (v->y < -w) code |= FX_VIEW_B;
+    if (v->y > w) code |= FX_VIEW_T;
     return code;
 }
 

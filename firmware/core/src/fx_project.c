@@ -1,7 +1,7 @@
 /*
  * fx_project.c — perspective divide, viewport transform, snapping, depth mapping.
  *
- * One normalised reciprocal of w per vertex (31 significant bits), then products:
+ * One normalised reciprocal of w per vertex (~30 significant bits, no divide), then products:
  * x/w is formed from the clip x and 1/w in 64 bits, never from a rounded NDC value
  * of low precision, so the result is within 1/4096 px of the exact projection of the
  * Q16.16 clip coordinates (see fx_pipeline.h for the end-to-end bound).
@@ -37,14 +37,27 @@ static int64_t clamp64(int64_t v, int64_t lo, int64_t hi)
     return v < lo ? lo : (v > hi ? hi : v);
 }
 
-/* Reciprocal of w > 0: returns r with 1/w_raw = r / 2^(62 - *n), r in (2^30, 2^31]. */
+/* 2^61 / wn for wn in [2^30, 2^31), within 2.5 * 2^-31 relative, without a divide
+ * (Cortex-M0+ has none, and a 64-bit one is a long library call): a linear first guess
+ * 48/17 - 32/17 x (error < 1/17), then three Newton steps r = r * (2 - x * r), each
+ * squaring the error, in Q30 with 64-bit products. */
+static uint32_t recip_q30(uint32_t wn)
+{
+    uint64_t r = 3031560602u - (((uint64_t)2021040401u * wn) >> 31);
+    int i;
+    for (i = 0; i < 3; i++) {
+        uint64_t t = ((uint64_t)wn * r) >> 30;          /* x * r in Q31, ~2^31 */
+        r = (r * (((uint64_t)1 << 32) - t)) >> 31;      /* < 2^63: no overflow */
+    }
+    return (uint32_t)r;
+}
+
+/* Reciprocal of w > 0: returns r with 1/w_raw = r / 2^(62 - *n), r in (2^30, 2^31 + 1]. */
 static int64_t recip_norm(fx32 w, int *n)
 {
     uint32_t uw = (uint32_t)w;
-    uint32_t wn;
     *n = clz32(uw);                     /* 1 .. 31 for 0 < w < 2^31 */
-    wn = uw << (*n - 1);                /* [2^30, 2^31) */
-    return (int64_t)((((uint64_t)1 << 61) + (wn >> 1)) / wn);
+    return (int64_t)recip_q30(uw << (*n - 1));   /* normalised to [2^30, 2^31) */
 }
 
 void fxp_project(const fx_pipeline *p, const fx_clip_vertex *v, fx_raster_vertex *out,

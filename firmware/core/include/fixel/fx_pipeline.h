@@ -19,7 +19,7 @@
  *      NDC [-1, 1] to the depth range (default [0, 1] -> 0 .. 65535 in Q16.16).
  *
  * Accuracy (asserted by tests/unit/test_pipeline_project.cpp against GLM reference maths):
- *   the reciprocal of w carries 31 significant bits and x/w is kept with 24 fraction
+ *   the reciprocal of w carries 30 significant bits and x/w is kept with 24 fraction
  *   bits, so the arithmetic of steps 5 adds less than 1e-4 px for any viewport up to
  *   4096 px; the unsnapped position (fx_pipeline_project, 1/4096 px) is within 1/4096 px
  *   of the exact projection of the Q16.16 clip coordinates. What dominates is the
