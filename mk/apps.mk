@@ -46,8 +46,22 @@ $(B)/bin/fixel-demo: $(B)/host/runners/headless/fixel_demo.o $(B)/host/runners/h
 	@mkdir -p $(@D)
 	$(HOST_CC) $(HOST_OPT) -o $@ $^ -lstb -lm
 
-# The core at -Os, only for the code-size line of the bench report.
+# Code size for the bench report: the core at -Os (host, Cortex-M0+, Cortex-M4F), and a
+# Cortex-M link of just what the anchor scene uses (link map: $(B)/<profile>/anchor_link.map).
 $(eval $(call core_profile,host-Os,$(HOST_CC),-Os,ar))
+ARM_OS := -Os -ffunction-sections -fdata-sections
+$(eval $(call core_profile,m0plus-Os,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OS),$(ARM_PREFIX)ar))
+$(eval $(call core_profile,m4f-Os,$(ARM_PREFIX)gcc,$(M4F_FLAGS) $(ARM_OS),$(ARM_PREFIX)ar))
+$(eval $(call apps_profile,m0plus-Os,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OS),$(ARM_PREFIX)ar))
+$(eval $(call apps_profile,m4f-Os,$(ARM_PREFIX)gcc,$(M4F_FLAGS) $(ARM_OS),$(ARM_PREFIX)ar))
+$(B)/m0plus-Os/anchor_link.elf: ARM_LINK_FLAGS := $(M0PLUS_FLAGS)
+$(B)/m4f-Os/anchor_link.elf: ARM_LINK_FLAGS := $(M4F_FLAGS)
+$(B)/%-Os/anchor_link.elf: firmware/apps/scenes/link_probe/anchor_link_main.c $(B)/%-Os/libfxapps.a $(B)/%-Os/libfixel.a
+	$(ARM_PREFIX)gcc $(ARM_LINK_FLAGS) $(ARM_OS) $(C99_STRICT) $(CORE_INC) $(APPS_INC) --specs=nosys.specs \
+	  -Wl,--gc-sections -Wl,-Map=$(@:.elf=.map) -o $@ $^
+BENCH_SIZE_BUILDS := $(B)/m0plus/libfixel.a $(B)/m4f/libfixel.a $(B)/host-Os/libfixel.a \
+                     $(B)/m0plus-Os/libfixel.a $(B)/m4f-Os/libfixel.a \
+                     $(B)/m0plus-Os/anchor_link.elf $(B)/m4f-Os/anchor_link.elf
 
 # Tests of the scene link the apps library of their own profile.
 $(B)/host/tests/test_scene_anchor: $(B)/host/libfxapps.a
@@ -69,6 +83,5 @@ run: ## render the demo headless: $(B)/out/demo.png (+ a few frames) and frame s
 
 bench: ## count instructions per frame of the anchor scene (callgrind): $(B)/bench/results.json
 	@bash scripts/bootstrap.sh
-	@$(MAKE) --no-print-directory -j$(JOBS) $(B)/bin/fixel-bench $(B)/m0plus/libfixel.a \
-	  $(B)/m4f/libfixel.a $(B)/host-Os/libfixel.a
+	@$(MAKE) --no-print-directory -j$(JOBS) $(B)/bin/fixel-bench $(BENCH_SIZE_BUILDS)
 	@$(PY) scripts/bench_report.py --build $(B)

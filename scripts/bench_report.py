@@ -84,6 +84,30 @@ def size_of(tool, archive):
     return None
 
 
+def linked_size(mapfile):
+    """Bytes of code + const data each archive contributes to a --gc-sections link (GNU ld map)."""
+    if not os.path.exists(mapfile):
+        return None
+    with open(mapfile) as fh:
+        text = fh.read()
+    start = text.find("Linker script and memory map")
+    if start < 0:
+        return None
+    sizes = {"core": 0, "app": 0, "libc_libgcc": 0}
+    pattern = re.compile(r"^ (\.(?:text|rodata)\S*)\s+0x[0-9a-f]+\s+0x([0-9a-f]+)\s+(\S+)", re.M)
+    for m in pattern.finditer(text, start):
+        owner = m.group(3)
+        size = int(m.group(2), 16)
+        if "libfixel.a" in owner:
+            sizes["core"] += size
+        elif "libfxapps.a" in owner or owner.endswith(".o"):
+            sizes["app"] += size
+        else:
+            sizes["libc_libgcc"] += size
+    sizes["map"] = mapfile
+    return sizes
+
+
 def reference_table():
     rows = []
     for name, variant, *figures in REFERENCE:
@@ -153,6 +177,14 @@ def main():
             "m0plus_O2": size_of("arm-none-eabi-size", os.path.join(args.build, "m0plus", "libfixel.a")),
             "m4f_O2": size_of("arm-none-eabi-size", os.path.join(args.build, "m4f", "libfixel.a")),
             "host_Os": size_of("size", os.path.join(args.build, "host-Os", "libfixel.a")),
+            "m0plus_Os": size_of("arm-none-eabi-size", os.path.join(args.build, "m0plus-Os", "libfixel.a")),
+            "m4f_Os": size_of("arm-none-eabi-size", os.path.join(args.build, "m4f-Os", "libfixel.a")),
+        },
+        # What the anchor scene's link really pulls in (-Os, --gc-sections): core = libfixel
+        # code + const data, app = the scene (its meshes are const tables), libc_libgcc.
+        "linked_size": {
+            "m0plus_Os": linked_size(os.path.join(args.build, "m0plus-Os", "anchor_link.map")),
+            "m4f_Os": linked_size(os.path.join(args.build, "m4f-Os", "anchor_link.map")),
         },
         "ram": info["ram"],
     }
@@ -182,6 +214,10 @@ def main():
     for key, s in results["code_size"].items():
         if s:
             print(f"  core code {key}: text {s['text']:,} B, data {s['data']:,} B, bss {s['bss']:,} B")
+    for key, s in results["linked_size"].items():
+        if s:
+            print(f"  anchor scene link {key} (--gc-sections): core {s['core']:,} B, "
+                  f"app {s['app']:,} B (meshes), libc/libgcc {s['libc_libgcc']:,} B")
     ram = info["ram"]
     print("  RAM for the frame: " + ", ".join(f"{k[:-6]} {v:,} B" for k, v in ram.items()
                                             if k.endswith("_bytes")))
