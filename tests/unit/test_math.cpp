@@ -69,6 +69,21 @@ TEST(FxScalar, DivAndRecipAreExactlyRounded)
     EXPECT_EQ(fx_div(FX_INT(1), FX_INT(3)), FX_Q(1, 3));
 }
 
+TEST(FxScalar, DivPreparedIsDivBitForBit)
+{
+    Gen g(21);
+    for (int i = 0; i < kN; i++) {
+        fx32 b = (i & 1) ? g.any() : g.logu(0, 20);
+        if (i % 1000 == 0) b = 0;
+        fx_recip_t rc;
+        fx_recip_prepare(b, &rc);
+        for (int k = 0; k < 3; k++) {
+            fx32 a = (k & 1) ? g.any() : g.logu(0, 31);
+            ASSERT_EQ(fx_div_prepared(a, &rc), fx_div(a, b)) << str(a, b);
+        }
+    }
+}
+
 TEST(FxScalar, SqrtAndRsqrt)
 {
     Gen g(3);

@@ -69,7 +69,7 @@ static int clz32(uint32_t u)
 
 /* For u != 0: shifts u left by *s to m in [2^31, 2^32) and returns 2^62 / m in Q30
  * (a value in (2^30, 2^31]), relative error < 2^-29. Table seed, two Newton steps. */
-static uint32_t recip_q30(uint32_t u, int *s)
+uint32_t fx_recip_q30(uint32_t u, int *s)
 {
     uint32_t m, r;
     int i;
@@ -84,26 +84,30 @@ static uint32_t recip_q30(uint32_t u, int *s)
     return r;
 }
 
-fx32 fx_div(fx32 a, fx32 b)
+void fx_recip_prepare(fx32 b, fx_recip_t *rc)
 {
-    uint32_t ua = a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
-    uint32_t ub = b < 0 ? 0u - (uint32_t)b : (uint32_t)b;
-    int neg = (a < 0) != (b < 0);
-    uint64_t n, q;
+    rc->ub = b < 0 ? 0u - (uint32_t)b : (uint32_t)b;
+    rc->neg = b < 0;
+    rc->s = 0;
+    rc->r = rc->ub ? fx_recip_q30(rc->ub, &rc->s) : 0;
+}
+
+fx32 fx_div_prepared(fx32 a, const fx_recip_t *rc)
+{
+    uint32_t ua = a < 0 ? 0u - (uint32_t)a : (uint32_t)a, ub = rc->ub;
+    int neg = (a < 0) != rc->neg;
+    uint64_t q;
     int64_t rem;
-    uint32_t r;
-    int s;
     if (ub == 0)
         return a < 0 ? FX32_MIN : FX32_MAX;
     if (ua == 0)
         return 0;
-    /* Estimate |a| * 2^16 / |b| = |a| * r * 2^(s - 46), then correct it exactly. */
-    r = recip_q30(ub, &s);
-    q = ((uint64_t)ua * r) >> (46 - s);
+    /* Estimate |a| * 2^16 / |b| = |a| * r * 2^(s - 46) (within a few units), then
+     * correct it exactly against the remainder. */
+    q = ((uint64_t)ua * rc->r) >> (46 - rc->s);
     if (q > 0x80000010u)
         return neg ? FX32_MIN : FX32_MAX;
-    n = (uint64_t)ua << 16;
-    rem = (int64_t)n - (int64_t)(q * ub);
+    rem = (int64_t)((uint64_t)ua << 16) - (int64_t)(q * ub);
     while (rem < 0) {
         q--;
         rem += ub;
@@ -117,6 +121,13 @@ fx32 fx_div(fx32 a, fx32 b)
     if (neg)
         return q > 0x80000000u ? FX32_MIN : (fx32)(0 - (int64_t)q);
     return q > 0x7FFFFFFFu ? FX32_MAX : (fx32)q;
+}
+
+fx32 fx_div(fx32 a, fx32 b)
+{
+    fx_recip_t rc;
+    fx_recip_prepare(b, &rc);
+    return fx_div_prepared(a, &rc);
 }
 
 fx32 fx_recip(fx32 a)
@@ -195,10 +206,11 @@ void fx_sincos_phase(uint32_t phase, int32_t *s_q30, int32_t *c_q30)
     int32_t dp = (int32_t)(p - (i << 24));             /* |dp| <= 2^23 phase units */
     int64_t d = ((int64_t)dp * PI_Q29) >> 30;          /* offset in Q30 radians */
     int64_t sn = sin_q30[i], cs = sin_q30[64 - i];
-    int64_t d2 = (d * d) >> 30, d3 = (d2 * d) >> 30;
+    int64_t d2 = (d * d) >> 30;
+    int64_t d3_6 = (((d2 * d) >> 30) * 178956971) >> 30;   /* d^3 / 6: 178956971 = 2^30/6 */
     /* Third-order Taylor about the node: the next term is below 2^-30. */
-    int32_t s = (int32_t)(sn + ((cs * d) >> 30) - ((sn * d2) >> 31) - ((cs * d3) / 6 >> 30));
-    int32_t c = (int32_t)(cs - ((sn * d) >> 30) - ((cs * d2) >> 31) + ((sn * d3) / 6 >> 30));
+    int32_t s = (int32_t)(sn + ((cs * d) >> 30) - ((sn * d2) >> 31) - ((cs * d3_6) >> 30));
+    int32_t c = (int32_t)(cs - ((sn * d) >> 30) - ((cs * d2) >> 31) + ((sn * d3_6) >> 30));
     switch (quad) {
     case 0: *s_q30 = s; *c_q30 = c; break;
     case 1: *s_q30 = c; *c_q30 = -s; break;
@@ -389,7 +401,13 @@ int fx_normalize_n(const int64_t *v, int n, int32_t *out, int frac_bits)
     for (i = 0; i < n; i++)
         sum += (uint64_t)(c[i] * c[i]);
     r = fx_isqrt64_round(sum);
-    inv = ((uint64_t)1 << 61) / r;   /* 2^61 / R in (2^30, 2^32] */
+    /* 2^61 / R in (2^30, 2^32] from the reciprocal table (no 64-bit divide): R has its
+     * top bit at 29, 30 or (rounded up to exactly 2^31) 31: s = 2, 1 or 0. */
+    {
+        int s;
+        uint32_t rq = fx_recip_q30((uint32_t)r, &s);
+        inv = s > 0 ? (uint64_t)rq << (s - 1) : (uint64_t)rq >> 1;
+    }
     for (i = 0; i < n; i++) {
         int sh = 61 - frac_bits;      /* c / R * 2^frac = c * inv / 2^(61 - frac) */
         out[i] = (int32_t)((c[i] * (int64_t)inv + ((int64_t)1 << (sh - 1))) >> sh);

@@ -34,6 +34,9 @@ static inline fx32 fx_acc_round(const fx_acc *a)
 /* num / den rounded to nearest (halves away from zero); den == 0 gives +-INT64_MAX. */
 int64_t fx_div64_round(int64_t num, int64_t den);
 
+/* For u != 0: *s = leading zeros of u; returns 2^62 / (u << *s) in Q30, to 2^-29. */
+uint32_t fx_recip_q30(uint32_t u, int *s);
+
 /* floor(sqrt(n)) and the rounded square root. */
 uint64_t fx_isqrt64(uint64_t n);
 uint64_t fx_isqrt64_round(uint64_t n);

@@ -215,7 +215,10 @@ void fx_mat4_mvp(fx_mat4 *out, const fx_mat4 *projection, const fx_mat4 *view, c
 
 fx_vec3 fx_perspective_divide(fx_vec4 clip)
 {
-    return fx_vec3_make(fx_div(clip.x, clip.w), fx_div(clip.y, clip.w), fx_div(clip.z, clip.w));
+    fx_recip_t rw;
+    fx_recip_prepare(clip.w, &rw);
+    return fx_vec3_make(fx_div_prepared(clip.x, &rw), fx_div_prepared(clip.y, &rw),
+                        fx_div_prepared(clip.z, &rw));
 }
 
 fx_vec3 fx_viewport_apply(const fx_viewport *vp, fx_vec3 ndc)

@@ -62,8 +62,18 @@ fx32 fx_mul(fx32 a, fx32 b);   /* a*b rounded to nearest, saturating; error <= 0
 fx32 fx_div(fx32 a, fx32 b);   /* a/b rounded (halves away from 0), saturating; b == 0 gives
                                   +-MAX by the sign of a (0/0: MAX); error <= 0.5 LSB */
 fx32 fx_recip(fx32 a);         /* 1/a == fx_div(FX_ONE, a); a == 0 gives MAX; <= 0.5 LSB */
+/* Several divisions by the same b (the perspective divide: x/w, y/w, z/w): prepare the
+ * reciprocal once; fx_div_prepared(a, &rc) == fx_div(a, b) bit for bit, and cheaper. */
+typedef struct fx_recip_t {
+    uint32_t ub, r;   /* |b| and its Q30 reciprocal mantissa */
+    int s, neg;       /* normalising shift, sign of b */
+} fx_recip_t;
+void fx_recip_prepare(fx32 b, fx_recip_t *rc);
+fx32 fx_div_prepared(fx32 a, const fx_recip_t *rc);
 fx32 fx_sqrt(fx32 a);          /* sqrt(a), a >= 0 (negative gives 0); <= 0.5 LSB */
-fx32 fx_rsqrt(fx32 a);         /* 1/sqrt(a), a > 0 (a <= 0 gives MAX); <= 0.51 LSB */
+fx32 fx_rsqrt(fx32 a);         /* 1/sqrt(a), a > 0 (a <= 0 gives MAX); <= 0.51 LSB.
+                                  Uses one 64-bit divide: not for per-vertex use on M0+
+                                  (fx_vec3_normalize does not use it). */
 /* Sine and cosine of any fx32 angle in radians (reduced exactly mod 2*pi):
  * a 65-entry quarter-wave table (260 bytes) with a third-order Taylor step; <= 0.51 LSB. */
 fx32 fx_sin(fx32 radians);
