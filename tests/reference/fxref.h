@@ -102,9 +102,10 @@ public:
     std::vector<uint16_t> depth16() const; // rounded to nearest
 
     void draw_triangle(const State &s, const Vertex &a, const Vertex &b, const Vertex &c);
-    // Reference Bresenham (seed §2.1) between the pixels holding the two endpoints,
-    // both endpoints included, colour and depth interpolated along the major axis.
-    void draw_line(const State &s, const Vertex &a, const Vertex &b);
+    // Reference Bresenham (seed §2.1) between the pixels holding the two endpoints (the
+    // minor axis steps when the error reaches 1/2, ties step), the end pixel included or
+    // not (half-open, as fixel draws lines), colour and depth linear along the major axis.
+    void draw_line(const State &s, const Vertex &a, const Vertex &b, bool include_end = true);
 
 private:
     size_t idx(int x, int y) const { return (size_t)y * (size_t)w_ + (size_t)x; }

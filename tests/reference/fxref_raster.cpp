@@ -191,25 +191,25 @@ void Target::draw_triangle(const State &s, const Vertex &a, const Vertex &b, con
     });
 }
 
-void Target::draw_line(const State &s, const Vertex &a, const Vertex &b) {
-    // Integer Bresenham between the pixels holding the (snapped) endpoints.
-    int ax = (int)std::floor((double)snap16(a.x) / kSub), ay = (int)std::floor((double)snap16(a.y) / kSub);
-    int bx = (int)std::floor((double)snap16(b.x) / kSub), by = (int)std::floor((double)snap16(b.y) / kSub);
-    bool steep = std::abs(by - ay) > std::abs(bx - ax);
-    int x0 = ax, y0 = ay, x1 = bx, y1 = by;
-    if (steep) { std::swap(x0, y0); std::swap(x1, y1); }
-    int n = std::abs(x1 - x0);
-    int sx = x1 >= x0 ? 1 : -1, sy = y1 >= y0 ? 1 : -1;
-    double m = n ? std::abs((double)(y1 - y0) / n) : 0.0, err = 0.0;
-    int y = y0;
-    for (int k = 0, x = x0; k <= n; ++k, x += sx) {
+void Target::draw_line(const State &s, const Vertex &a, const Vertex &b, bool include_end) {
+    // Integer Bresenham between the pixels holding the (snapped) endpoints: at step k of n
+    // along the major axis the minor offset is k * |d_minor| / n rounded half up, i.e. the
+    // error test "error >= 1/2 steps" of seed §2.1, evaluated exactly.
+    auto pix = [](double v) { return (int64_t)std::floor((double)snap16(v) / kSub); };
+    int64_t ax = pix(a.x), ay = pix(a.y), bx = pix(b.x), by = pix(b.y);
+    int64_t dx = bx - ax, dy = by - ay;
+    bool steep = std::llabs(dy) > std::llabs(dx);
+    int64_t n = steep ? std::llabs(dy) : std::llabs(dx), m = steep ? std::llabs(dx) : std::llabs(dy);
+    int64_t smaj = (steep ? dy : dx) >= 0 ? 1 : -1, smin = (steep ? dx : dy) >= 0 ? 1 : -1;
+    int64_t last = include_end ? n : n - 1;
+    for (int64_t k = 0; k <= last; ++k) {
+        int64_t off = n ? (2 * k * m + n) / (2 * n) : 0;
+        int64_t px = steep ? ax + smin * off : ax + smaj * k;
+        int64_t py = steep ? ay + smaj * k : ay + smin * off;
         double t = n ? (double)k / n : 0.0;
         glm::dvec4 col = a.color * (1.0 - t) + b.color * t;
         double z = (a.z * (1.0 - t) + b.z * t) * 65535.0;
-        int px = steep ? y : x, py = steep ? x : y;
-        if (px >= 0 && py >= 0 && px < w_ && py < h_) shade(s, px, py, col, z);
-        err += m;
-        if (err >= 0.5) { y += sy; err -= 1.0; }
+        if (px >= 0 && py >= 0 && px < w_ && py < h_) shade(s, (int)px, (int)py, col, z);
     }
 }
 

@@ -8,7 +8,7 @@ namespace fxref {
 
 const char *kind_name(int kind) {
     static const char *names[kKindCount] = {"random", "tiny", "sliver", "huge", "off-screen",
-                                            "on-corners", "on-centres", "fan"};
+                                            "on-corners", "on-centres", "fan", "narrow"};
     return kind >= 0 && kind < kKindCount ? names[kind] : "?";
 }
 
@@ -70,6 +70,16 @@ std::vector<Tri16> random_triangles(uint64_t seed, int count, int width, int hei
             if (rng() % 2) t.y[1] = t.y[0];
             if (rng() % 2) t.x[2] = t.x[1];
             break;
+        case kNarrow: {  // tall and at most 2 px wide, y often on a row of centres: the
+                         // edge walk's start and the split at the middle vertex
+            int32_t cx = uni(0, W16), cy = uni(0, H16);
+            for (int k = 0; k < 3; ++k) {
+                t.x[k] = cx + uni(-16, 16);
+                t.y[k] = cy + uni(-H16 / 2, H16 / 2);
+                if (rng() % 2) t.y[k] = t.y[k] / 16 * 16 + 8;
+            }
+            break;
+        }
         case kFan: {  // a fan around a centre: consecutive triangles share an edge
             int32_t cx = uni(0, W16), cy = uni(0, H16);
             int spokes = 3 + (int)(rng() % 6);

@@ -20,7 +20,7 @@ struct Tri16 {
     int kind;            // TriKind, for reporting
 };
 
-enum TriKind { kRandom, kTiny, kSliver, kHuge, kOffScreen, kOnCorners, kOnCentres, kFan, kKindCount };
+enum TriKind { kRandom, kTiny, kSliver, kHuge, kOffScreen, kOnCorners, kOnCentres, kFan, kNarrow, kKindCount };
 const char *kind_name(int kind);
 
 // `count` triangles (fans count each of their triangles) mixing every kind, inside or

@@ -98,6 +98,29 @@ TEST(ConformanceCoverage, SpanRasteriserEqualsOracle) {
     EXPECT_EQ(t.bad_pixels, 0);
 }
 
+TEST(ConformanceCoverage, NarrowTrianglesWithVerticesOnCentreRows) {
+    // Found by the extreme-input suite: thin triangles whose top or middle vertex sits on a
+    // row of pixel centres (y = 52.5, 55.5). Hand-checked (and Mesa agrees): the first
+    // covers nothing in column 0 (at row 52 it spans x 0.375 .. 0.472, below that less than
+    // 0.5), the second covers no centre at all (its only centre row, 56.5, lies below it).
+    Tri16 tris[] = {{{6, 16, 1}, {840, 379, 1198}, kNarrow}, {{10, 26, 4}, {891, 888, 906}, kNarrow}};
+    for (int band : {97, 5}) {
+        harness::Options o;
+        o.width = 8;
+        o.height = 97;
+        o.band_height = band;
+        CoreTarget tg(o);
+        for (const Tri16 &t : tris) {
+            tg.render(harness::plain_state(), [&](fx_context *ctx) { harness::draw_tri16(ctx, t); });
+            std::vector<uint8_t> got = tg.coverage(), want = coverage_mask(t, 8, 97);
+            long bad = 0, n = 0;
+            for (size_t i = 0; i < got.size(); ++i) { bad += got[i] != want[i]; n += want[i]; }
+            EXPECT_EQ(bad, 0) << harness::tri_str(t) << " band " << band;
+            EXPECT_LE(n, 4);
+        }
+    }
+}
+
 TEST(ConformanceCoverage, HandPickedTies) {
     // Hand-computed: a square on pixel centres split both ways; a centre shared by 6 fan
     // triangles is drawn exactly once; horizontal and vertical edges through centres.
