@@ -54,21 +54,51 @@ uint32_t fx_pack_pixel(const fx_context *ctx, int x, int y, unsigned r, unsigned
     }
 }
 
-/* Fill n uint16 at p with v, word-wide where the address allows. */
+/* The widest store the target does well; may_alias because the buffers hold uint16 or
+ * bytes. */
+#if defined(__GNUC__) && UINTPTR_MAX > 0xFFFFFFFFu
+typedef uint64_t __attribute__((__may_alias__)) fx_fill_word;
+#elif defined(__GNUC__)
+typedef uint32_t __attribute__((__may_alias__)) fx_fill_word;
+#else
+typedef uint32_t fx_fill_word;
+#endif
+
+/* Fill n uint16 at p (2-aligned) with v: word-wide stores, four per iteration. */
 static void fill16(uint16_t *p, size_t n, uint16_t v)
 {
-    if (((uintptr_t)p & 2) && n) {
+    fx_fill_word w = (fx_fill_word)v * (fx_fill_word)0x0001000100010001ull;
+    fx_fill_word *q;
+    size_t m, i;
+    while (n && ((uintptr_t)p % sizeof(fx_fill_word))) {
         *p++ = v;
         n--;
     }
-    {
-        uint32_t w = (uint32_t)v * 0x10001u;
-        uint32_t *q = (uint32_t *)(void *)p;
-        size_t i, m = n / 2;
-        for (i = 0; i < m; i++)
-            q[i] = w;
-        if (n & 1)
-            p[n - 1] = v;
+    q = (fx_fill_word *)(void *)p;
+    m = n / (sizeof(fx_fill_word) / 2);
+    for (i = 0; i + 4 <= m; i += 4) {
+        q[i] = w;
+        q[i + 1] = w;
+        q[i + 2] = w;
+        q[i + 3] = w;
+    }
+    for (; i < m; i++)
+        q[i] = w;
+    p += m * (sizeof(fx_fill_word) / 2);
+    n -= m * (sizeof(fx_fill_word) / 2);
+    while (n--)
+        *p++ = v;
+}
+
+/* RGB888: one pixel, then doubling copies of what is already there. */
+static void fill24(uint8_t *p, size_t px, const uint8_t rgb[3])
+{
+    size_t done = 3, bytes = px * 3;
+    p[0] = rgb[0], p[1] = rgb[1], p[2] = rgb[2];
+    while (done < bytes) {
+        size_t n = bytes - done < done ? bytes - done : done;
+        memcpy(p + done, p, n);
+        done += n;
     }
 }
 
@@ -81,16 +111,9 @@ void fx_band_clear(fx_context *ctx, void *buf, int rows)
     case 2:
         fill16((uint16_t *)buf, px, (uint16_t)v);
         break;
-    case 3: {
-        uint8_t *p = (uint8_t *)buf;
-        size_t i;
-        for (i = 0; i < px; i++, p += 3) {
-            p[0] = c[0];
-            p[1] = c[1];
-            p[2] = c[2];
-        }
+    case 3:
+        fill24((uint8_t *)buf, px, c);
         break;
-    }
     case 1:
         memset(buf, (int)v, px);
         break;

@@ -29,9 +29,41 @@ typedef struct fx_span {
 
 typedef void (*fx_span_fn)(fx_span *s);
 
-/* Span loop selection: fx_span_index() once per state change, fx_span_table[] per triangle. */
+/* The exact edge DDA state (see fx_raster_tri.c). */
+typedef struct fx_edge {
+    int32_t x;    /* first pixel (left edge) or exclusive end (right edge) on this row */
+    int32_t e;    /* x * d - numerator, in [0, d) */
+    int32_t q, r; /* per-row step of the numerator (16 dx) = q * d + r, 0 <= r < d */
+    int32_t d;    /* 16 dy */
+} fx_edge;
+
+/* A trapezoid: rows [y, yend) between edges l and r, attribute values at the left edge's
+ * first pixel of row y, their per-row steps (s*, for an x step of l.q) and per-pixel
+ * steps (d*, added once more per row when l's remainder carries). The loop that walks it
+ * is fused with one span loop (fx_trap_walk.inc), so there is no call per row. */
+typedef struct fx_trap {
+    fx_edge l, r;
+    int y, yend;
+    uint8_t *row;            /* colour row of y (MONO1: its page row) */
+    uint16_t *drow;          /* depth row of y, or NULL */
+    int width, stride, band_y0;
+    uint32_t z, r_, g, b, a;
+    uint32_t sz, sr, sg, sb, sa;
+    uint32_t dz, dr, dg, db, da;
+    const fx_context *ctx;
+} fx_trap;
+
+typedef void (*fx_trap_fn)(fx_trap *t);
+
+typedef struct fx_span_entry {
+    fx_span_fn span; /* one span: lines, points, perspective chunks */
+    fx_trap_fn trap; /* a whole trapezoid of an affine triangle */
+} fx_span_entry;
+
+/* Span loop selection: fx_span_index() once per state change, fx_span_get() per primitive;
+ * NULL when nothing in this build can draw the state. */
 uint8_t fx_span_index(const fx_context *ctx, const fx_state *st);
-fx_span_fn fx_span_get(uint8_t index);
+const fx_span_entry *fx_span_get(uint8_t index);
 
 /* The ordered-dither thresholds, 4x4 Bayer, values 0..15, indexed [y & 3][x & 3]. */
 extern const uint8_t fx_bayer4[4][4];

@@ -51,7 +51,8 @@ static uint32_t lerp_step(int64_t a, int64_t b, int n)
 void fx__draw_line(fx_context *ctx, const fx_state *st, const fx_raster_vertex *v0,
                    const fx_raster_vertex *v1)
 {
-    fx_span_fn fn = fx_span_get(ctx->span_index);
+    const fx_span_entry *entry = fx_span_get(ctx->span_index);
+    fx_span_fn fn = entry ? entry->span : NULL;
     int x = v0->x >> 4, y = v0->y >> 4, xe = v1->x >> 4, ye = v1->y >> 4;
     int dx = xe > x ? xe - x : x - xe, dy = ye > y ? ye - y : y - ye;
     int sx = xe > x ? 1 : -1, sy = ye > y ? 1 : -1;
@@ -129,7 +130,8 @@ void fx__draw_line(fx_context *ctx, const fx_state *st, const fx_raster_vertex *
 
 void fx__draw_point(fx_context *ctx, const fx_state *st, const fx_raster_vertex *v, int size)
 {
-    fx_span_fn fn = fx_span_get(ctx->span_index);
+    const fx_span_entry *entry = fx_span_get(ctx->span_index);
+    fx_span_fn fn = entry ? entry->span : NULL;
     int half = size * 8;
     int x0 = fx__ceil16(v->x - half - 8), x1 = fx__ceil16(v->x + half - 8);
     int y0 = fx__ceil16(v->y - half - 8), y1 = fx__ceil16(v->y + half - 8), y;

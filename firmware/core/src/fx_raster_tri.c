@@ -30,15 +30,9 @@ enum { AZ = 0, AR, AG, AB, AA, AQ, FX_NATTR };
 #define FX_Z_MAX 0xFFFF0000u     /* 65535 << 16 */
 #define FX_GRAD_MAX ((int64_t)1 << 40)
 
-typedef struct fx_edge {
-    int32_t x;  /* ceil of the exact crossing, as in the comment at the top */
-    int32_t e;  /* x * d - numerator, in [0, d) */
-    int32_t q, r; /* per-row step of the numerator (16 dx) = q * d + r, 0 <= r < d */
-    int32_t d;  /* 16 dy */
-} fx_edge;
-
 typedef struct fx_tri {
     int32_t x0, y0;                 /* plane origin (the top vertex), 1/16 px */
+    int64_t dx1, dy1, dx2, dy2;     /* v1 - v0, v2 - v0 */
     int64_t gx[FX_NATTR], gy[FX_NATTR]; /* per pixel, in attribute units */
     uint32_t base[FX_NATTR];        /* value at the origin, bias included */
     int nattr;
@@ -83,13 +77,12 @@ static uint32_t attr_at(const fx_tri *T, int i, int32_t px, int32_t row)
 }
 
 /* Plane of one attribute from its three vertex values (sorted order). */
-static void plane(fx_tri *T, int i, const fx_area_recip *rc, const fx_raster_vertex *const v[3],
-                  const int64_t val[3], int64_t provoking, uint32_t bias)
+static void plane(fx_tri *T, int i, const fx_area_recip *rc, int64_t a0, int64_t a1, int64_t a2,
+                  int64_t provoking, uint32_t bias)
 {
-    int64_t d1 = val[1] - val[0], d2 = val[2] - val[0];
-    int64_t nx = d1 * (v[2]->y - v[0]->y) - d2 * (v[1]->y - v[0]->y);
-    int64_t ny = d2 * (v[1]->x - v[0]->x) - d1 * (v[2]->x - v[0]->x);
-    int64_t gx = fx__grad(rc, nx), gy = fx__grad(rc, ny);
+    int64_t d1 = a1 - a0, d2 = a2 - a0;
+    int64_t gx = fx__grad(rc, d1 * T->dy2 - d2 * T->dy1);
+    int64_t gy = fx__grad(rc, d2 * T->dx1 - d1 * T->dx2);
     if (gx > FX_GRAD_MAX || gx < -FX_GRAD_MAX || gy > FX_GRAD_MAX || gy < -FX_GRAD_MAX) {
         T->gx[i] = T->gy[i] = 0;
         T->base[i] = (uint32_t)provoking + bias;
@@ -97,7 +90,7 @@ static void plane(fx_tri *T, int i, const fx_area_recip *rc, const fx_raster_ver
     }
     T->gx[i] = gx;
     T->gy[i] = gy;
-    T->base[i] = (uint32_t)val[0] + bias;
+    T->base[i] = (uint32_t)a0 + bias;
 }
 
 static void constant(fx_tri *T, int i, int64_t value, uint32_t bias)
@@ -194,9 +187,11 @@ static void span_chunked(const fx_context *ctx, const fx_tri *T, fx_span *s, uin
 }
 #endif
 
-/* Rows [y, yend) between edges L (left) and R (right). */
-static void walk(fx_context *ctx, const fx_tri *T, fx_edge *L, fx_edge *R, int y, int yend,
-                 fx_span *s, fx_span_fn fn)
+#if FX_CONFIG_PERSPECTIVE
+/* Rows [y, yend) between edges L (left) and R (right), with the q attribute and the
+ * per-chunk divides (perspective colour, w-buffer). */
+static void walk_chunked(fx_context *ctx, const fx_tri *T, fx_edge *L, fx_edge *R, int y,
+                         int yend, const fx_span *s0, const fx_span_entry *fn)
 {
     uint32_t a[FX_NATTR], sq[FX_NATTR], sq1[FX_NATTR], gx[FX_NATTR];
     const int n = T->nattr, w = ctx->width, bpp = ctx->bytes_pp;
@@ -204,7 +199,8 @@ static void walk(fx_context *ctx, const fx_tri *T, fx_edge *L, fx_edge *R, int y
     const int mono = ctx->format == FX_FMT_MONO1_PAGE;
     uint8_t *row = (uint8_t *)ctx->color[ctx->cur_buf] +
                    (size_t)(mono ? ry >> 3 : ry) * (size_t)ctx->stride;
-    uint16_t *drow = s->depth ? ctx->depth + (size_t)ry * (size_t)w : NULL;
+    uint16_t *drow = s0->depth ? ctx->depth + (size_t)ry * (size_t)w : NULL;
+    fx_span sp = *s0, *s = &sp;
     int i;
     for (i = 0; i < n; i++) {
         gx[i] = (uint32_t)T->gx[i];
@@ -227,12 +223,7 @@ static void walk(fx_context *ctx, const fx_tri *T, fx_edge *L, fx_edge *R, int y
             s->y = y;
             s->color = row + (size_t)x0 * (size_t)(mono ? 1 : bpp);
             s->depth = drow ? drow + x0 : NULL;
-#if FX_CONFIG_PERSPECTIVE
-            if (T->chunked)
-                span_chunked(ctx, T, s, a[AQ] + off * gx[AQ], fn);
-            else
-#endif
-                fn(s);
+            span_chunked(ctx, T, s, a[AQ] + off * gx[AQ], fn->span);
         }
         if (edge_step(L)) {
             for (i = 0; i < n; i++)
@@ -251,6 +242,44 @@ static void walk(fx_context *ctx, const fx_tri *T, fx_edge *L, fx_edge *R, int y
     }
 }
 
+#endif
+
+/* Rows [y, yend) between edges L (left, written back) and R (right): the affine case,
+ * walked by the trapezoid loop fused with the state's span loop. The left edge's values
+ * step by gy + q gx per row, plus gx when the DDA's remainder carries. */
+static void walk(fx_context *ctx, const fx_tri *T, fx_edge *L, fx_edge *R, int y, int yend,
+                 const fx_span *s, const fx_span_entry *fn)
+{
+    fx_trap t;
+    const int ry = y - ctx->band_y0;
+    const int mono = ctx->format == FX_FMT_MONO1_PAGE;
+    const uint32_t q = (uint32_t)L->q;
+    t.l = *L;
+    t.r = *R;
+    t.y = y;
+    t.yend = yend;
+    t.width = ctx->width;
+    t.stride = ctx->stride;
+    t.band_y0 = ctx->band_y0;
+    t.ctx = ctx;
+    t.row = (uint8_t *)ctx->color[ctx->cur_buf] + (size_t)(mono ? ry >> 3 : ry) * (size_t)ctx->stride;
+    t.drow = s->depth ? ctx->depth + (size_t)ry * (size_t)ctx->width : NULL;
+    t.dz = s->dz, t.dr = s->dr, t.dg = s->dg, t.db = s->db, t.da = s->da;
+    t.sz = (uint32_t)T->gy[AZ] + q * t.dz;
+    t.sr = (uint32_t)T->gy[AR] + q * t.dr;
+    t.sg = (uint32_t)T->gy[AG] + q * t.dg;
+    t.sb = (uint32_t)T->gy[AB] + q * t.db;
+    t.sa = (uint32_t)T->gy[AA] + q * t.da;
+    t.z = attr_at(T, AZ, L->x, y);
+    t.r_ = attr_at(T, AR, L->x, y);
+    t.g = attr_at(T, AG, L->x, y);
+    t.b = attr_at(T, AB, L->x, y);
+    t.a = attr_at(T, AA, L->x, y);
+    fn->trap(&t);
+    *L = t.l;
+    *R = t.r;
+}
+
 static unsigned channel(const fx_raster_vertex *v, int ch)
 {
     return ch == 0 ? v->r : ch == 1 ? v->g : ch == 2 ? v->b : v->a;
@@ -266,8 +295,8 @@ void fx__draw_triangle(fx_context *ctx, const fx_state *st, const fx_raster_vert
 {
     const fx_raster_vertex *v[3], *t;
     const fx_raster_vertex *prov = c; /* GL: the last vertex provokes flat colour */
-    fx_span_fn fn = fx_span_get(ctx->span_index);
-    int64_t area, val[3];
+    const fx_span_entry *fn = fx_span_get(ctx->span_index);
+    int64_t area;
     int ytop, ymid, ybot, ya, yb, i;
     int32_t xmin, xmax;
     fx_area_recip rc;
@@ -306,12 +335,14 @@ void fx__draw_triangle(fx_context *ctx, const fx_state *st, const fx_raster_vert
     fx__area_recip_init(&rc, area);
     T.x0 = v[0]->x;
     T.y0 = v[0]->y;
+    T.dx1 = v[1]->x - v[0]->x;
+    T.dy1 = v[1]->y - v[0]->y;
+    T.dx2 = v[2]->x - v[0]->x;
+    T.dy2 = v[2]->y - v[0]->y;
     T.nattr = AA + 1;
     T.chunked = T.persp_color = T.wbuffer = 0;
     T.wmin = 0;
 
-    for (i = 0; i < 3; i++)
-        val[i] = clamp_z(v[i]->z);
 #if FX_CONFIG_PERSPECTIVE
     if ((st->perspective || st->wbuffer) && v[0]->w > 0 && v[1]->w > 0 && v[2]->w > 0) {
         int64_t q[3];
@@ -321,37 +352,46 @@ void fx__draw_triangle(fx_context *ctx, const fx_state *st, const fx_raster_vert
         T.wmin = wmin;
         for (i = 0; i < 3; i++)
             q[i] = (int64_t)(((uint64_t)wmin << 30) / (uint32_t)v[i]->w);
-        plane(&T, AQ, &rc, v, q, q[2], 0);
+        plane(&T, AQ, &rc, q[0], q[1], q[2], q[2], 0);
         T.nattr = AQ + 1;
         T.chunked = 1;
         T.wbuffer = st->wbuffer;
         T.persp_color = st->perspective && st->shade != FX_SHADE_FLAT;
         if (T.persp_color) {
-            int64_t cv[3];
             int ch;
             for (ch = 0; ch < 4; ch++) {
-                for (i = 0; i < 3; i++)
-                    cv[i] = ((int64_t)channel(v[i], ch) * 65536 * q[i]) >> 30;
-                plane(&T, AR + ch, &rc, v, cv, cv[2], 0);
+                int64_t c0 = ((int64_t)channel(v[0], ch) * 65536 * q[0]) >> 30;
+                int64_t c1 = ((int64_t)channel(v[1], ch) * 65536 * q[1]) >> 30;
+                int64_t c2 = ((int64_t)channel(v[2], ch) * 65536 * q[2]) >> 30;
+                plane(&T, AR + ch, &rc, c0, c1, c2, c2, 0);
             }
         }
     }
 #endif
-    plane(&T, AZ, &rc, v, val, clamp_z(prov->z), FX_BIAS);
+    if (st->depth_test || T.wbuffer)
+        plane(&T, AZ, &rc, clamp_z(v[0]->z), clamp_z(v[1]->z), clamp_z(v[2]->z),
+              clamp_z(prov->z), FX_BIAS);
+    else
+        constant(&T, AZ, 0, FX_BIAS);
     if (!T.persp_color) {
         if (st->shade == FX_SHADE_FLAT) {
             constant(&T, AR, (int64_t)prov->r * 65536, FX_BIAS);
             constant(&T, AG, (int64_t)prov->g * 65536, FX_BIAS);
             constant(&T, AB, (int64_t)prov->b * 65536, FX_BIAS);
-            constant(&T, AA, (int64_t)prov->a * 65536, FX_BIAS);
         } else {
-            int ch;
-            for (ch = 0; ch < 4; ch++) {
-                for (i = 0; i < 3; i++)
-                    val[i] = (int64_t)channel(v[i], ch) * 65536;
-                plane(&T, AR + ch, &rc, v, val, (int64_t)channel(prov, ch) * 65536, FX_BIAS);
-            }
+            plane(&T, AR, &rc, (int64_t)v[0]->r * 65536, (int64_t)v[1]->r * 65536,
+                  (int64_t)v[2]->r * 65536, (int64_t)prov->r * 65536, FX_BIAS);
+            plane(&T, AG, &rc, (int64_t)v[0]->g * 65536, (int64_t)v[1]->g * 65536,
+                  (int64_t)v[2]->g * 65536, (int64_t)prov->g * 65536, FX_BIAS);
+            plane(&T, AB, &rc, (int64_t)v[0]->b * 65536, (int64_t)v[1]->b * 65536,
+                  (int64_t)v[2]->b * 65536, (int64_t)prov->b * 65536, FX_BIAS);
         }
+        /* Alpha only matters to alpha blending: no plane otherwise. */
+        if (st->shade == FX_SHADE_FLAT || st->blend != FX_BLEND_ALPHA)
+            constant(&T, AA, (int64_t)prov->a * 65536, FX_BIAS);
+        else
+            plane(&T, AA, &rc, (int64_t)v[0]->a * 65536, (int64_t)v[1]->a * 65536,
+                  (int64_t)v[2]->a * 65536, (int64_t)prov->a * 65536, FX_BIAS);
     }
 
     s.ctx = ctx;
@@ -362,23 +402,28 @@ void fx__draw_triangle(fx_context *ctx, const fx_state *st, const fx_raster_vert
     s.da = (uint32_t)T.gx[AA];
     s.depth = (st->depth_test && ctx->depth) ? ctx->depth : NULL;
 
+#if FX_CONFIG_PERSPECTIVE
+#define WALK(...) (T.chunked ? walk_chunked(__VA_ARGS__) : walk(__VA_ARGS__))
+#else
+#define WALK walk
+#endif
     /* The long edge v0 -> v2 runs through both halves; area > 0: it is the left one. */
     edge_init(&L, v[0], v[2], ya);
     if (ya < ymid) {
         int y1 = ymid < yb ? ymid : yb;
         edge_init(&E, v[0], v[1], ya);
         if (area > 0)
-            walk(ctx, &T, &L, &E, ya, y1, &s, fn);
+            WALK(ctx, &T, &L, &E, ya, y1, &s, fn);
         else
-            walk(ctx, &T, &E, &L, ya, y1, &s, fn);
+            WALK(ctx, &T, &E, &L, ya, y1, &s, fn);
         ya = y1;
     }
     if (ya < yb) {
         edge_init(&E, v[1], v[2], ya);
         if (area > 0)
-            walk(ctx, &T, &L, &E, ya, yb, &s, fn);
+            WALK(ctx, &T, &L, &E, ya, yb, &s, fn);
         else
-            walk(ctx, &T, &E, &L, ya, yb, &s, fn);
+            WALK(ctx, &T, &E, &L, ya, yb, &s, fn);
     }
 }
 

@@ -10,6 +10,10 @@
 
 #define FX_S565_CAT(be, g, d, b) fx_s565_##be##g##d##b
 #define FX_S565_NAME(be, g, d, b) FX_S565_CAT(be, g, d, b)
+#define FX_T_CAT2(a, b) a##b
+#define FX_T_PASTE(a, b) FX_T_CAT2(a, b)
+#define FX_S565_ENTRY(be, g, d, b) \
+    { FX_T_PASTE(FX_S565_NAME(be, g, d, b), _span), FX_T_PASTE(FX_S565_NAME(be, g, d, b), _trap) }
 
 /* Little-endian, Gouraud: always the depth (LEQUAL) and no-depth loops. */
 #define FX_T_BE 0
@@ -78,12 +82,12 @@
 
 /* Table entries: one group of three blend modes, or NULLs when compiled out. */
 #if FX_CONFIG_SPAN_BLEND
-#define FX_S565_GROUP(be, g, d) FX_S565_NAME(be, g, d, 0), FX_S565_NAME(be, g, d, 1), \
-                                FX_S565_NAME(be, g, d, 2)
+#define FX_S565_GROUP(be, g, d) FX_S565_ENTRY(be, g, d, 0), FX_S565_ENTRY(be, g, d, 1), \
+                                FX_S565_ENTRY(be, g, d, 2)
 #else
-#define FX_S565_GROUP(be, g, d) FX_S565_NAME(be, g, d, 0), NULL, NULL
+#define FX_S565_GROUP(be, g, d) FX_S565_ENTRY(be, g, d, 0), {NULL, NULL}, {NULL, NULL}
 #endif
-#define FX_S565_NONE NULL, NULL, NULL
+#define FX_S565_NONE {NULL, NULL}, {NULL, NULL}, {NULL, NULL}
 #if FX_CONFIG_SPAN_LESS
 #define FX_S565_LESS(be, g) FX_S565_GROUP(be, g, 2)
 #else
@@ -98,7 +102,7 @@
                           FX_S565_LESS(be, 1), FX_S565_FLAT(be)
 
 /* Index: ((be * 2 + flat) * 3 + depth kind) * 3 + blend; see fx_span_table.h. */
-const fx_span_fn fx_span565_table[FX_SPAN565_COUNT] = {
+const fx_span_entry fx_span565_table[FX_SPAN565_COUNT] = {
     FX_S565_ORDER(0),
 #if FX_CONFIG_RGB565_BE
     FX_S565_ORDER(1),

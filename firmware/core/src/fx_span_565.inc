@@ -1,38 +1,57 @@
 /*
- * fx_span_565.inc — one specialised RGB565 span loop, instantiated by fx_span_565.c.
- * Parameters (macros; FX_T_NAME and FX_T_BLEND are undefined at the end):
- *   FX_T_NAME     function name
+ * fx_span_565.inc — one specialised RGB565 span loop and its trapezoid walker,
+ * instantiated by fx_span_565.c. Parameters (FX_T_NAME and FX_T_BLEND are undefined at
+ * the end, the others by fx_span_565_blends.inc):
+ *   FX_T_NAME     name prefix: defines <name>_span and <name>_trap
  *   FX_T_GOURAUD  1: interpolate r, g, b (and a); 0: one colour for the span
  *   FX_T_DEPTH    0: no depth test; 1: LEQUAL; 2: LESS (both with depth write)
  *   FX_T_BLEND    0: off, 1: alpha, 2: additive
  *   FX_T_BE       1: store big-endian (byte-swapped) pixels
+ * Colour is packed straight from the Q8.16 values (see fx_raster_internal.h): the top
+ * 5/6/5 bits of the rounded channels.
  */
-static void FX_T_NAME(fx_span *s)
+#define FX_T_RUN FX_T_PASTE(FX_T_NAME, _run)
+
+static inline void FX_T_RUN(uint16_t *p, uint16_t *d, int n, uint32_t z, uint32_t r,
+                            uint32_t g, uint32_t b, uint32_t a, uint32_t dz, uint32_t dr,
+                            uint32_t dg, uint32_t db, uint32_t da)
 {
-    uint16_t *p = (uint16_t *)(void *)s->color;
-    int i, n = s->n;
+    int i;
+    (void)z, (void)a, (void)da, (void)d, (void)dz;
+#if FX_T_GOURAUD && FX_T_BLEND == 0
+    /* index from -n up to 0: one induction variable for both buffers */
+    p += n;
 #if FX_T_DEPTH
-    uint16_t *d = s->depth;
-    uint32_t z = s->z, dz = s->dz;
+    d += n;
 #endif
-#if FX_T_GOURAUD
-    uint32_t r = s->r, g = s->g, b = s->b;
-    uint32_t dr = s->dr, dg = s->dg, db = s->db;
-#if FX_T_BLEND == 1
-    uint32_t a = s->a, da = s->da;
-#endif
+    for (i = -n; i < 0; i++) {
+#if FX_T_DEPTH
+        unsigned zz = z >> 16;
+#if FX_T_DEPTH == 1
+        if (zz <= d[i])
 #else
-#if FX_T_BLEND == 0
-    const unsigned c = FX_T_BE ? fx__bswap16(((s->r >> 8) & 0xF800) | ((s->g >> 13) & 0x07E0) |
-                                             (s->b >> 19))
-                               : (((s->r >> 8) & 0xF800) | ((s->g >> 13) & 0x07E0) | (s->b >> 19));
+        if (zz < d[i])
+#endif
+        {
+            unsigned c = ((r >> 8) & 0xF800) | ((g >> 13) & 0x07E0) | (b >> 19);
+            d[i] = (uint16_t)zz;
+            p[i] = (uint16_t)(FX_T_BE ? fx__bswap16(c) : c);
+        }
+        z += dz;
 #else
-    const unsigned sr = (s->r >> 16) & 255, sg = (s->g >> 16) & 255, sb = (s->b >> 16) & 255;
-#if FX_T_BLEND == 1
-    const unsigned sa = (s->a >> 16) & 255;
+        unsigned c = ((r >> 8) & 0xF800) | ((g >> 13) & 0x07E0) | (b >> 19);
+        p[i] = (uint16_t)(FX_T_BE ? fx__bswap16(c) : c);
 #endif
+        r += dr;
+        g += dg;
+        b += db;
+    }
+#else
+#if !FX_T_GOURAUD && FX_T_BLEND == 0
+    const unsigned c0 = ((r >> 8) & 0xF800) | ((g >> 13) & 0x07E0) | (b >> 19);
+    const uint16_t c = (uint16_t)(FX_T_BE ? fx__bswap16(c0) : c0);
 #endif
-#endif
+    (void)dr, (void)dg, (void)db;
     for (i = 0; i < n; i++) {
 #if FX_T_DEPTH
         unsigned zz = z >> 16;
@@ -45,25 +64,19 @@ static void FX_T_NAME(fx_span *s)
             d[i] = (uint16_t)zz;
 #endif
             {
-#if FX_T_GOURAUD && FX_T_BLEND == 0
-                unsigned c = ((r >> 8) & 0xF800) | ((g >> 13) & 0x07E0) | (b >> 19);
-                p[i] = (uint16_t)(FX_T_BE ? fx__bswap16(c) : c);
-#elif FX_T_BLEND == 0
-                p[i] = (uint16_t)c;
+#if FX_T_BLEND == 0
+                p[i] = c;
 #else
-                unsigned dr8, dg8, db8;
-#if FX_T_GOURAUD
                 unsigned sr = (r >> 16) & 255, sg = (g >> 16) & 255, sb = (b >> 16) & 255;
-#if FX_T_BLEND == 1
-                unsigned sa = (a >> 16) & 255;
-#endif
-#endif
-                unsigned dst = p[i];
+                unsigned dr8, dg8, db8, dst = p[i];
                 fx__unpack565(FX_T_BE ? fx__bswap16(dst) : dst, &dr8, &dg8, &db8);
 #if FX_T_BLEND == 1
-                dr8 = fx__blend_alpha(sr, dr8, sa);
-                dg8 = fx__blend_alpha(sg, dg8, sa);
-                db8 = fx__blend_alpha(sb, db8, sa);
+                {
+                    unsigned sa = (a >> 16) & 255;
+                    dr8 = fx__blend_alpha(sr, dr8, sa);
+                    dg8 = fx__blend_alpha(sg, dg8, sa);
+                    db8 = fx__blend_alpha(sb, db8, sa);
+                }
 #else
                 dr8 = fx__blend_add(sr, dr8);
                 dg8 = fx__blend_add(sg, dg8);
@@ -86,7 +99,29 @@ static void FX_T_NAME(fx_span *s)
 #endif
 #endif
     }
+#endif
 }
 
+static void FX_T_PASTE(FX_T_NAME, _span)(fx_span *s)
+{
+    FX_T_RUN((uint16_t *)(void *)s->color, s->depth, s->n, s->z, s->r, s->g, s->b, s->a, s->dz,
+             s->dr, s->dg, s->db, s->da);
+}
+
+static void FX_T_PASTE(FX_T_NAME, _trap)(fx_trap *t)
+{
+#define FX_TRAP_RUN(p, d, n, x, y, z, r, g, b, a) \
+    FX_T_RUN((uint16_t *)(void *)(p), d, n, z, r, g, b, a, dz, dr, dg, db, da)
+#define FX_TRAP_BPP 2
+#define FX_TRAP_MONO 0
+#define FX_TRAP_DEPTH (FX_T_DEPTH ? 1 : 0)
+#include "fx_trap_walk.inc"
+#undef FX_TRAP_RUN
+#undef FX_TRAP_BPP
+#undef FX_TRAP_MONO
+#undef FX_TRAP_DEPTH
+}
+
+#undef FX_T_RUN
 #undef FX_T_NAME
 #undef FX_T_BLEND

@@ -10,6 +10,10 @@
 
 #define FX_SG_CAT(f, b) fx_sg_##f##_##b
 #define FX_SG_NAME(f, b) FX_SG_CAT(f, b)
+#define FX_T_CAT2(a, b) a##b
+#define FX_T_PASTE(a, b) FX_T_CAT2(a, b)
+#define FX_SG_ENTRY(f, b) \
+    { FX_T_PASTE(FX_SG_NAME(f, b), _span), FX_T_PASTE(FX_SG_NAME(f, b), _trap) }
 
 /* The format numbers of fx_format, as literals for token pasting. */
 #define FX_G_FMT 0
@@ -27,14 +31,14 @@
 #define FX_G_FMT 6
 #include "fx_span_generic_blends.inc"
 
-#define FX_SG_ROW(f) FX_SG_NAME(f, 0), FX_SG_NAME(f, 1), FX_SG_NAME(f, 2)
-const fx_span_fn fx_spangen_table[FX_SPANGEN_COUNT] = {
+#define FX_SG_ROW(f) FX_SG_ENTRY(f, 0), FX_SG_ENTRY(f, 1), FX_SG_ENTRY(f, 2)
+const fx_span_entry fx_spangen_table[FX_SPANGEN_COUNT] = {
     FX_SG_ROW(0), FX_SG_ROW(1), FX_SG_ROW(2), FX_SG_ROW(3),
     FX_SG_ROW(4), FX_SG_ROW(5), FX_SG_ROW(6),
 };
 
 #else
 
-const fx_span_fn fx_spangen_table[FX_SPANGEN_COUNT] = {NULL};
+const fx_span_entry fx_spangen_table[FX_SPANGEN_COUNT] = {NULL};
 
 #endif

@@ -6,19 +6,26 @@
  *   FX_G_NAME   function name
  *   FX_G_FMT    fx_format value
  *   FX_G_BLEND  0 off, 1 alpha, 2 additive
+ * It defines <name>_span and <name>_trap (the trapezoid walker fused with this loop).
  */
-static void FX_G_NAME(fx_span *s)
+#if FX_G_FMT == FX__F888
+#define FX_G_BPP 3
+#elif FX_G_FMT == FX__F565LE || FX_G_FMT == FX__F565BE
+#define FX_G_BPP 2
+#else
+#define FX_G_BPP 1 /* one byte, or MONO1's byte column within the page row */
+#endif
+#define FX_G_RUN FX_T_PASTE(FX_G_NAME, _run)
+
+static void FX_G_RUN(const fx_context *ctx, uint8_t *p, uint16_t *d, int n, int x, int y,
+                     uint32_t z, uint32_t r, uint32_t g, uint32_t b, uint32_t a,
+                     uint32_t dz, uint32_t dr, uint32_t dg, uint32_t db, uint32_t da)
 {
-    const fx_context *ctx = s->ctx;
-    uint8_t *p = s->color;
-    uint16_t *d = s->depth;
     const unsigned mask = ctx->depth_mask, dwrite = ctx->state.depth_write;
     const int dither = ctx->state.dither;
-    const uint8_t *bayer = fx_bayer4[s->y & 3];
-    int x = s->x, n = s->n;
-    uint32_t z = s->z, r = s->r, g = s->g, b = s->b, a = s->a;
+    const uint8_t *bayer = fx_bayer4[y & 3];
 #if FX_G_FMT == FX__FMONO1
-    const unsigned bit = 1u << ((s->y - ctx->band_y0) & 7);
+    const unsigned bit = 1u << ((y - ctx->band_y0) & 7);
 #endif
     for (; n > 0; n--, x++) {
         unsigned sr = (r >> 16) & 255, sg = (g >> 16) & 255, sb = (b >> 16) & 255;
@@ -90,24 +97,44 @@ static void FX_G_NAME(fx_span *s)
             *p = (uint8_t)(*p & ~bit);
 #endif
     next:
-#if FX_G_FMT == FX__FMONO1
-        p += 1;
-#elif FX_G_FMT == FX__F888
-        p += 3;
-#elif FX_G_FMT == FX__F565LE || FX_G_FMT == FX__F565BE
-        p += 2;
-#else
-        p += 1;
-#endif
+        p += FX_G_BPP;
         if (d)
             d++;
-        z += s->dz;
-        r += s->dr;
-        g += s->dg;
-        b += s->db;
-        a += s->da;
+        z += dz;
+        r += dr;
+        g += dg;
+        b += db;
+        a += da;
     }
 }
 
+static void FX_T_PASTE(FX_G_NAME, _span)(fx_span *s)
+{
+    FX_G_RUN(s->ctx, s->color, s->depth, s->n, s->x, s->y, s->z, s->r, s->g, s->b, s->a, s->dz,
+             s->dr, s->dg, s->db, s->da);
+}
+
+static void FX_T_PASTE(FX_G_NAME, _trap)(fx_trap *t)
+{
+    const fx_context *ctx = t->ctx;
+#define FX_TRAP_RUN(p, d, n, x, y, z, r, g, b, a) \
+    FX_G_RUN(ctx, p, d, n, x, y, z, r, g, b, a, dz, dr, dg, db, da)
+#if FX_G_FMT == FX__FMONO1
+#define FX_TRAP_BPP 1
+#define FX_TRAP_MONO 1
+#else
+#define FX_TRAP_BPP FX_G_BPP
+#define FX_TRAP_MONO 0
+#endif
+#define FX_TRAP_DEPTH (-1)
+#include "fx_trap_walk.inc"
+#undef FX_TRAP_RUN
+#undef FX_TRAP_BPP
+#undef FX_TRAP_MONO
+#undef FX_TRAP_DEPTH
+}
+
+#undef FX_G_RUN
 #undef FX_G_NAME
+#undef FX_G_BPP
 #undef FX_G_BLEND

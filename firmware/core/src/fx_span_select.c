@@ -11,7 +11,7 @@
 
 static int have565(int i)
 {
-    return fx_span565_table[i] != NULL;
+    return fx_span565_table[i].span != NULL;
 }
 
 uint8_t fx_span_index(const fx_context *ctx, const fx_state *st)
@@ -29,7 +29,7 @@ uint8_t fx_span_index(const fx_context *ctx, const fx_state *st)
             dk = 2;
         if (dk >= 0 && !st->dither && have565(FX_SPAN565_INDEX(be, flat, dk, blend)))
             return (uint8_t)FX_SPAN565_INDEX(be, flat, dk, blend);
-        if (!fx_spangen_table[fmt * 3 + blend]) {
+        if (!fx_spangen_table[fmt * 3 + blend].span) {
             /* Minimal build: the nearest loop that was kept (see fixel/fx_context.h). */
             int tries[4][3], i;
             if (dk < 0)
@@ -49,16 +49,16 @@ uint8_t fx_span_index(const fx_context *ctx, const fx_state *st)
             return FX_SPAN_NONE;
         }
     }
-    if (fx_spangen_table[fmt * 3 + blend])
+    if (fx_spangen_table[fmt * 3 + blend].span)
         return (uint8_t)(FX_SPAN_GEN_BASE + fmt * 3 + blend);
     return FX_SPAN_NONE;
 }
 
-fx_span_fn fx_span_get(uint8_t index)
+const fx_span_entry *fx_span_get(uint8_t index)
 {
     if (index < FX_SPAN565_COUNT)
-        return fx_span565_table[index];
+        return &fx_span565_table[index];
     if (index >= FX_SPAN_GEN_BASE && index < FX_SPAN_GEN_BASE + FX_SPANGEN_COUNT)
-        return fx_spangen_table[index - FX_SPAN_GEN_BASE];
+        return &fx_spangen_table[index - FX_SPAN_GEN_BASE];
     return NULL;
 }

@@ -10,7 +10,7 @@
  * depth kind 0: none, 1: LEQUAL + write, 2: LESS + write. */
 #define FX_SPAN565_COUNT 36
 #define FX_SPAN565_INDEX(be, flat, dk, blend) ((((be) * 2 + (flat)) * 3 + (dk)) * 3 + (blend))
-extern const fx_span_fn fx_span565_table[FX_SPAN565_COUNT];
+extern const fx_span_entry fx_span565_table[FX_SPAN565_COUNT];
 
 /* fx_format values as preprocessor numbers (for #if in the templates). */
 #define FX__F565LE 0
@@ -26,6 +26,6 @@ typedef char fx__format_numbers_check[(FX_FMT_RGB565_LE == FX__F565LE && FX_FMT_
 
 /* Generic path: index format * 3 + blend. */
 #define FX_SPANGEN_COUNT (FX_FMT_COUNT * 3)
-extern const fx_span_fn fx_spangen_table[FX_SPANGEN_COUNT];
+extern const fx_span_entry fx_spangen_table[FX_SPANGEN_COUNT];
 
 #endif
