@@ -13,6 +13,20 @@ static void mat_identity(fx_mat4 *m)
         m->m[i] = (i % 5 == 0) ? FX_ONE : 0;
 }
 
+/* |v| < 2^30 (16384.0). */
+static int small(fx32 v)
+{
+    return v > -(1 << 30) && v < (1 << 30);
+}
+
+static void mvp_changed(fx_pipeline *p)
+{
+    int i;
+    p->mvp_small = 1;
+    for (i = 0; i < 16; i++)
+        p->mvp_small &= small(p->mvp.m[i]);
+}
+
 /* The frame's guard band, as planes |x| <= k*w around the viewport centre. */
 static fx_status update_viewport(fx_pipeline *p, const fx_viewport *vp)
 {
@@ -49,6 +63,7 @@ fx_status fx_pipeline_init(fx_pipeline *p, fx_context *ctx,
     memset(p, 0, sizeof *p);
     p->ctx = ctx;
     mat_identity(&p->mvp);
+    mvp_changed(p);
     p->frame_w = ctx->width;
     p->frame_h = ctx->height;
     p->depth_near = 0;
@@ -65,8 +80,10 @@ fx_status fx_pipeline_init(fx_pipeline *p, fx_context *ctx,
 
 void fx_pipeline_set_mvp(fx_pipeline *p, const fx_mat4 *mvp)
 {
-    if (p && mvp)
+    if (p && mvp) {
         p->mvp = *mvp;
+        mvp_changed(p);
+    }
 }
 
 void fx_pipeline_set_matrices(fx_pipeline *p, const fx_mat4 *proj, const fx_mat4 *view,
@@ -77,6 +94,7 @@ void fx_pipeline_set_matrices(fx_pipeline *p, const fx_mat4 *proj, const fx_mat4
         return;
     mat_identity(&id);
     fx_mat4_mvp(&p->mvp, proj ? proj : &id, view ? view : &id, model ? model : &id);
+    mvp_changed(p);
 }
 
 fx_status fx_pipeline_set_viewport(fx_pipeline *p, const fx_viewport *vp)
@@ -121,6 +139,17 @@ static fx32 dot4(fx32 m0, fx32 x, fx32 m1, fx32 y, fx32 m2, fx32 z, fx32 m3)
     return (fx32)s;
 }
 
+/* The same sum when every operand is below 2^30: each product < 2^60, so the plain
+ * int64 sum (< 2^62 with the rounding term) cannot overflow. */
+static fx32 dot4_small(fx32 m0, fx32 x, fx32 m1, fx32 y, fx32 m2, fx32 z, fx32 m3)
+{
+    int64_t s = ((int64_t)m0 * x + (int64_t)m1 * y + (int64_t)m2 * z +
+                 (int64_t)m3 * 65536 + 0x8000) >> 16;
+    if (s > INT32_MAX) return INT32_MAX;
+    if (s < INT32_MIN) return INT32_MIN;
+    return (fx32)s;
+}
+
 /* Vertex i of va in clip space: MVP * (x, y, z, 1), colour, uv. */
 static void transform_clip(const fx_pipeline *p, const fx_vertex_arrays *va, uint32_t i,
                            fx_clip_vertex *c)
@@ -128,10 +157,17 @@ static void transform_clip(const fx_pipeline *p, const fx_vertex_arrays *va, uin
     const fx32 *m = p->mvp.m;
     const fx32 *pos = va->position + 3 * (size_t)i;
     const uint8_t *col = va->color ? va->color + 4 * (size_t)i : p->color;
-    c->x = dot4(m[0], pos[0], m[4], pos[1], m[8], pos[2], m[12]);
-    c->y = dot4(m[1], pos[0], m[5], pos[1], m[9], pos[2], m[13]);
-    c->z = dot4(m[2], pos[0], m[6], pos[1], m[10], pos[2], m[14]);
-    c->w = dot4(m[3], pos[0], m[7], pos[1], m[11], pos[2], m[15]);
+    if (p->mvp_small && small(pos[0]) && small(pos[1]) && small(pos[2])) {
+        c->x = dot4_small(m[0], pos[0], m[4], pos[1], m[8], pos[2], m[12]);
+        c->y = dot4_small(m[1], pos[0], m[5], pos[1], m[9], pos[2], m[13]);
+        c->z = dot4_small(m[2], pos[0], m[6], pos[1], m[10], pos[2], m[14]);
+        c->w = dot4_small(m[3], pos[0], m[7], pos[1], m[11], pos[2], m[15]);
+    } else {
+        c->x = dot4(m[0], pos[0], m[4], pos[1], m[8], pos[2], m[12]);
+        c->y = dot4(m[1], pos[0], m[5], pos[1], m[9], pos[2], m[13]);
+        c->z = dot4(m[2], pos[0], m[6], pos[1], m[10], pos[2], m[14]);
+        c->w = dot4(m[3], pos[0], m[7], pos[1], m[11], pos[2], m[15]);
+    }
     c->r = col[0];
     c->g = col[1];
     c->b = col[2];
@@ -140,8 +176,15 @@ static void transform_clip(const fx_pipeline *p, const fx_vertex_arrays *va, uin
     c->v = va->uv ? va->uv[2 * (size_t)i + 1] : 0;
 }
 
+/* Kept out of line so the cache look-ups that call it inline into the assembly loops. */
+#if defined(__GNUC__)
+#define FXP_NOINLINE __attribute__((noinline))
+#else
+#define FXP_NOINLINE
+#endif
+
 /* Transforms vertex i of va into cache entry e. */
-static void transform(const fx_pipeline *p, const fx_vertex_arrays *va, uint32_t i,
+static FXP_NOINLINE void transform(const fx_pipeline *p, const fx_vertex_arrays *va, uint32_t i,
                       fx_pipeline_vertex *e)
 {
     fx_clip_vertex c;
@@ -234,13 +277,31 @@ static const fx_pipeline_vertex *refetch(fetcher *f, const fx_pipeline_vertex *e
     return &f->tmp[tmp_slot];
 }
 
+/* The cache slot of vertex i when the whole mesh fits (direct mapping), filled on first use. */
+static const fx_pipeline_vertex *direct(fetcher *f, uint32_t i)
+{
+    fx_pipeline_vertex *e = &f->p->cache[i];
+    if (e->tag != i + 1)
+        transform(f->p, f->va, i, e);
+    return e;
+}
+
 static void emit_triangle(fetcher *f, uint32_t ka, uint32_t kb, uint32_t kc)
 {
-    const fx_pipeline_vertex *a = fetch(f, ka, 0);
-    const fx_pipeline_vertex *b = fetch(f, kb, 1);
-    const fx_pipeline_vertex *c = fetch(f, kc, 2);
-    a = refetch(f, a, ka, 0);
-    b = refetch(f, b, kb, 1);
+    const fx_pipeline_vertex *a, *b, *c;
+    if (f->direct) {
+        /* The common case: no evictions possible. */
+        const uint16_t *ix = f->indices;
+        a = direct(f, ix ? ix[ka] : ka);
+        b = direct(f, ix ? ix[kb] : kb);
+        c = direct(f, ix ? ix[kc] : kc);
+    } else {
+        a = fetch(f, ka, 0);
+        b = fetch(f, kb, 1);
+        c = fetch(f, kc, 2);
+        a = refetch(f, a, ka, 0);
+        b = refetch(f, b, kb, 1);
+    }
     fxp_triangle(f->p, a, b, c);
 }
 

@@ -83,6 +83,7 @@ typedef struct fx_vertex_arrays {
 typedef struct fx_pipeline {
     fx_context *ctx;
     fx_mat4 mvp;
+    int mvp_small;                 /* every |element| < 2^30: the fast transform is exact */
     fx_viewport viewport;
     int32_t frame_w, frame_h;
     int64_t depth_near, depth_far; /* depth range in Q16.16 depth units */
