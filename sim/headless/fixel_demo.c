@@ -19,7 +19,7 @@
 
 #define MAX_W 1024
 #define MAX_H 1024
-#define MAX_BAND_PIXELS (MAX_W * 64)
+#define MAX_BAND_PIXELS (MAX_W * 256)
 
 typedef struct flush_log {
     int width, height;
