@@ -39,6 +39,20 @@ def run_json(cmd):
     return json.loads(out)
 
 
+def save_png(raw, png, width, height):
+    """The frame a pose rendered, as a PNG to look at (skipped without numpy/Pillow)."""
+    try:
+        import numpy as np
+        from PIL import Image
+    except ImportError:
+        return
+    p = np.fromfile(raw, dtype="<u2").reshape(height, width).astype(np.uint32)
+    r, g, b = p >> 11, (p >> 5) & 63, p & 31
+    rgb = np.stack([(r << 3) | (r >> 2), (g << 2) | (g >> 4), (b << 3) | (b >> 2)], axis=2)
+    Image.fromarray(rgb.astype(np.uint8), "RGB").save(png)
+    os.remove(raw)
+
+
 def callgrind_count(bench, pose, function, outfile):
     """Instructions executed inside `function` (callees included) for one pose's frame."""
     cmd = ["valgrind", "--tool=callgrind", f"--toggle-collect={function}",
@@ -131,7 +145,9 @@ def main():
     function = info["frame_function"]
     poses = []
     for k in range(POSES):
-        stats = run_json([bench, "--pose", str(k), "--json"])
+        raw = os.path.join(outdir, f"pose{k}.rgb565")
+        stats = run_json([bench, "--pose", str(k), "--json", "--frame-out", raw])
+        save_png(raw, os.path.join(outdir, f"pose{k}.png"), info["width"], info["height"])
         stats["instructions"] = {"x86_64": callgrind_count(
             bench, k, function, os.path.join(outdir, f"callgrind.pose{k}.out"))}
         poses.append(stats)
