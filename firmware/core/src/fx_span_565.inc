@@ -16,7 +16,7 @@ static inline void FX_T_RUN(uint16_t *p, uint16_t *d, int n, uint32_t z, uint32_
                             uint32_t g, uint32_t b, uint32_t a, uint32_t dz, uint32_t dr,
                             uint32_t dg, uint32_t db, uint32_t da)
 {
-    int i;
+    ptrdiff_t i; /* pointer-sized: the loop's increment sets the flags it tests */
     (void)z, (void)a, (void)da, (void)d, (void)dz;
 #if FX_T_GOURAUD && FX_T_BLEND == 0
     /* index from -n up to 0: one induction variable for both buffers */
