@@ -11,6 +11,10 @@
 
 using namespace mc;
 
+// Internal to the core (src/fx_math_internal.h), tested directly because every length,
+// normalisation and square root goes through it.
+extern "C" uint64_t fx_isqrt64(uint64_t n);
+
 namespace {
 
 constexpr int kN = 20000;   // random samples per function (plus edge cases)
@@ -84,10 +88,32 @@ TEST(FxScalar, DivPreparedIsDivBitForBit)
     }
 }
 
+TEST(FxScalar, IntegerSqrtIsExactFloor)
+{
+    Gen g(22);
+    auto ok = [](uint64_t n) {
+        uint64_t r = fx_isqrt64(n);
+        unsigned __int128 r2 = (unsigned __int128)r * r, r12 = (unsigned __int128)(r + 1) * (r + 1);
+        return r2 <= n && r12 > n;
+    };
+    for (uint64_t n = 0; n < 200000; n++) ASSERT_TRUE(ok(n)) << n;
+    for (int i = 0; i < 20 * kN; i++) {
+        uint64_t n = g.bits() >> (g.bits() % 64);
+        ASSERT_TRUE(ok(n)) << n;
+        uint64_t r = n >> 32;   // perfect squares and their neighbours
+        ASSERT_TRUE(ok(r * r)) << r;
+        ASSERT_TRUE(ok(r * r - 1)) << r;
+        ASSERT_TRUE(ok(r * r + 1)) << r;
+    }
+    ASSERT_TRUE(ok(UINT64_MAX));
+    EXPECT_EQ(fx_isqrt64(UINT64_MAX), 0xFFFFFFFFull);
+    EXPECT_EQ(fx_isqrt64((uint64_t)0xFFFFFFFF * 0xFFFFFFFF), 0xFFFFFFFFull);
+}
+
 TEST(FxScalar, SqrtAndRsqrt)
 {
     Gen g(3);
-    ErrorTracker e("fx_sqrt", 0.5), er("fx_rsqrt", 0.51);
+    ErrorTracker e("fx_sqrt", 0.5), er("fx_rsqrt", 0.5);
     auto one = [&](fx32 a) {
         if (a < 0) {
             EXPECT_EQ(fx_sqrt(a), 0);

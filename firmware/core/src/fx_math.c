@@ -67,6 +67,19 @@ static int clz32(uint32_t u)
     return n;
 }
 
+/* floor(log2(u)) for u != 0. */
+static int log2_64(uint64_t u)
+{
+    uint32_t hi = (uint32_t)(u >> 32);
+    return hi ? 63 - clz32(hi) : 31 - clz32((uint32_t)u);
+}
+
+/* Multiplies v by 2^k (k > 0, exact) or divides it by 2^-k (floor). */
+static int64_t shift_by(int64_t v, int k)
+{
+    return k >= 0 ? v * ((int64_t)1 << k) : v >> -k;
+}
+
 /* For u != 0: shifts u left by *s to m in [2^31, 2^32) and returns 2^62 / m in Q30
  * (a value in (2^30, 2^31]), relative error < 2^-29. Table seed, two Newton steps. */
 uint32_t fx_recip_q30(uint32_t u, int *s)
@@ -137,21 +150,50 @@ fx32 fx_recip(fx32 a)
 
 /* ---- roots -------------------------------------------------------------------------- */
 
+/* 2^15 / sqrt(midpoint of [i/64, (i+1)/64)), i = 16..63: a seed good to ~2^-6. */
+static const uint16_t rsqrt_seed[48] = {
+    64535, 62664, 60947, 59364, 57898, 56535, 55265, 54076, 52961, 51912, 50923, 49989,
+    49104, 48265, 47467, 46707, 45983, 45292, 44630, 43997, 43390, 42808, 42248, 41710,
+    41192, 40693, 40211, 39746, 39297, 38863, 38443, 38036, 37642, 37260, 36889, 36529,
+    36179, 35840, 35509, 35188, 34875, 34571, 34274, 33985, 33703, 33427, 33159, 32897,
+};
+
+/* 1/sqrt(x) in Q30 for x = m32 / 2^32 in [1/4, 1): table seed, three Newton steps
+ * (quadratic: 2^-6 -> 2^-11 -> 2^-22 -> arithmetic limit ~2^-29). */
+static uint32_t rsqrt_q30(uint32_t m32)
+{
+    uint32_t y = (uint32_t)rsqrt_seed[(m32 >> 26) - 16] << 15;
+    int i;
+    for (i = 0; i < 3; i++) {
+        uint64_t y2 = ((uint64_t)y * y) >> 30;             /* y^2, Q30 (< 2^32) */
+        uint64_t t = ((uint64_t)m32 * y2) >> 32;           /* x y^2, Q30 (~1) */
+        y = (uint32_t)(((uint64_t)y * ((3u << 30) - t)) >> 31);   /* y (3 - x y^2) / 2 */
+    }
+    return y;
+}
+
+/* floor(sqrt(n)) without a divide: an inverse square root by table and three Newton
+ * steps (multiplies only), then an exact integer correction of the last few units. */
 uint64_t fx_isqrt64(uint64_t n)
 {
-    uint64_t res = 0, bit = (uint64_t)1 << 62;
-    while (bit > n)
-        bit >>= 2;
-    while (bit) {
-        if (n >= res + bit) {
-            n -= res + bit;
-            res = (res >> 1) + bit;
-        } else {
-            res >>= 1;
-        }
-        bit >>= 2;
-    }
-    return res;
+    uint32_t hi = (uint32_t)(n >> 32), m32, y;
+    int e;
+    uint64_t r;
+    if (n == 0)
+        return 0;
+    e = hi ? clz32(hi) : 32 + clz32((uint32_t)n);
+    e &= ~1;                                    /* even shift: sqrt scales by 2^(e/2) */
+    m32 = (uint32_t)((n << e) >> 32);           /* x = m32 / 2^32 in [1/4, 1) */
+    y = rsqrt_q30(m32);
+    r = ((uint64_t)m32 * y) >> 30;              /* sqrt(n << e) / 2^0, ~2^31..2^32 */
+    r >>= e / 2;
+    if (r > 0xFFFFFFFFu)
+        r = 0xFFFFFFFFu;
+    while (r * r > n)
+        r--;
+    while (r < 0xFFFFFFFFu && (r + 1) * (r + 1) <= n)
+        r++;
+    return r;
 }
 
 uint64_t fx_isqrt64_round(uint64_t n)
@@ -170,12 +212,23 @@ fx32 fx_sqrt(fx32 a)
 
 fx32 fx_rsqrt(fx32 a)
 {
-    uint64_t s;
+    uint32_t m, y;
+    uint64_t q;
+    const uint64_t target = (uint64_t)1 << 50;   /* q = 2^24/sqrt(a) <=> (2q)^2 a = 2^50 */
+    int e;
     if (a <= 0)
         return FX32_MAX;
-    /* 1/sqrt(a / 2^16) * 2^16 = sqrt(2^48 / a); computed 7 bits finer then rounded. */
-    s = fx_isqrt64(((uint64_t)1 << 62) / (uint32_t)a);
-    return (fx32)((s + 64) >> 7);
+    e = clz32((uint32_t)a) & ~1;
+    m = (uint32_t)a << e;                          /* a = m 2^-e, m / 2^32 in [1/4, 1) */
+    y = rsqrt_q30(m);
+    /* 2^24 / sqrt(a) = y_q30 * 2^(e/2 - 22), rounded; then made exactly nearest:
+     * (2q - 1)^2 a <= 2^50 <= (2q + 1)^2 a. Both sides stay near 2^50. */
+    q = ((uint64_t)y + ((uint64_t)1 << (21 - e / 2))) >> (22 - e / 2);
+    while ((2 * q + 1) * (2 * q + 1) * (uint32_t)a < target)
+        q++;
+    while (q > 0 && (2 * q - 1) * (2 * q - 1) * (uint32_t)a > target)
+        q--;
+    return (fx32)q;
 }
 
 /* ---- trigonometry ------------------------------------------------------------------- */
@@ -282,23 +335,14 @@ int32_t fx_atan2_q29(int64_t y, int64_t x)
     uint64_t uy = y < 0 ? 0u - (uint64_t)y : (uint64_t)y;
     uint64_t m = ux > uy ? ux : uy;
     int32_t xi, yi, z = 0, t;
-    int i;
+    int i, sh;
     if (m == 0)
         return 0;
     /* Scale so the larger magnitude is in [2^28, 2^29): CORDIC growth (1.65 * sqrt 2)
      * then stays inside int32. Scaling up is exact; scaling down keeps 28 bits. */
-    while (m >= ((uint64_t)1 << 29)) {
-        m >>= 1;
-        x >>= 1;
-        y >>= 1;
-    }
-    while (m < ((uint64_t)1 << 28)) {
-        m <<= 1;
-        x *= 2;
-        y *= 2;
-    }
-    xi = (int32_t)x;
-    yi = (int32_t)y;
+    sh = 28 - log2_64(m);
+    xi = (int32_t)shift_by(x, sh);
+    yi = (int32_t)shift_by(y, sh);
     if (xi < 0) {   /* rotate into the right half-plane */
         if (yi >= 0) {
             t = xi; xi = yi; yi = -t; z = HALF_PI_Q29;
@@ -374,7 +418,7 @@ int fx_normalize_n(const int64_t *v, int n, int32_t *out, int frac_bits)
 {
     int64_t c[4];
     uint64_t m = 0, sum = 0, r, inv;
-    int i;
+    int i, sh;
     for (i = 0; i < n; i++) {
         uint64_t u = v[i] < 0 ? 0u - (uint64_t)v[i] : (uint64_t)v[i];
         if (u > m)
@@ -388,16 +432,9 @@ int fx_normalize_n(const int64_t *v, int n, int32_t *out, int frac_bits)
     }
     /* Scale so the largest component is in [2^29, 2^30): the sum of squares of up
      * to four stays below 2^62 and its root R is in [2^29, 2^31). */
-    while (m >= ((uint64_t)1 << 30)) {
-        m >>= 1;
-        for (i = 0; i < n; i++)
-            c[i] >>= 1;
-    }
-    while (m < ((uint64_t)1 << 29)) {
-        m <<= 1;
-        for (i = 0; i < n; i++)
-            c[i] *= 2;
-    }
+    sh = 29 - log2_64(m);
+    for (i = 0; i < n; i++)
+        c[i] = shift_by(c[i], sh);
     for (i = 0; i < n; i++)
         sum += (uint64_t)(c[i] * c[i]);
     r = fx_isqrt64_round(sum);

@@ -70,10 +70,10 @@ typedef struct fx_recip_t {
 } fx_recip_t;
 void fx_recip_prepare(fx32 b, fx_recip_t *rc);
 fx32 fx_div_prepared(fx32 a, const fx_recip_t *rc);
+/* fx_sqrt and fx_rsqrt: an inverse square root seed (96-byte table), three Newton steps,
+ * then an exact integer correction; no divide. */
 fx32 fx_sqrt(fx32 a);          /* sqrt(a), a >= 0 (negative gives 0); <= 0.5 LSB */
-fx32 fx_rsqrt(fx32 a);         /* 1/sqrt(a), a > 0 (a <= 0 gives MAX); <= 0.51 LSB.
-                                  Uses one 64-bit divide: not for per-vertex use on M0+
-                                  (fx_vec3_normalize does not use it). */
+fx32 fx_rsqrt(fx32 a);         /* 1/sqrt(a), a > 0 (a <= 0 gives MAX); <= 0.5 LSB */
 /* Sine and cosine of any fx32 angle in radians (reduced exactly mod 2*pi):
  * a 65-entry quarter-wave table (260 bytes) with a third-order Taylor step; <= 0.51 LSB. */
 fx32 fx_sin(fx32 radians);
