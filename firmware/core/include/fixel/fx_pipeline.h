@@ -11,21 +11,32 @@
  *      the rasteriser takes coordinates up to FX_GUARD_PX (fx_context.h) from the frame origin
  *      (the guard band), so only vertices that would leave it are clipped, against the
  *      planes |x| <= kx*w, |y| <= ky*w whose image is the guard band's edge;
- *   4. the clipped polygon is fanned from its first vertex, which keeps the winding of
- *      the original triangle (so back-face culling in fx_raster_triangle stays right);
- *   5. perspective divide (one reciprocal of w per vertex, then products), viewport
- *      transform to pixels with y down (NDC y = +1 is the top edge of the viewport),
- *      snapping to the 1/16-pixel grid (round to nearest, ties up), depth mapped from
- *      NDC [-1, 1] to the depth range (default [0, 1] -> 0 .. 65535 in Q16.16).
+ *   4. the clipped polygon is fanned (around the provoking vertex when it survived, else
+ *      its first vertex); every piece is a rotation of the polygon's own vertex order, so
+ *      the winding of the original triangle is kept (back-face culling in
+ *      fx_raster_triangle stays right). A cut point is placed exactly on its plane;
+ *      an edge is always cut from its inside end, so neighbours agree (no cracks);
+ *   5. perspective divide (one divide-free reciprocal of w per vertex, then products),
+ *      viewport transform to pixels with y down (NDC y = +1 is the top edge of the
+ *      viewport), snapping to the 1/16-pixel grid (round to nearest, ties up), depth
+ *      mapped from NDC [-1, 1] to the depth range (default [0, 1] -> 0 .. 65535 << 16).
  *
- * Accuracy (asserted by tests/unit/test_pipeline_project.cpp against GLM reference maths):
- *   the reciprocal of w carries 30 significant bits and x/w is kept with 24 fraction
- *   bits, so the arithmetic of steps 5 adds less than 1e-4 px for any viewport up to
- *   4096 px; the unsnapped position (fx_pipeline_project, 1/4096 px) is within 1/4096 px
- *   of the exact projection of the Q16.16 clip coordinates. What dominates is the
- *   Q16.16 rounding of the clip coordinates themselves (<= 2^-17 each): the screen
- *   error is at most (1 + |ndc|) * 2^-17 / w * (viewport size / 2) px, e.g. < 0.003 px
- *   for a 320x240 viewport when w >= 1, < 0.03 px at w = 0.1.
+ * Accuracy (asserted by tests/unit/test_pipeline_project.cpp and test_pipeline_clip.cpp
+ * against GLM reference maths on the same fx32 inputs):
+ *   - transform: exact int64 sum, one rounding (<= 0.5 LSB per clip component);
+ *   - divide + viewport: 1/w has ~30 significant bits and x/w is formed from clip x and
+ *     1/w in a 64-bit product and kept with 24 fraction bits (not a Q16.16 NDC), so the
+ *     unsnapped position (fx_pipeline_project, 1/4096 px) is within 1/4096 px of the
+ *     exact projection of the Q16.16 clip coordinates, for viewports up to 4096 px;
+ *     the snapped position is within one 1/16 unit of round(exact * 16);
+ *   - end to end what dominates is the Q16.16 rounding of clip x, y, w (<= 2^-17 each):
+ *     at most ~(1 + |ndc|) * 2^-17 / w * (viewport size / 2) px. Measured over 20,000
+ *     random vertices of random 320x240 perspective scenes: worst 0.020 px (w >= 0.1),
+ *     0.0026 px where w >= 1. Depth: within 1 + 1/w depth units;
+ *   - cut points of the near plane are as precise; cut points far off screen (guard
+ *     band, far plane) carry larger clip-space errors (k/2 LSB on a guard plane |x| = k w,
+ *     the far plane's w - z is ill-conditioned) that stay below 5e-4 of their distance
+ *     from the viewport centre on screen (tested), which is where they are invisible.
  *
  * Flat shading (fx_state.shade): the rasteriser colours a triangle with its last vertex
  * (GL's provoking vertex). Strips keep the last vertex last when they swap the order of
@@ -61,8 +72,8 @@ typedef struct fx_clip_vertex {
     fx32 u, v;
 } fx_clip_vertex;
 
-/* One slot of the post-transform vertex cache. The caller provides an array of them
- * (fx_pipeline_init); the fields are the pipeline's business. */
+/* One slot of the post-transform vertex cache (48 bytes). The caller provides an array
+ * of them (fx_pipeline_init); the fields are the pipeline's business. */
 typedef struct fx_pipeline_vertex {
     fx32 cx, cy, cz;         /* clip x, y, z (clip w is out.w) */
     fx_raster_vertex out;    /* projected vertex, valid when no clip bit is set */
