@@ -13,7 +13,7 @@
 
 typedef struct fx_area_recip {
     uint64_t m;   /* 16 / |area2| * 2^64 (times 2^-lshift for tiny areas) */
-    int lshift;   /* 0, or 1..7 for |area2| < 128 */
+    int lshift;   /* 0, or 1..7 for |area2| < 128: n is scaled by 2^lshift instead */
     int negative; /* area2 < 0 */
 } fx_area_recip;
 
@@ -67,16 +67,14 @@ static inline int64_t fx__mulhi(int64_t n, uint64_t m)
 #endif
 }
 
-/* 16 * n / area2 (per pixel), rounded down; |n| < 2^62, result saturated to +-2^56. */
+/* 16 * n / area2 (per pixel), rounded down, within 1 + 2^-29 |result|; |n| < 2^55. */
 static inline int64_t fx__grad(const fx_area_recip *r, int64_t n)
 {
-    int64_t g = fx__mulhi(r->negative ? -n : n, r->m);
-    if (r->lshift) {
-        const int64_t lim = (int64_t)1 << (56 - r->lshift);
-        g = g > lim ? lim : g < -lim ? -lim : g;
-        g *= (int64_t)1 << r->lshift;
-    }
-    return g;
+    if (r->negative)
+        n = -n;
+    if (r->lshift) /* tiny area: scale n up instead of m, keeping the precision */
+        n *= (int64_t)1 << r->lshift;
+    return fx__mulhi(n, r->m);
 }
 
 #endif
