@@ -59,6 +59,15 @@ $(B)/m4f-Os/anchor_link.elf: ARM_LINK_FLAGS := $(M4F_FLAGS)
 $(B)/%-Os/anchor_link.elf: firmware/apps/scenes/link_probe/anchor_link_main.c $(B)/%-Os/libfxapps.a $(B)/%-Os/libfixel.a
 	$(ARM_PREFIX)gcc $(ARM_LINK_FLAGS) $(ARM_OS) $(C99_STRICT) $(CORE_INC) $(APPS_INC) --specs=nosys.specs \
 	  -Wl,--gc-sections -Wl,-Map=$(@:.elf=.map) -o $@ $^
+# The minimal configuration the page asks about (Gouraud + depth, RGB565 LE only).
+FX_MINIMAL_CONFIG := -DFX_CONFIG_SPAN_FLAT=0 -DFX_CONFIG_SPAN_BLEND=0 -DFX_CONFIG_SPAN_NODEPTH=0 \
+  -DFX_CONFIG_SPAN_LESS=0 -DFX_CONFIG_RGB565_BE=0 -DFX_CONFIG_GENERIC=0 -DFX_CONFIG_PERSPECTIVE=0 \
+  -DFX_CONFIG_BIN=0 -DFX_CONFIG_LINES=0
+$(eval $(call core_profile,m0plus-min,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OS) $(FX_MINIMAL_CONFIG),$(ARM_PREFIX)ar))
+$(eval $(call apps_profile,m0plus-min,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OS) $(FX_MINIMAL_CONFIG),$(ARM_PREFIX)ar))
+$(B)/m0plus-min/anchor_link.elf: firmware/apps/scenes/link_probe/anchor_link_main.c $(B)/m0plus-min/libfxapps.a $(B)/m0plus-min/libfixel.a
+	$(ARM_PREFIX)gcc $(M0PLUS_FLAGS) $(ARM_OS) $(FX_MINIMAL_CONFIG) $(C99_STRICT) $(CORE_INC) $(APPS_INC) \
+	  --specs=nosys.specs -Wl,--gc-sections -Wl,-Map=$(@:.elf=.map) -o $@ $^
 BENCH_SIZE_BUILDS := $(B)/m0plus/libfixel.a $(B)/m4f/libfixel.a $(B)/host-Os/libfixel.a \
                      $(B)/m0plus-Os/libfixel.a $(B)/m4f-Os/libfixel.a \
                      $(B)/m0plus-Os/anchor_link.elf $(B)/m4f-Os/anchor_link.elf
@@ -84,4 +93,7 @@ run: ## render the demo headless: $(B)/out/demo.png (+ a few frames) and frame s
 bench: ## count instructions per frame of the anchor scene (callgrind): $(B)/bench/results.json
 	@bash scripts/bootstrap.sh
 	@$(MAKE) --no-print-directory -j$(JOBS) $(B)/bin/fixel-bench $(BENCH_SIZE_BUILDS)
+	@mkdir -p $(B) && rm -f $(B)/m0plus-min/anchor_link.map
+	@$(MAKE) --no-print-directory -j$(JOBS) $(B)/m0plus-min/anchor_link.elf >$(B)/bench-minimal.log 2>&1 || \
+	  echo "bench: the minimal configuration does not build (see $(B)/bench-minimal.log); its size is left out"
 	@$(PY) scripts/bench_report.py --build $(B)

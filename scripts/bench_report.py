@@ -201,6 +201,8 @@ def main():
         "linked_size": {
             "m0plus_Os": linked_size(os.path.join(args.build, "m0plus-Os", "anchor_link.map")),
             "m4f_Os": linked_size(os.path.join(args.build, "m4f-Os", "anchor_link.map")),
+            # FX_CONFIG_* switches off except the RGB565 Gouraud + depth loops (mk/apps.mk)
+            "m0plus_Os_minimal": linked_size(os.path.join(args.build, "m0plus-min", "anchor_link.map")),
         },
         "ram": info["ram"],
     }
