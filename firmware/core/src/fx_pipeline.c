@@ -302,7 +302,11 @@ static void emit_triangle(fetcher *f, uint32_t ka, uint32_t kb, uint32_t kc)
         a = refetch(f, a, ka, 0);
         b = refetch(f, b, kb, 1);
     }
-    fxp_triangle(f->p, a, b, c);
+    /* Trivial accept inline (most triangles); clipping and rejects in fx_clip.c. */
+    if (!((a->outcode | b->outcode | c->outcode) & (FX_CLIP_MASK | FX_VIEW_ALL)))
+        fx_raster_triangle(f->p->ctx, &a->out, &b->out, &c->out);
+    else
+        fxp_triangle(f->p, a, b, c);
 }
 
 static void emit_line(fetcher *f, uint32_t ka, uint32_t kb)

@@ -22,6 +22,7 @@
 #define FX_VIEW_R     (1u << 8)  /* x > w */
 #define FX_VIEW_B     (1u << 9)  /* y < -w */
 #define FX_VIEW_T     (1u << 10) /* y > w */
+#define FX_VIEW_ALL   (FX_VIEW_L | FX_VIEW_R | FX_VIEW_B | FX_VIEW_T)
 /* A point is drawn only with none of these (GL drops points outside the view volume). */
 #define FX_POINT_REJECT (FX_CLIP_MASK | FX_VIEW_L | FX_VIEW_R | FX_VIEW_B | FX_VIEW_T)
 
