@@ -33,7 +33,7 @@ static const char usage_text[] =
     "  --depth-write on|off    store the depth of passing fragments (default on)\n"
     "  --cull none|back|front  face culling, counter-clockwise on screen = front (default none)\n"
     "  --shade gouraud|flat    flat takes the last vertex's colour (default gouraud)\n"
-    "  --band-height N         rows per band (default: the full height)\n"
+    "  --band-height N         rows per band (default: the full height; mono1: a multiple of 8)\n"
     "  --bin BYTES             bin mode with an arena of BYTES (default 0: picture loop)\n"
     "  --format F              rgb888 (default) rgb565 rgb565be rgb332 l8 i8 mono1\n"
     "  --dither on|off         ordered dithering where the format loses precision (default off)\n"
@@ -182,9 +182,13 @@ static void parse_args(int argc, char **argv, options *o) {
         }
     }
     if (!o->in) die(2, "no input file (try --help)");
+    if (o->format == FX_FMT_MONO1_PAGE) {
+        /* SSD1306 pages: bands of whole 8-row pages, no taller than the frame. */
+        if (o->height < 8) die(2, "--size: mono1 needs a height of at least 8 rows, got %d", o->height);
+        if (o->band_height % 8) die(2, "--band-height: mono1 needs a multiple of 8 rows, got %d", o->band_height);
+        if (o->band_height == 0 || o->band_height > o->height) o->band_height = o->height / 8 * 8;
+    }
     if (o->band_height == 0 || o->band_height > o->height) o->band_height = o->height;
-    if (o->format == FX_FMT_MONO1_PAGE && o->band_height % 8 && o->band_height != o->height)
-        die(2, "--band-height: mono1 needs a multiple of 8 rows, got %d", o->band_height);
 }
 
 /* ---- the target: bands are assembled into one full-frame RGB image ---- */

@@ -207,6 +207,17 @@ def test_every_format_renders(tmp_path, fmt):
     assert img.getpixel((15, 15)) == (0, 0, 0)
 
 
+def test_mono1_height_not_a_multiple_of_8(tmp_path):
+    # 10 rows: bands of 8 (the default) and then 2; the picture is the same as in rgb888.
+    lines = [tri(vtx(0, 0), vtx(10, 0), vtx(0, 10))]
+    proc, out = run(tmp_path, lines, "--size", "12x10", "--format", "mono1")
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip().endswith("2 bands")
+    mono = pixels(out).tobytes()
+    proc, out = run(tmp_path, lines, "--size", "12x10")
+    assert pixels(out).tobytes() == mono
+
+
 def test_extreme_coordinates_are_rejected_cleanly(tmp_path):
     lines = [tri(vtx(-100000, -100000), vtx(100000, -100000), vtx(0, 100000)),
              tri(vtx(-8191, -8191), vtx(8191, -8191), vtx(0, 8191)),
@@ -272,6 +283,7 @@ BAD_ARGS = [
     (["--clear", "1,2,300"], "--clear: expected R,G,B"),
     (["--frobnicate"], "unknown option '--frobnicate'"),
     (["--format", "mono1", "--band-height", "5"], "mono1 needs a multiple of 8"),
+    (["--format", "mono1", "--size", "8x7"], "mono1 needs a height of at least 8 rows"),
     (["--out"], "--out needs a value"),
 ]
 
