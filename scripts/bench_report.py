@@ -53,10 +53,17 @@ def save_png(raw, png, width, height):
     os.remove(raw)
 
 
-def callgrind_count(bench, pose, function, outfile):
+# Banded runs of the same frame (not on the page: what a board with little RAM pays).
+BAND_MODES = {
+    "picture_loop_band40": ["--band-height", "40"],
+    "bin_mode_band40": ["--band-height", "40", "--bin", str(48 * 1024)],
+}
+
+
+def callgrind_count(bench, pose, function, outfile, extra=()):
     """Instructions executed inside `function` (callees included) for one pose's frame."""
     cmd = ["valgrind", "--tool=callgrind", f"--toggle-collect={function}",
-           f"--callgrind-out-file={outfile}", bench, "--pose", str(pose)]
+           f"--callgrind-out-file={outfile}", bench, "--pose", str(pose), *extra]
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     with open(outfile) as fh:
         for line in fh:
@@ -156,6 +163,24 @@ def main():
     again = callgrind_count(bench, 0, function, os.path.join(outdir, "callgrind.repeat.out"))
     repeatable = again == poses[0]["instructions"]["x86_64"]
 
+    band_modes = {}
+    for name, extra in BAND_MODES.items():
+        counts, crcs, status = [], [], []
+        for k in range(POSES):
+            stats = run_json([bench, "--pose", str(k), "--json", *extra])
+            crcs.append(stats["frame_crc32"] == poses[k]["frame_crc32"])
+            status.append(stats["frame_status"])
+            counts.append(callgrind_count(bench, k, function,
+                                          os.path.join(outdir, f"callgrind.{name}.pose{k}.out"), extra))
+        band_modes[name] = {"args": extra, "per_pose": counts,
+                            "instructions_per_frame": sum(counts) / POSES,
+                            "same_frame_as_full": all(crcs), "frame_status": status,
+                            "bin_arena_used_max": None}
+        if "--bin" in extra:
+            used = [run_json([bench, "--pose", str(k), "--json", *extra])["bin_arena_used"]
+                    for k in range(POSES)]
+            band_modes[name]["bin_arena_used_max"] = max(used)
+
     per_frame = sum(p["instructions"]["x86_64"] for p in poses) / POSES
     pixels = sum(p["covered_pixels"] for p in poses) / POSES
     refs = reference_table()
@@ -182,6 +207,7 @@ def main():
                 "ratio_to_best": per_frame / best["x86_64"],
                 "target_instructions_per_frame": target,
                 "meets_target": per_frame <= target,
+                "band_modes": band_modes,
             },
             # Counted under QEMU by a later issue; left empty rather than guessed.
             "cortex-m4f": None,
@@ -225,6 +251,11 @@ def main():
           f"{x86['ratio_to_best']:.3f}; target (half the best) {target / 1e6:.3f}M: "
           f"{'met' if x86['meets_target'] else 'NOT met'}")
     print(f"  repeatable (pose 0 counted twice): {'yes' if repeatable else 'NO'}")
+    for name, m in band_modes.items():
+        extra = f", arena used up to {m['bin_arena_used_max']:,} B" if m["bin_arena_used_max"] else ""
+        print(f"  {name}: {m['instructions_per_frame'] / 1e6:.3f}M per frame"
+              f" ({m['instructions_per_frame'] / per_frame:.2f}x the full frame), same frame: "
+              f"{'yes' if m['same_frame_as_full'] else 'NO'}{extra}")
     if results["profile_pose0"]:
         print("  where pose 0's instructions go (self, callgrind_annotate):")
         for row in results["profile_pose0"][:8]:

@@ -4,8 +4,14 @@
  * a 16-bit depth buffer, one pose per run, through anchor_render_frame(), the function
  * scripts/bench_report.py counts with valgrind --toggle-collect.
  *
- *   fixel-bench --pose K [--json] [--frame-out FILE]   render pose K (0..7)
+ *   fixel-bench --pose K [--json] [--frame-out FILE] [--band-height H] [--bin BYTES]
+ *                                                       render pose K (0..7)
  *   fixel-bench --info                                  sizes, as JSON
+ *
+ * The page's figure is the full frame (band height 240, the default). --band-height H
+ * draws the same frame in H-row bands (one band buffer, flushed into the frame buffer):
+ * the picture loop, or with --bin BYTES the bin mode with an arena of that size. Those
+ * show what bands cost on a board without 300 KB of RAM.
  *
  * --json prints the frame's statistics; --frame-out writes the raw frame (320*240
  * little-endian RGB565 words) for tests. Buffers are static and aligned, so every run
@@ -27,25 +33,42 @@
 static uint16_t color_buf[W * H] __attribute__((aligned(64)));
 static uint16_t depth_buf[W * H] __attribute__((aligned(64)));
 static fx_pipeline_vertex cache[CACHE_SLOTS] __attribute__((aligned(64)));
+static uint16_t band_color[W * H] __attribute__((aligned(64)));
+static uint8_t bin_arena[256 * 1024] __attribute__((aligned(64)));
 static fx_context ctx;
 static fx_pipeline pipe;
 
+/* Banded runs: each finished band lands in the frame buffer, as a panel would get it. */
+static void flush_band(void *user, int x, int y, int w, int h, const void *pixels)
+{
+    (void)user;
+    for (int j = 0; j < h; j++)
+        memcpy(&color_buf[(y + j) * W + x], (const uint16_t *)pixels + j * w, (size_t)w * 2);
+}
+
 static int usage(void)
 {
-    fprintf(stderr, "usage: fixel-bench --pose K [--json] [--frame-out FILE] | --info\n");
+    fprintf(stderr, "usage: fixel-bench --pose K [--json] [--frame-out FILE] [--band-height H] "
+                    "[--bin BYTES] | --info\n");
     return 2;
 }
 
-static int setup(void)
+static int setup(int band_h, size_t bin_bytes)
 {
     fx_target_config cfg;
     memset(&cfg, 0, sizeof cfg);
     cfg.width = W;
     cfg.height = H;
-    cfg.band_height = H; /* full frame: one band */
+    cfg.band_height = band_h; /* H: the full frame in one band */
     cfg.format = FX_FMT_RGB565_LE;
-    cfg.color[0] = color_buf;
+    cfg.color[0] = band_h == H ? color_buf : band_color;
     cfg.depth = depth_buf;
+    if (band_h != H)
+        cfg.flush = flush_band;
+    if (bin_bytes) {
+        cfg.bin_arena = bin_arena;
+        cfg.bin_arena_bytes = bin_bytes;
+    }
     if (fx_context_init(&ctx, &cfg) != FX_OK || fx_pipeline_init(&pipe, &ctx, cache, CACHE_SLOTS) != FX_OK ||
         anchor_setup(&ctx, &pipe, ANCHOR_GOURAUD) != FX_OK) {
         fprintf(stderr, "fixel-bench: set-up failed\n");
@@ -78,7 +101,8 @@ static void print_info(void)
 
 int main(int argc, char **argv)
 {
-    int pose = -1, json = 0, info = 0;
+    int pose = -1, json = 0, info = 0, band_h = H;
+    long bin_bytes = 0;
     const char *frame_out = NULL;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--pose") && i + 1 < argc)
@@ -87,6 +111,10 @@ int main(int argc, char **argv)
             json = 1;
         else if (!strcmp(argv[i], "--info"))
             info = 1;
+        else if (!strcmp(argv[i], "--band-height") && i + 1 < argc)
+            band_h = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--bin") && i + 1 < argc)
+            bin_bytes = atol(argv[++i]);
         else if (!strcmp(argv[i], "--frame-out") && i + 1 < argc)
             frame_out = argv[++i];
         else
@@ -96,9 +124,10 @@ int main(int argc, char **argv)
         print_info();
         return 0;
     }
-    if (pose < 0 || pose >= ANCHOR_POSES)
+    if (pose < 0 || pose >= ANCHOR_POSES || band_h < 1 || band_h > H || bin_bytes < 0 ||
+        bin_bytes > (long)sizeof bin_arena)
         return usage();
-    if (setup() != 0)
+    if (setup(band_h, (size_t)bin_bytes) != 0)
         return 1;
     if (anchor_render_frame(&ctx, &pipe, pose) != FX_OK) {
         fprintf(stderr, "fixel-bench: drawing failed\n");
@@ -106,8 +135,11 @@ int main(int argc, char **argv)
     }
     if (json) {
         long covered = 0;
+        const uint16_t clear565 = (ANCHOR_CLEAR_R >> 3) << 11 | (ANCHOR_CLEAR_G >> 2) << 5 | ANCHOR_CLEAR_B >> 3;
+        /* Full frame: the depth buffer tells; banded, it holds only the last band, and
+         * no colour of the scene equals the clear colour (tests/unit/test_scene_anchor). */
         for (int i = 0; i < W * H; i++)
-            covered += depth_buf[i] != 0xFFFF;
+            covered += band_h == H ? depth_buf[i] != 0xFFFF : color_buf[i] != clear565;
         fx_mat4 proj, cube_mv, sphere_mv, mvp;
         tri_counts tc;
         memset(&tc, 0, sizeof tc);
@@ -119,10 +151,11 @@ int main(int argc, char **argv)
         tri_count_mesh(&tc, &pipe, &anchor_cube, &mvp);
         printf("{\"pose\": %d, \"covered_pixels\": %ld, \"triangles\": %ld, \"front_facing\": %ld, "
                "\"back_facing\": %ld, \"clipped\": %ld, \"rejected\": %ld, "
-               "\"guard_band_rejected\": %u, \"frame_crc32\": \"%08x\"}\n",
+               "\"guard_band_rejected\": %u, \"band_height\": %d, \"bin_arena_bytes\": %ld, "
+               "\"bin_arena_used\": %zu, \"frame_status\": %d, \"frame_crc32\": \"%08x\"}\n",
                pose, covered, tc.submitted, tc.drawn, tc.culled, tc.clipped, tc.rejected,
-               (unsigned)fx_context_rejected(&ctx),
-               (unsigned)crc32((const uint8_t *)color_buf, sizeof color_buf));
+               (unsigned)fx_context_rejected(&ctx), band_h, bin_bytes, fx_context_arena_used(&ctx),
+               (int)fx_frame_status(&ctx), (unsigned)crc32((const uint8_t *)color_buf, sizeof color_buf));
     }
     if (frame_out) {
         FILE *f = fopen(frame_out, "wb");

@@ -60,3 +60,21 @@ def test_info_reports_the_ram_of_the_frame():
 def test_bad_pose_is_refused():
     proc = subprocess.run([BENCH, "--pose", "8"], capture_output=True, text=True, timeout=30)
     assert proc.returncode != 0 and "usage" in proc.stderr
+
+
+@pytest.mark.parametrize("mode", [["--band-height", "40"], ["--band-height", "7"],
+                                  ["--band-height", "40", "--bin", "49152"],
+                                  ["--band-height", "40", "--bin", "4000"]])
+def test_banded_runs_draw_the_same_frame(tmp_path, mode):
+    full, raw_full = render(3, tmp_path)
+    frame = tmp_path / "banded.raw"
+    out = subprocess.run([BENCH, "--pose", "3", "--json", "--frame-out", str(frame), *mode],
+                         check=True, capture_output=True, text=True, timeout=60).stdout
+    banded = json.loads(out)
+    assert frame.read_bytes() == raw_full
+    assert banded["covered_pixels"] == full["covered_pixels"]
+    if "--bin" in mode:
+        arena = int(mode[mode.index("--bin") + 1])
+        assert banded["bin_arena_used"] <= arena
+        # A too small arena is reported (FX_ERR_ARENA_FULL) and the frame still completes.
+        assert banded["frame_status"] == (-3 if arena < 30000 else 0)
