@@ -73,6 +73,23 @@ def callgrind_count(bench, pose, function, outfile, extra=()):
     raise RuntimeError(f"no instruction total in {outfile}")
 
 
+# Source files of the core by pipeline stage, for the per-stage split of the profile.
+STAGES = [
+    ("clear", ("fx_pixel_format", "fx_frame", "fx_context")),
+    ("vertex stage (transform, outcodes, clip, project, fetch)", ("fx_pipeline", "fx_clip", "fx_project", "fx_transform", "fx_mat", "fx_math", "fx_vec")),
+    ("pixels (span loops)", ("fx_span",)),
+    ("triangle set-up, edge walk, culling", ("fx_raster", "fx_tri", "fx_trap")),
+]
+
+
+def stage_of(path):
+    name = os.path.basename(path)
+    for stage, prefixes in STAGES:
+        if name.startswith(prefixes):
+            return stage
+    return "other (app, libc)"
+
+
 def profile(outfile, top=12):
     """The functions that executed most instructions themselves (callgrind_annotate)."""
     try:
@@ -86,7 +103,15 @@ def profile(outfile, top=12):
         if m and m.group(3) != "TOTALS":
             rows.append({"function": m.group(3), "file": m.group(2),
                          "instructions": int(m.group(1).replace(",", ""))})
-    return rows[:top]
+    return rows if top is None else rows[:top]
+
+
+def stages(outfile):
+    """Self instructions summed per pipeline stage."""
+    out = {}
+    for row in profile(outfile, top=None):
+        out[stage_of(row["file"])] = out.get(stage_of(row["file"]), 0) + row["instructions"]
+    return out
 
 
 def size_of(tool, archive):
@@ -214,6 +239,7 @@ def main():
             "cortex-m0plus": None,
         },
         "profile_pose0": profile(os.path.join(outdir, "callgrind.pose0.out")),
+        "stages_pose0": stages(os.path.join(outdir, "callgrind.pose0.out")),
         "reference": refs,
         "code_size": {
             "m0plus_O2": size_of("arm-none-eabi-size", os.path.join(args.build, "m0plus", "libfixel.a")),
@@ -256,6 +282,11 @@ def main():
         print(f"  {name}: {m['instructions_per_frame'] / 1e6:.3f}M per frame"
               f" ({m['instructions_per_frame'] / per_frame:.2f}x the full frame), same frame: "
               f"{'yes' if m['same_frame_as_full'] else 'NO'}{extra}")
+    if results["stages_pose0"]:
+        total0 = poses[0]["instructions"]["x86_64"]
+        print("  pose 0 by stage:")
+        for name, n in sorted(results["stages_pose0"].items(), key=lambda kv: -kv[1]):
+            print(f"    {n:>9,}  {100.0 * n / total0:5.1f}%  {name}")
     if results["profile_pose0"]:
         print("  where pose 0's instructions go (self, callgrind_annotate):")
         for row in results["profile_pose0"][:8]:
