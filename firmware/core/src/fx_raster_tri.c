@@ -146,9 +146,19 @@ static void span_chunked(const fx_context *ctx, const fx_tri *T, fx_span *s, uin
     uint32_t pr = s->r, pg = s->g, pb = s->b, pa = s->a, z = s->z;
     int left = s->n;
     while (left > 0) {
-        int len = left > step ? step : left;
-        int k = left > step ? step : len - 1; /* the end sample stays inside the span */
-        uint32_t q1 = q + (uint32_t)k * gq;
+        int len = left > step ? step : left, k;
+        uint32_t q1;
+        /* Strong perspective: shorter runs while 1/w changes by more than 1/16 (w-buffer:
+         * 1/32) along one, which bounds the error of the linear steps between divides. */
+        while (len > 1) {
+            int32_t dq = (int32_t)((uint32_t)len * gq);
+            int32_t lim = (int32_t)(q >> (T->wbuffer ? 5 : 4));
+            if (dq <= lim && dq >= -lim)
+                break;
+            len >>= 1;
+        }
+        k = len < left ? len : len - 1; /* the end sample stays inside the span */
+        q1 = q + (uint32_t)k * gq;
         c.n = len;
         if (T->persp_color) {
             c.r = unq(pr, q) + FX_BIAS;
