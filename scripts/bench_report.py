@@ -151,7 +151,28 @@ def linked_size(mapfile):
         else:
             sizes["libc_libgcc"] += size
     sizes["map"] = mapfile
+    sizes["helper_calls"] = helper_calls(mapfile[:-4] + ".elf")
     return sizes
+
+
+def helper_calls(elf):
+    """Which functions of the link call a libgcc arithmetic helper (soft divide, 64-bit
+    shifts, soft float): {function: [helpers]}. Divides are slow on cores without one."""
+    try:
+        text = subprocess.run(["arm-none-eabi-objdump", "-d", elf], check=True,
+                              stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    calls, fn = {}, None
+    for line in text.splitlines():
+        m = re.match(r"^[0-9a-f]+ <(.+)>:$", line)
+        if m:
+            fn = m.group(1)
+            continue
+        m = re.search(r"\sbl\s+[0-9a-f]+ <(__aeabi_\w+|__\w+[sd]f\d?)>", line)
+        if m and fn and not fn.startswith("__"):
+            calls.setdefault(fn, set()).add(m.group(1))
+    return {k: sorted(v) for k, v in sorted(calls.items())}
 
 
 def reference_table():
@@ -298,6 +319,11 @@ def main():
         if s:
             print(f"  anchor scene link {key} (--gc-sections): core {s['core']:,} B, "
                   f"app {s['app']:,} B (meshes), libc/libgcc {s['libc_libgcc']:,} B")
+            divides = {f: [h for h in hs if "div" in h] for f, hs in (s.get("helper_calls") or {}).items()}
+            divides = {f: hs for f, hs in divides.items() if hs}
+            if key == "m0plus_Os" and divides:
+                print("    software divides called (M0+ has no divide instruction): " + "; ".join(
+                    f"{f} ({', '.join(h)})" for f, h in divides.items()))
     ram = info["ram"]
     print("  RAM for the frame: " + ", ".join(f"{k[:-6]} {v:,} B" for k, v in ram.items()
                                             if k.endswith("_bytes")))
