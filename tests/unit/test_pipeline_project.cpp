@@ -106,12 +106,18 @@ TEST_F(PipelineProject, DivideAndViewportWithin1Over4096Px)
         ASSERT_EQ(fx_pipeline_set_viewport(&p, &vps[k]), FX_OK);
         double worst = 0;
         std::uniform_real_distribution<double> logw(std::log(1.0 / 4096), std::log(30000.0));
-        std::uniform_real_distribution<double> ndc(-1.5, 1.5), ndcz(-1, 1);
+        // A viewport that covers its frame keeps the guard band (NDC beyond +-1 needs no
+        // clipping); a smaller one clips x, y to the view volume, so stay inside it there.
+        bool covers = vps[k].x <= 0 && vps[k].y <= 0 && vps[k].x + vps[k].width >= frames[k][0] &&
+                      vps[k].y + vps[k].height >= frames[k][1];
+        double lim = covers ? 1.5 : 1.0;
+        std::uniform_real_distribution<double> ndc(-lim, lim), ndcz(-1, 1);
         for (int i = 0; i < 20000; i++) {
             double w = std::exp(logw(rng));
             fx_clip_vertex c = {q(ndc(rng) * w), q(ndc(rng) * w), q(ndcz(rng) * w), q(w),
                                 1, 2, 3, 4, q(0.25), q(-0.5)};
-            if (c.w < FX_PIPELINE_W_MIN || std::abs((int64_t)c.z) > c.w)
+            if (c.w < FX_PIPELINE_W_MIN || std::abs((int64_t)c.z) > c.w ||
+                std::abs((int64_t)c.x) > c.w * lim || std::abs((int64_t)c.y) > c.w * lim)
                 continue;
             fx_raster_vertex out;
             int32_t fx, fy;

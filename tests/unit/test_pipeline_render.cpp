@@ -288,4 +288,47 @@ TEST(PipelineRender, IndexedCubeMatchesOracle)
     EXPECT_LE(max_err, 3);
 }
 
+// A viewport inside the frame: a triangle much larger than it lights exactly the
+// viewport's rectangle (x/y are clipped to the view volume there), and a smaller
+// triangle crossing its edge is cut at the edge, not drawn beyond it.
+TEST(PipelineRender, SubViewportConfinesDrawing)
+{
+    harness::CoreTarget tg(opts());
+    ASSERT_EQ(tg.init_status, FX_OK);
+    fx_pipeline p;
+    ASSERT_EQ(fx_pipeline_init(&p, &tg.ctx, nullptr, 0), FX_OK);
+    const fx_viewport vp = {40, 30, 70, 50};
+    ASSERT_EQ(fx_pipeline_set_viewport(&p, &vp), FX_OK);
+    // Clip space = object space (identity MVP): a huge triangle and one poking out right.
+    const fx32 pos[] = {q(-30), q(-30), 0, q(30), q(-30), 0, 0, q(30), 0,
+                        q(0.5), q(-0.2), 0, q(3), q(0), 0, q(0.5), q(0.2), 0};
+    fx_vertex_arrays va = {pos, nullptr, nullptr, nullptr, 6};
+    tg.render(harness::plain_state(), [&](fx_context *) { ASSERT_EQ(fx_draw_triangles(&p, &va, nullptr, 3), FX_OK); });
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            bool inside = x >= vp.x && x < vp.x + vp.width && y >= vp.y && y < vp.y + vp.height;
+            ASSERT_EQ(tg.lit(x, y), inside) << x << "," << y;
+        }
+    harness::CoreTarget t2(opts());
+    ASSERT_EQ(fx_pipeline_init(&p, &t2.ctx, nullptr, 0), FX_OK);
+    ASSERT_EQ(fx_pipeline_set_viewport(&p, &vp), FX_OK);
+    const uint16_t second[] = {3, 4, 5};
+    t2.render(harness::plain_state(), [&](fx_context *) { ASSERT_EQ(fx_draw_triangles(&p, &va, second, 3), FX_OK); });
+    int inside_lit = 0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            bool inside = x >= vp.x && x < vp.x + vp.width && y >= vp.y && y < vp.y + vp.height;
+            if (!inside) {
+                ASSERT_FALSE(t2.lit(x, y)) << x << "," << y;
+            }
+            inside_lit += inside && t2.lit(x, y);
+        }
+    EXPECT_GT(inside_lit, 50);
+    // The pixel column just inside the right edge is reached (the cut is at the edge).
+    int edge = 0;
+    for (int y = vp.y; y < vp.y + vp.height; y++)
+        edge += t2.lit(vp.x + vp.width - 1, y);
+    EXPECT_GT(edge, 0);
+}
+
 }  // namespace

@@ -46,6 +46,12 @@ static fx_status update_viewport(fx_pipeline *p, const fx_viewport *vp)
         return FX_ERR_RANGE;
     if (kx > FX_INT(16000)) kx = FX_INT(16000);
     if (ky > FX_INT(16000)) ky = FX_INT(16000);
+    /* A viewport edge inside the frame: clip to the view volume on that axis (k = 1),
+     * as GL does, so nothing spills out of the viewport. The rasteriser has no scissor. */
+    if ((vp->x > 0 || (int64_t)vp->x + vp->width < p->frame_w) && kx > FX_ONE)
+        kx = FX_ONE;
+    if ((vp->y > 0 || (int64_t)vp->y + vp->height < p->frame_h) && ky > FX_ONE)
+        ky = FX_ONE;
     p->viewport = *vp;
     p->guard_kx = (fx32)kx;
     p->guard_ky = (fx32)ky;

@@ -45,8 +45,11 @@
  * Lines are clipped like triangles (near, far, w, guard band); points whose centre is
  * outside the view volume (|x|, |y|, |z| <= w) are dropped, as GL drops them.
  *
- * Viewport: x/y outside the viewport but inside the frame are drawn (there is no
- * scissor); keep the viewport the full frame (the default) or mind the edges.
+ * Viewport: when it covers the frame (the default), x and y use the guard band as
+ * above. When one of its edges lies inside the frame, that axis is clipped to the view
+ * volume instead (k = 1), as GL clips, so nothing is drawn outside the viewport (the
+ * rasteriser has no scissor); only a line ending exactly on the right or bottom edge
+ * may light the pixel just past it.
  */
 #ifndef FIXEL_FX_PIPELINE_H
 #define FIXEL_FX_PIPELINE_H
