@@ -27,36 +27,43 @@ static void mvp_changed(fx_pipeline *p)
         p->mvp_small &= small(p->mvp.m[i]);
 }
 
+/* k = (guard - |centre|) / (size / 2) in Q16.16: the NDC value that reaches the guard
+ * band's edge from a viewport of that size and centre (c2, size in px, c2 = 2 * centre).
+ * 0 when the centre itself is too far out. (g2 - |c2|) < 2^15: a 32-bit divide. */
+static int32_t guard_k(int32_t c2, int32_t size)
+{
+    const int32_t g2 = 2 * (FX_GUARD_PX - 2);               /* 2 px spare for rounding */
+    int32_t k;
+    if (c2 < 0)
+        c2 = -c2;
+    if (c2 >= g2)
+        return 0;
+    k = (g2 - c2) * 65536 / size;
+    return k > FX_INT(16000) ? FX_INT(16000) : k;
+}
+
 /* The frame's guard band, as planes |x| <= k*w around the viewport centre. */
 static fx_status update_viewport(fx_pipeline *p, const fx_viewport *vp)
 {
-    int64_t g2 = 2 * (int64_t)(FX_GUARD_PX - 2);     /* 2 px spare for rounding */
-    int64_t cx2 = 2 * (int64_t)vp->x + vp->width;           /* centre * 2, px */
-    int64_t cy2 = 2 * (int64_t)vp->y + vp->height;
-    int64_t kx, ky;
-
-    if (vp->width < 1 || vp->height < 1 || vp->width > 4096 || vp->height > 4096)
+    int32_t kx, ky;
+    if (vp->width < 1 || vp->height < 1 || vp->width > 4096 || vp->height > 4096 ||
+        vp->x < -FX_GUARD_PX || vp->x > FX_GUARD_PX || vp->y < -FX_GUARD_PX || vp->y > FX_GUARD_PX)
         return FX_ERR_RANGE;
-    if (cx2 < 0) cx2 = -cx2;
-    if (cy2 < 0) cy2 = -cy2;
-    /* k = (guard - |centre|) / (size / 2): the NDC value that reaches the guard edge. */
-    kx = (g2 - cx2) * 65536 / vp->width;
-    ky = (g2 - cy2) * 65536 / vp->height;
+    kx = guard_k(2 * vp->x + vp->width, vp->width);
+    ky = guard_k(2 * vp->y + vp->height, vp->height);
     if (kx < FX_ONE / 16 || ky < FX_ONE / 16)
         return FX_ERR_RANGE;
-    if (kx > FX_INT(16000)) kx = FX_INT(16000);
-    if (ky > FX_INT(16000)) ky = FX_INT(16000);
     /* A viewport edge inside the frame: clip to the view volume on that axis (k = 1),
      * as GL does, so nothing spills out of the viewport. The rasteriser has no scissor. */
-    if ((vp->x > 0 || (int64_t)vp->x + vp->width < p->frame_w) && kx > FX_ONE)
+    if ((vp->x > 0 || vp->x + vp->width < p->frame_w) && kx > FX_ONE)
         kx = FX_ONE;
-    if ((vp->y > 0 || (int64_t)vp->y + vp->height < p->frame_h) && ky > FX_ONE)
+    if ((vp->y > 0 || vp->y + vp->height < p->frame_h) && ky > FX_ONE)
         ky = FX_ONE;
     p->viewport = *vp;
-    p->guard_kx = (fx32)kx;
-    p->guard_ky = (fx32)ky;
-    p->center_x = (int32_t)((2 * (int64_t)vp->x + vp->width) * 2048);
-    p->center_y = (int32_t)((2 * (int64_t)vp->y + vp->height) * 2048);
+    p->guard_kx = kx;
+    p->guard_ky = ky;
+    p->center_x = (2 * vp->x + vp->width) * 2048;    /* |.| < 2^14 * 2048: fits */
+    p->center_y = (2 * vp->y + vp->height) * 2048;
     return FX_OK;
 }
 
@@ -156,6 +163,14 @@ static fx32 dot4_small(fx32 m0, fx32 x, fx32 m1, fx32 y, fx32 m2, fx32 z, fx32 m
     return (fx32)s;
 }
 
+/* Row r of MVP * (x, y, z, 1): m points at element (r, 0), pos at the vertex. */
+static fx32 mvp_row(const fx32 *m, const fx32 *pos, int fast)
+{
+    if (fast)
+        return dot4_small(m[0], pos[0], m[4], pos[1], m[8], pos[2], m[12]);
+    return dot4(m[0], pos[0], m[4], pos[1], m[8], pos[2], m[12]);
+}
+
 /* Vertex i of va in clip space: MVP * (x, y, z, 1), colour, uv. */
 static void transform_clip(const fx_pipeline *p, const fx_vertex_arrays *va, uint32_t i,
                            fx_clip_vertex *c)
@@ -163,17 +178,11 @@ static void transform_clip(const fx_pipeline *p, const fx_vertex_arrays *va, uin
     const fx32 *m = p->mvp.m;
     const fx32 *pos = va->position + 3 * (size_t)i;
     const uint8_t *col = va->color ? va->color + 4 * (size_t)i : p->color;
-    if (p->mvp_small && small(pos[0]) && small(pos[1]) && small(pos[2])) {
-        c->x = dot4_small(m[0], pos[0], m[4], pos[1], m[8], pos[2], m[12]);
-        c->y = dot4_small(m[1], pos[0], m[5], pos[1], m[9], pos[2], m[13]);
-        c->z = dot4_small(m[2], pos[0], m[6], pos[1], m[10], pos[2], m[14]);
-        c->w = dot4_small(m[3], pos[0], m[7], pos[1], m[11], pos[2], m[15]);
-    } else {
-        c->x = dot4(m[0], pos[0], m[4], pos[1], m[8], pos[2], m[12]);
-        c->y = dot4(m[1], pos[0], m[5], pos[1], m[9], pos[2], m[13]);
-        c->z = dot4(m[2], pos[0], m[6], pos[1], m[10], pos[2], m[14]);
-        c->w = dot4(m[3], pos[0], m[7], pos[1], m[11], pos[2], m[15]);
-    }
+    int fast = p->mvp_small && small(pos[0]) && small(pos[1]) && small(pos[2]);
+    c->x = mvp_row(m + 0, pos, fast);
+    c->y = mvp_row(m + 1, pos, fast);
+    c->z = mvp_row(m + 2, pos, fast);
+    c->w = mvp_row(m + 3, pos, fast);
     c->r = col[0];
     c->g = col[1];
     c->b = col[2];
@@ -183,11 +192,6 @@ static void transform_clip(const fx_pipeline *p, const fx_vertex_arrays *va, uin
 }
 
 /* Kept out of line so the cache look-ups that call it inline into the assembly loops. */
-#if defined(__GNUC__)
-#define FXP_NOINLINE __attribute__((noinline))
-#else
-#define FXP_NOINLINE
-#endif
 
 /* Transforms vertex i of va into cache entry e. */
 static FXP_NOINLINE void transform(const fx_pipeline *p, const fx_vertex_arrays *va, uint32_t i,

@@ -26,6 +26,12 @@
 /* A point is drawn only with none of these (GL drops points outside the view volume). */
 #define FX_POINT_REJECT (FX_CLIP_MASK | FX_VIEW_L | FX_VIEW_R | FX_VIEW_B | FX_VIEW_T)
 
+#if defined(__GNUC__)
+#define FXP_NOINLINE __attribute__((noinline))
+#else
+#define FXP_NOINLINE
+#endif
+
 /* fx_clip.c */
 uint32_t fxp_outcode(const fx_pipeline *p, const fx_clip_vertex *v);
 /* Triangle / line / point whose vertices are cache entries (outcode and, for
