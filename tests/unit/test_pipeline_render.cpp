@@ -282,7 +282,14 @@ TEST(PipelineRender, IndexedCubeMatchesOracle)
             for (int c = 0; c < 3; c++)
                 max_err = std::max(max_err, (long)std::abs((int)tg.px(x, y, c) - (int)ref8[((size_t)y * W + x) * 3 + c]));
         }
-    std::printf("cube: %ld px lit, %ld coverage differences, max interior channel error %ld\n", lit, differ, max_err);
+    uint64_t hash = 1469598103934665603ull;   // FNV-1a of the frame: same in every build
+    for (uint8_t b : tg.frame)
+        hash = (hash ^ b) * 1099511628211ull;
+    uint64_t ref_hash = 1469598103934665603ull;
+    for (uint8_t b : ref8)
+        ref_hash = (ref_hash ^ b) * 1099511628211ull;
+    std::printf("cube: %ld px lit, %ld coverage differences, max interior channel error %ld, frame %016llx oracle %016llx\n",
+                lit, differ, max_err, (unsigned long long)hash, (unsigned long long)ref_hash);
     EXPECT_GT(lit, W * H / 8);
     EXPECT_LE(differ, 20);   // snapped vertices within 1/16 px of GLM's: a few edge pixels at most
     EXPECT_LE(max_err, 3);
@@ -329,6 +336,42 @@ TEST(PipelineRender, SubViewportConfinesDrawing)
     for (int y = vp.y; y < vp.y + vp.height; y++)
         edge += t2.lit(vp.x + vp.width - 1, y);
     EXPECT_GT(edge, 0);
+}
+
+// Integer extremes in matrices and positions through the whole path into a guarded
+// target: buffers intact, and the rasteriser never had to reject a primitive for leaving
+// its guard band (the vertex stage clipped everything into it).
+TEST(PipelineRender, ExtremeInputsNeverLeaveTheGuardBand)
+{
+    harness::CoreTarget tg(opts());
+    ASSERT_EQ(tg.init_status, FX_OK);
+    fx_pipeline p;
+    std::vector<fx_pipeline_vertex> cache(3);
+    ASSERT_EQ(fx_pipeline_init(&p, &tg.ctx, cache.data(), 3), FX_OK);
+    uint32_t rejected0 = fx_context_rejected(&tg.ctx);
+    uint64_t seed = 12345;
+    auto next = [&seed]() {
+        seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+        return (int32_t)(seed >> 32);
+    };
+    fx_state st = depth_state();
+    for (int iter = 0; iter < 300; iter++) {
+        fx_mat4 m;
+        for (fx32 &e : m.m)
+            e = iter % 3 ? next() >> (iter % 20) : next();
+        fx_pipeline_set_mvp(&p, &m);
+        fx32 pos[18];
+        for (fx32 &e : pos)
+            e = iter % 2 ? next() : next() >> 10;
+        fx_vertex_arrays va = {pos, nullptr, nullptr, nullptr, 6};
+        tg.render(st, [&](fx_context *) {
+            ASSERT_EQ(fx_draw_triangle_strip(&p, &va, nullptr, 6), FX_OK);
+            ASSERT_EQ(fx_draw_line_strip(&p, &va, nullptr, 6), FX_OK);
+            ASSERT_EQ(fx_draw_points(&p, &va, nullptr, 6, 3), FX_OK);
+        });
+        ASSERT_TRUE(tg.guards_intact()) << iter;
+    }
+    EXPECT_EQ(fx_context_rejected(&tg.ctx), rejected0);
 }
 
 }  // namespace
