@@ -338,6 +338,46 @@ TEST(PipelineRender, SubViewportConfinesDrawing)
     EXPECT_GT(edge, 0);
 }
 
+// Triangles reaching ~32,000 px off screen (beyond the rasteriser's +-8191 px guard band):
+// cut against the guard planes, their on-screen edges are where the oracle (which has no
+// limit) puts them. Moving a vertex to the band's edge instead would tilt the long edges.
+TEST(PipelineRender, HugeTrianglesKeepTheirEdges)
+{
+    // Clip space = object space (identity MVP), w = 1: screen x = (x + 1) * 80.
+    const double tris[][3][2] = {{{-400, -0.3}, {40, 0.2}, {0.1, 0.9}},
+                                 {{-3, -300}, {0.5, 250}, {0.9, -0.8}},
+                                 {{-350, -280}, {420, -0.5}, {-0.2, 330}}};
+    for (const auto &t : tris) {
+        harness::CoreTarget tg(opts());
+        ASSERT_EQ(tg.init_status, FX_OK);
+        fx_pipeline p;
+        ASSERT_EQ(fx_pipeline_init(&p, &tg.ctx, nullptr, 0), FX_OK);
+        fx32 pos[9];
+        fxref::ClipVertex cv[3];
+        for (int k = 0; k < 3; k++) {
+            pos[3 * k] = q(t[k][0]);
+            pos[3 * k + 1] = q(t[k][1]);
+            pos[3 * k + 2] = 0;
+            cv[k].pos = glm::dvec4(d(pos[3 * k]), d(pos[3 * k + 1]), 0, 1);
+            cv[k].color = glm::dvec4(255, 255, 255, 255);
+        }
+        fx_vertex_arrays va = {pos, nullptr, nullptr, nullptr, 3};
+        uint32_t rejected0 = fx_context_rejected(&tg.ctx);
+        tg.render(harness::plain_state(), [&](fx_context *) { ASSERT_EQ(fx_draw_triangles(&p, &va, nullptr, 3), FX_OK); });
+        EXPECT_EQ(fx_context_rejected(&tg.ctx), rejected0);
+        fxref::Target ref(W, H);
+        fxref::draw_clip_triangle(ref, fxref::State(), cv[0], cv[1], cv[2]);
+        long differ = 0, lit = 0;
+        for (int y = 0; y < H; y++)
+            for (int x = 0; x < W; x++) {
+                differ += tg.lit(x, y) != (ref.coverage(x, y) > 0);
+                lit += tg.lit(x, y);
+            }
+        EXPECT_GT(lit, 100);
+        EXPECT_LE(differ, 3) << "triangle " << t[0][0] << "," << t[0][1];
+    }
+}
+
 // Integer extremes in matrices and positions through the whole path into a guarded
 // target: buffers intact, and the rasteriser never had to reject a primitive for leaving
 // its guard band (the vertex stage clipped everything into it).
