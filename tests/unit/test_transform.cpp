@@ -94,6 +94,17 @@ TEST(FxMat, MulMulVecTransposeAgainstGlm)
         fx_vec4 mv = fx_mat4_mul_vec4(&a, v);
         glm::dvec4 gv = G(a) * G(v) * kOne;
         ev.check(mv.x, gv.x, "mv"); ev.check(mv.y, gv.y, "mv"); ev.check(mv.z, gv.z, "mv"); ev.check(mv.w, gv.w, "mv");
+        fx_vec4 mf = fx_mat4_mul_vec4_fast(&a, v);   // in range here: the same bits
+        if (std::fabs(gv.x) < 2e9 && std::fabs(gv.y) < 2e9 && std::fabs(gv.z) < 2e9 && std::fabs(gv.w) < 2e9) {
+            EXPECT_EQ(mf.x, mv.x); EXPECT_EQ(mf.y, mv.y); EXPECT_EQ(mf.z, mv.z); EXPECT_EQ(mf.w, mv.w);
+        }
+        fx_mat4 any;   // whole-range operands: must not trip the sanitizers, and agree when in range
+        for (fx32 &e : any.m) e = g.any();
+        fx_vec4 va = fx_vec4_make(g.any(), g.any(), g.any(), g.any());
+        fx_vec4 sa = fx_mat4_mul_vec4(&any, va), fa = fx_mat4_mul_vec4_fast(&any, va);
+        if (sa.x != FX32_MAX && sa.x != FX32_MIN) {
+            EXPECT_EQ(fa.x, sa.x);
+        }
         fx_vec3 p3 = fx_mat4_mul_point3(&a, fx_vec3_from_vec4(v));
         glm::dvec4 gp = G(a) * glm::dvec4(G(fx_vec3_from_vec4(v)), 1.0) * kOne;
         ep.check(p3.x, gp.x, "p3"); ep.check(p3.y, gp.y, "p3"); ep.check(p3.z, gp.z, "p3");

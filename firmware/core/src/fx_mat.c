@@ -24,7 +24,7 @@ void fx_mat4_mul(fx_mat4 *out, const fx_mat4 *a, const fx_mat4 *b)
         for (r = 0; r < 4; r++) {
             fx_acc acc = {0, 0};
             for (k = 0; k < 4; k++)
-                fx_acc_add(&acc, (int64_t)AT(a, r, k) * AT(b, k, c));
+                fx_acc_add(&acc, fx_mul64(AT(a, r, k), AT(b, k, c)));
             AT(&t, r, c) = fx_acc_round(&acc);
         }
     }
@@ -42,10 +42,38 @@ fx_vec4 fx_mat4_mul_vec4(const fx_mat4 *m, fx_vec4 v)
     for (r = 0; r < 4; r++) {
         fx_acc acc = {0, 0};
         for (k = 0; k < 4; k++)
-            fx_acc_add(&acc, (int64_t)AT(m, r, k) * in[k]);
+            fx_acc_add(&acc, fx_mul64(AT(m, r, k), in[k]));
         o[r] = fx_acc_round(&acc);
     }
     return fx_vec4_make(o[0], o[1], o[2], o[3]);
+}
+
+fx_vec4 fx_mat4_mul_vec4_fast(const fx_mat4 *m, fx_vec4 v)
+{
+    /* With m = mh 2^16 + ml and v = vh 2^16 + vl (ml, vl in [0, 2^16)), each row is
+     *   sum(mh vh) 2^16 + sum(mh vl + ml vh) + sum(ml vl) / 2^16,
+     * evaluated mod 2^32; the last sum keeps its low halves apart so the rounding is exact. */
+    int32_t vh[4];
+    uint32_t vl[4], o[4];
+    int r, k;
+    vh[0] = v.x >> 16; vl[0] = (uint32_t)v.x & 0xFFFFu;
+    vh[1] = v.y >> 16; vl[1] = (uint32_t)v.y & 0xFFFFu;
+    vh[2] = v.z >> 16; vl[2] = (uint32_t)v.z & 0xFFFFu;
+    vh[3] = v.w >> 16; vl[3] = (uint32_t)v.w & 0xFFFFu;
+    for (r = 0; r < 4; r++) {
+        uint32_t hh = 0, mid = 0, low_hi = 0, low_lo = 0;
+        for (k = 0; k < 4; k++) {
+            fx32 e = AT(m, r, k);
+            int32_t mh = e >> 16;
+            uint32_t ml = (uint32_t)e & 0xFFFFu, ll = ml * vl[k];
+            hh += (uint32_t)(mh * vh[k]);
+            mid += (uint32_t)(mh * (int32_t)vl[k]) + (uint32_t)((int32_t)ml * vh[k]);
+            low_hi += ll >> 16;
+            low_lo += ll & 0xFFFFu;
+        }
+        o[r] = (hh << 16) + mid + low_hi + ((low_lo + 0x8000u) >> 16);
+    }
+    return fx_vec4_make((fx32)o[0], (fx32)o[1], (fx32)o[2], (fx32)o[3]);
 }
 
 static fx_vec3 mul3(const fx_mat4 *m, fx_vec3 v, int with_translation)
@@ -54,9 +82,9 @@ static fx_vec3 mul3(const fx_mat4 *m, fx_vec3 v, int with_translation)
     int r;
     for (r = 0; r < 3; r++) {
         fx_acc acc = {0, 0};
-        fx_acc_add(&acc, (int64_t)AT(m, r, 0) * v.x);
-        fx_acc_add(&acc, (int64_t)AT(m, r, 1) * v.y);
-        fx_acc_add(&acc, (int64_t)AT(m, r, 2) * v.z);
+        fx_acc_add(&acc, fx_mul64(AT(m, r, 0), v.x));
+        fx_acc_add(&acc, fx_mul64(AT(m, r, 1), v.y));
+        fx_acc_add(&acc, fx_mul64(AT(m, r, 2), v.z));
         if (with_translation)
             fx_acc_add(&acc, (int64_t)AT(m, r, 3) * FX_ONE);
         o[r] = fx_acc_round(&acc);
@@ -138,18 +166,23 @@ static int inverse3_q32(const fx_mat4 *m, int64_t inv[3][3])
     return 1;
 }
 
-/* -(inv * t) for inv in Q32 (|inv| <= 2^47) and t in Q16, exact then rounded. */
+/* -(inv * t) / 2^32 for inv in Q32 (|inv| <= 2^47) and t in Q16, exact then rounded.
+ * inv = h * 2^16 + l: sum(inv t) = 2^16 * sum(h t) + sum(l t), and sum(h t) is split once
+ * more at bit 16 so that nothing overflows. */
 static fx32 neg_row_dot(const int64_t row[3], const fx32 t[3])
 {
-    fx_acc acc = {0, 0};
-    int64_t s2 = 0;
+    int64_t hi = 0, lo = 0, s2 = 0;
     int c;
     for (c = 0; c < 3; c++) {
-        int64_t h = row[c] >> 16, l = row[c] - h * 65536;
-        fx_acc_add(&acc, h * t[c]);
+        int64_t h = row[c] >> 16, l = row[c] - h * 65536;   /* |h| <= 2^31, l < 2^16 */
+        int64_t p = h * t[c];                                /* |p| <= 2^62 */
+        int64_t ph = p >> 16;
+        hi += ph;
+        lo += p - ph * 65536;
         s2 += l * t[c];
     }
-    return fx_sat64(-(acc.hi + ((acc.lo * 65536 + s2 + ((int64_t)1 << 31)) >> 32)));
+    /* sum / 2^32 = hi + (lo * 2^16 + s2) / 2^32 */
+    return fx_sat64(-(hi + ((lo * 65536 + s2 + ((int64_t)1 << 31)) >> 32)));
 }
 
 static int inverse_affine(fx_mat4 *out, const fx_mat4 *m)

@@ -10,7 +10,7 @@
 
 fx32 fx_mul(fx32 a, fx32 b)
 {
-    return fx_sat64(((int64_t)a * b + 0x8000) >> FX_SHIFT);
+    return fx_sat64((fx_mul64(a, b) + 0x8000) >> FX_SHIFT);
 }
 
 int64_t fx_div64_round(int64_t num, int64_t den)
@@ -90,9 +90,9 @@ uint32_t fx_recip_q30(uint32_t u, int *s)
     m = u << *s;
     r = (uint32_t)recip_seed[(m >> 23) & 0xFF] << 15;
     for (i = 0; i < 2; i++) {
-        uint64_t e = (uint64_t)m * r;                          /* m*r in Q62, ~1 */
-        uint64_t d = ((((uint64_t)1) << 63) - e) >> 31;         /* 2 - m*r in Q31 */
-        r = (uint32_t)(((uint64_t)r * d) >> 31);
+        uint64_t e = fx_umul64(m, r);                          /* m*r in Q62, ~1 */
+        uint32_t d = (uint32_t)(((((uint64_t)1) << 63) - e) >> 31);   /* 2 - m*r, Q31 */
+        r = (uint32_t)(fx_umul64(r, d) >> 31);
     }
     return r;
 }
@@ -117,10 +117,10 @@ fx32 fx_div_prepared(fx32 a, const fx_recip_t *rc)
         return 0;
     /* Estimate |a| * 2^16 / |b| = |a| * r * 2^(s - 46) (within a few units), then
      * correct it exactly against the remainder. */
-    q = ((uint64_t)ua * rc->r) >> (46 - rc->s);
+    q = fx_umul64(ua, rc->r) >> (46 - rc->s);
     if (q > 0x80000010u)
         return neg ? FX32_MIN : FX32_MAX;
-    rem = (int64_t)((uint64_t)ua << 16) - (int64_t)(q * ub);
+    rem = (int64_t)((uint64_t)ua << 16) - (int64_t)fx_umul64((uint32_t)q, ub);
     while (rem < 0) {
         q--;
         rem += ub;
@@ -165,9 +165,9 @@ static uint32_t rsqrt_q30(uint32_t m32)
     uint32_t y = (uint32_t)rsqrt_seed[(m32 >> 26) - 16] << 15;
     int i;
     for (i = 0; i < 3; i++) {
-        uint64_t y2 = ((uint64_t)y * y) >> 30;             /* y^2, Q30 (< 2^32) */
-        uint64_t t = ((uint64_t)m32 * y2) >> 32;           /* x y^2, Q30 (~1) */
-        y = (uint32_t)(((uint64_t)y * ((3u << 30) - t)) >> 31);   /* y (3 - x y^2) / 2 */
+        uint32_t y2 = (uint32_t)(fx_umul64(y, y) >> 30);           /* y^2, Q30 (< 2^32) */
+        uint32_t t = (uint32_t)(fx_umul64(m32, y2) >> 32);         /* x y^2, Q30 (~1) */
+        y = (uint32_t)(fx_umul64(y, (3u << 30) - t) >> 31);        /* y (3 - x y^2) / 2 */
     }
     return y;
 }
@@ -185,13 +185,13 @@ uint64_t fx_isqrt64(uint64_t n)
     e &= ~1;                                    /* even shift: sqrt scales by 2^(e/2) */
     m32 = (uint32_t)((n << e) >> 32);           /* x = m32 / 2^32 in [1/4, 1) */
     y = rsqrt_q30(m32);
-    r = ((uint64_t)m32 * y) >> 30;              /* sqrt(n << e) / 2^0, ~2^31..2^32 */
+    r = fx_umul64(m32, y) >> 30;              /* sqrt(n << e) / 2^0, ~2^31..2^32 */
     r >>= e / 2;
     if (r > 0xFFFFFFFFu)
         r = 0xFFFFFFFFu;
-    while (r * r > n)
+    while (fx_umul64((uint32_t)r, (uint32_t)r) > n)
         r--;
-    while (r < 0xFFFFFFFFu && (r + 1) * (r + 1) <= n)
+    while (r < 0xFFFFFFFFu && fx_umul64((uint32_t)r + 1, (uint32_t)r + 1) <= n)
         r++;
     return r;
 }
@@ -257,13 +257,13 @@ void fx_sincos_phase(uint32_t phase, int32_t *s_q30, int32_t *c_q30)
     uint32_t quad = phase >> 30, p = phase & 0x3FFFFFFFu;
     uint32_t i = (p + (1u << 23)) >> 24;               /* nearest node, 0..64 */
     int32_t dp = (int32_t)(p - (i << 24));             /* |dp| <= 2^23 phase units */
-    int64_t d = ((int64_t)dp * PI_Q29) >> 30;          /* offset in Q30 radians */
-    int64_t sn = sin_q30[i], cs = sin_q30[64 - i];
-    int64_t d2 = (d * d) >> 30;
-    int64_t d3_6 = (((d2 * d) >> 30) * 178956971) >> 30;   /* d^3 / 6: 178956971 = 2^30/6 */
+    int32_t d = (int32_t)(fx_mul64(dp, PI_Q29) >> 30);      /* offset, Q30 radians */
+    int32_t sn = sin_q30[i], cs = sin_q30[64 - i];
+    int32_t d2 = (int32_t)(fx_mul64(d, d) >> 30);
+    int32_t d3_6 = (int32_t)(fx_mul64((int32_t)(fx_mul64(d2, d) >> 30), 178956971) >> 30);   /* d^3/6 */
     /* Third-order Taylor about the node: the next term is below 2^-30. */
-    int32_t s = (int32_t)(sn + ((cs * d) >> 30) - ((sn * d2) >> 31) - ((cs * d3_6) >> 30));
-    int32_t c = (int32_t)(cs - ((sn * d) >> 30) - ((cs * d2) >> 31) + ((sn * d3_6) >> 30));
+    int32_t s = (int32_t)(sn + (fx_mul64(cs, d) >> 30) - (fx_mul64(sn, d2) >> 31) - (fx_mul64(cs, d3_6) >> 30));
+    int32_t c = (int32_t)(cs - (fx_mul64(sn, d) >> 30) - (fx_mul64(cs, d2) >> 31) + (fx_mul64(sn, d3_6) >> 30));
     switch (quad) {
     case 0: *s_q30 = s; *c_q30 = c; break;
     case 1: *s_q30 = c; *c_q30 = -s; break;
@@ -284,14 +284,14 @@ void fx_sincos_q30(int32_t angle_q30, int32_t *s_q30, int32_t *c_q30)
 uint32_t fx_angle_phase(fx32 x)
 {
     uint32_t whole = (uint32_t)x * 10430u;
-    int64_t frac = ((int64_t)x * 1625002897) >> 32;
+    int64_t frac = fx_mul64(x, 1625002897) >> 32;
     return whole + (uint32_t)frac;
 }
 
 uint32_t fx_half_angle_phase(fx32 x)
 {
     uint32_t whole = (uint32_t)x * 5215u;   /* x * 2^15 / (2 pi) = x * 5215.189... */
-    int64_t frac = ((int64_t)x * 812501449) >> 32;
+    int64_t frac = fx_mul64(x, 812501449) >> 32;
     return whole + (uint32_t)frac;
 }
 
@@ -417,7 +417,7 @@ fx32 fx_lerp(fx32 a, fx32 b, fx32 t)
 int fx_normalize_n(const int64_t *v, int n, int32_t *out, int frac_bits)
 {
     int64_t c[4];
-    uint64_t m = 0, sum = 0, r, inv;
+    uint64_t m = 0, sum = 0, r;
     int i, sh;
     for (i = 0; i < n; i++) {
         uint64_t u = v[i] < 0 ? 0u - (uint64_t)v[i] : (uint64_t)v[i];
@@ -436,18 +436,20 @@ int fx_normalize_n(const int64_t *v, int n, int32_t *out, int frac_bits)
     for (i = 0; i < n; i++)
         c[i] = shift_by(c[i], sh);
     for (i = 0; i < n; i++)
-        sum += (uint64_t)(c[i] * c[i]);
+        sum += (uint64_t)fx_mul64((int32_t)c[i], (int32_t)c[i]);   /* |c| < 2^30 now */
     r = fx_isqrt64_round(sum);
-    /* 2^61 / R in (2^30, 2^32] from the reciprocal table (no 64-bit divide): R has its
+    /* c / R * 2^frac with 1/R from the reciprocal table (no 64-bit divide):
+     * rq = 2^62 / (R * 2^s), so c / R * 2^frac = c * rq / 2^(62 - frac - s). R has its
      * top bit at 29, 30 or (rounded up to exactly 2^31) 31: s = 2, 1 or 0. */
     {
-        int s;
+        int s, osh;
         uint32_t rq = fx_recip_q30((uint32_t)r, &s);
-        inv = s > 0 ? (uint64_t)rq << (s - 1) : (uint64_t)rq >> 1;
-    }
-    for (i = 0; i < n; i++) {
-        int sh = 61 - frac_bits;      /* c / R * 2^frac = c * inv / 2^(61 - frac) */
-        out[i] = (int32_t)((c[i] * (int64_t)inv + ((int64_t)1 << (sh - 1))) >> sh);
+        osh = 62 - frac_bits - s;
+        for (i = 0; i < n; i++) {
+            uint32_t mag = c[i] < 0 ? (uint32_t)-c[i] : (uint32_t)c[i];   /* < 2^30 */
+            uint32_t q = (uint32_t)((fx_umul64(mag, rq) + ((uint64_t)1 << (osh - 1))) >> osh);
+            out[i] = c[i] < 0 ? -(int32_t)q : (int32_t)q;
+        }
     }
     return 1;
 }

@@ -12,23 +12,25 @@
 
 #include "fixel/fx_math.h"
 
-/* Exact sum of int64 products (each within +-2^62) without int64 overflow: the sum is
- * hi * 2^16 + lo, with every product split into its floor(p / 2^16) and remainder. */
+/* Exact sum of up to four int64 products (each within +-2^62) without int64 overflow:
+ * the sum is 4 * q + r, with every product split into floor(p / 4) and its low two bits
+ * (the quarters of four products stay within +-2^62). Use as: fx_acc acc = {0, 0}. */
 typedef struct fx_acc {
-    int64_t hi, lo;
+    int64_t q;
+    uint32_t r;
 } fx_acc;
 
 static inline void fx_acc_add(fx_acc *a, int64_t p)
 {
-    int64_t h = p >> 16;
-    a->hi += h;
-    a->lo += p - h * 65536;
+    a->q += p >> 2;
+    a->r += (uint32_t)p & 3u;
 }
 
-/* The accumulated sum / 2^16, rounded to nearest, saturated to fx32. */
+/* The accumulated sum / 2^16, rounded to nearest (halves up), saturated to fx32:
+ * floor((4q + r + 2^15) / 2^16) == floor((q + floor((r + 2^15) / 4)) / 2^14). */
 static inline fx32 fx_acc_round(const fx_acc *a)
 {
-    return fx_sat64(a->hi + ((a->lo + 0x8000) >> 16));
+    return fx_sat64((a->q + (int64_t)((a->r + 0x8000u) >> 2)) >> 14);
 }
 
 /* num / den rounded to nearest (halves away from zero); den == 0 gives +-INT64_MAX. */

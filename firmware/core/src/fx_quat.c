@@ -69,11 +69,10 @@ static fx32 sum4(int64_t p0, int64_t p1, int64_t p2, int64_t p3)
 fx_quat fx_quat_mul(fx_quat a, fx_quat b)
 {
     return quat_make(
-        sum4((int64_t)a.w * b.x, (int64_t)a.x * b.w, (int64_t)a.y * b.z, -((int64_t)a.z * b.y)),
-        sum4((int64_t)a.w * b.y, (int64_t)a.y * b.w, (int64_t)a.z * b.x, -((int64_t)a.x * b.z)),
-        sum4((int64_t)a.w * b.z, (int64_t)a.z * b.w, (int64_t)a.x * b.y, -((int64_t)a.y * b.x)),
-        sum4((int64_t)a.w * b.w, -((int64_t)a.x * b.x), -((int64_t)a.y * b.y),
-             -((int64_t)a.z * b.z)));
+        sum4(fx_mul64(a.w, b.x), fx_mul64(a.x, b.w), fx_mul64(a.y, b.z), -fx_mul64(a.z, b.y)),
+        sum4(fx_mul64(a.w, b.y), fx_mul64(a.y, b.w), fx_mul64(a.z, b.x), -fx_mul64(a.x, b.z)),
+        sum4(fx_mul64(a.w, b.z), fx_mul64(a.z, b.w), fx_mul64(a.x, b.y), -fx_mul64(a.y, b.x)),
+        sum4(fx_mul64(a.w, b.w), -fx_mul64(a.x, b.x), -fx_mul64(a.y, b.y), -fx_mul64(a.z, b.z)));
 }
 
 fx_quat fx_quat_normalize(fx_quat q)
@@ -95,7 +94,7 @@ fx_quat fx_quat_conjugate(fx_quat q)
 
 fx32 fx_quat_dot(fx_quat a, fx_quat b)
 {
-    return sum4((int64_t)a.x * b.x, (int64_t)a.y * b.y, (int64_t)a.z * b.z, (int64_t)a.w * b.w);
+    return sum4(fx_mul64(a.x, b.x), fx_mul64(a.y, b.y), fx_mul64(a.z, b.z), fx_mul64(a.w, b.w));
 }
 
 /* The rotation matrix of the unit quaternion u (Q30) in Q30, r[row][col]. */

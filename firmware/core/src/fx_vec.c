@@ -11,7 +11,7 @@ static fx32 dot_n(const fx32 *a, const fx32 *b, int n)
     fx_acc acc = {0, 0};
     int i;
     for (i = 0; i < n; i++)
-        fx_acc_add(&acc, (int64_t)a[i] * b[i]);
+        fx_acc_add(&acc, fx_mul64(a[i], b[i]));
     return fx_acc_round(&acc);
 }
 
@@ -21,7 +21,7 @@ static fx32 length_n(const fx32 *v, int n)
     uint64_t sum = 0;
     int i;
     for (i = 0; i < n; i++) {
-        sum += (uint64_t)((int64_t)v[i] * v[i]);
+        sum += (uint64_t)fx_mul64(v[i], v[i]);
         if (sum >= ((uint64_t)1 << 62))
             return FX32_MAX;
     }
@@ -40,8 +40,8 @@ static void normalize_n(const fx32 *v, fx32 *out, int n)
 static fx32 cross_term(fx32 a, fx32 b, fx32 c, fx32 d)   /* a*b - c*d */
 {
     fx_acc acc = {0, 0};
-    fx_acc_add(&acc, (int64_t)a * b);
-    fx_acc_add(&acc, -((int64_t)c * d));
+    fx_acc_add(&acc, fx_mul64(a, b));
+    fx_acc_add(&acc, -fx_mul64(c, d));
     return fx_acc_round(&acc);
 }
 

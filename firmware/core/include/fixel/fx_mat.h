@@ -54,6 +54,10 @@ typedef struct { fx32 m[16]; } fx_mat4;   /* column-major: (row r, col c) at m[c
 void fx_mat4_identity(fx_mat4 *out);
 void fx_mat4_mul(fx_mat4 *out, const fx_mat4 *a, const fx_mat4 *b);   /* out = a * b */
 fx_vec4 fx_mat4_mul_vec4(const fx_mat4 *m, fx_vec4 v);                 /* m * v */
+/* m * v for the vertex stage: 32-bit arithmetic only (about 4x faster on Cortex-M0+),
+ * NOT saturating: each component equals fx_mat4_mul_vec4's whenever that one is within
+ * the fx32 range (otherwise it wraps). Same bits on every target. */
+fx_vec4 fx_mat4_mul_vec4_fast(const fx_mat4 *m, fx_vec4 v);
 /* m * (p, 1) without the w row: for affine matrices (model, view). */
 fx_vec3 fx_mat4_mul_point3(const fx_mat4 *m, fx_vec3 p);
 /* The upper 3x3 of m times d: directions and normals (with the inverse transpose). */

@@ -47,11 +47,45 @@ static inline fx32 fx_sat64(int64_t v)
 static inline fx32 fx_add(fx32 a, fx32 b) { return fx_sat64((int64_t)a + b); }
 static inline fx32 fx_sub(fx32 a, fx32 b) { return fx_sat64((int64_t)a - b); }
 
+/* Exact 64-bit products of 32-bit operands. ARMv6-M (Cortex-M0/M0+) has only a
+ * 32x32->32 multiply and the compiler would call the general 64x64 library multiply;
+ * building the product from 16-bit halves inline is about twice as fast there.
+ * Elsewhere the compiler's widening multiply (SMULL/UMULL, IMUL) is used. */
+#if defined(__ARM_ARCH_6M__) || defined(FX_MUL64_HALVES)   /* the latter: to test on a host */
+static inline uint64_t fx_umul64(uint32_t a, uint32_t b)
+{
+    uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
+    uint64_t mid = (uint64_t)(al * bh) + (ah * bl);
+    return ((uint64_t)(ah * bh) << 32) + (mid << 16) + al * bl;
+}
+static inline int64_t fx_mul64(int32_t a, int32_t b)
+{
+    int32_t ah = a >> 16, bh = b >> 16;   /* a = ah * 2^16 + al, al in [0, 2^16) */
+    uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
+    int64_t mid = (int64_t)(ah * (int32_t)bl) + ((int32_t)al * bh);   /* each fits int32 */
+    uint64_t r = ((uint64_t)(uint32_t)(ah * bh) << 32) + ((uint64_t)mid << 16) + al * bl;
+    return (int64_t)r;   /* two's complement wrap: the exact product */
+}
+#else
+static inline uint64_t fx_umul64(uint32_t a, uint32_t b) { return (uint64_t)a * b; }
+static inline int64_t fx_mul64(int32_t a, int32_t b) { return (int64_t)a * b; }
+#endif
+
 /* a*b rounded to nearest (halves up), NOT saturating: the caller guarantees |a*b| < 32768.
  * Error <= 0.5 LSB. Inlined for per-vertex code; fx_mul is the checked version. */
 static inline fx32 fx_mul_fast(fx32 a, fx32 b)
 {
-    return (fx32)(((int64_t)a * b + 0x8000) >> FX_SHIFT);
+#if defined(__ARM_ARCH_6M__) || defined(FX_MUL64_HALVES)
+    /* 32-bit only: a*b/2^16 = ah*bh*2^16 + ah*bl + al*bh + al*bl/2^16, summed mod 2^32
+     * (unsigned, so no overflow is undefined); the same bits as below when in range. */
+    int32_t ah = a >> 16, bh = b >> 16;
+    uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
+    uint32_t r = ((uint32_t)(ah * bh) << 16) + (uint32_t)(ah * (int32_t)bl) +
+                 (uint32_t)((int32_t)al * bh) + ((al * bl + 0x8000u) >> 16);
+    return (fx32)r;
+#else
+    return (fx32)((fx_mul64(a, b) + 0x8000) >> FX_SHIFT);
+#endif
 }
 
 /* Implemented in src/fx_math.c. Bounds below are over the whole fx32 domain. */
