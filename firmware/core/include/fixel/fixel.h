@@ -1,5 +1,5 @@
 /*
- * fixel.h — the umbrella header: every public fixel header.
+ * fixel.h — the umbrella header: every public fixel header (add new ones here).
  */
 #ifndef FIXEL_FIXEL_H
 #define FIXEL_FIXEL_H
@@ -9,5 +9,7 @@
 #include "fixel/fx_mat.h"
 #include "fixel/fx_quat.h"
 #include "fixel/fx_render.h"
+#include "fixel/fx_context.h"
+#include "fixel/fx_pipeline.h"
 
 #endif
