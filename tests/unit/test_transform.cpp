@@ -461,3 +461,57 @@ TEST(FxQuat, AgainstGlm)
 }
 
 } // namespace
+
+namespace {
+
+// Every builder and operation on whole-range and edge inputs: under the san build any
+// signed overflow, bad shift or out-of-bounds access fails this test. The properties
+// checked are the ones that hold for any input.
+TEST(FxMat, WholeRangeInputsAreDefinedBehaviour)
+{
+    Gen g(19);
+    auto pick = [&](int i) { return (i % 3 == 0) ? kEdges[g.bits() % (sizeof kEdges / sizeof kEdges[0])] : g.any(); };
+    for (int i = 0; i < 20000; i++) {
+        fx32 a = pick(i), b = pick(i + 1), c = pick(i + 2), d = pick(i), e = pick(i + 1), f = pick(i + 2);
+        fx_mat4 m, n, o;
+        fx_mat4_rotate(&m, a, fx_vec3_make(b, c, d));
+        for (fx32 x : m.m) ASSERT_LE(std::abs((double)x), 65536.0 + 2);   // a rotation stays a rotation
+        fx_mat4_rotate_x(&m, a);
+        fx_mat4_frustum(&m, a, b, c, d, e, f);
+        fx_mat4_ortho(&m, a, b, c, d, e, f);
+        fx_mat4_ortho_seed(&m, a, b, c, d, e, f);
+        fx_mat4_perspective(&m, a, b, c, d);
+        fx_mat4_look_at(&m, fx_vec3_make(a, b, c), fx_vec3_make(d, e, f), fx_vec3_make(b, a, f));
+        for (int k = 0; k < 16; k++) n.m[k] = pick(i + k);
+        fx_mat4_inverse(&o, &n);
+        fx_mat4_normal_matrix(&o, &n);
+        fx_mat4_mul(&o, &n, &m);
+        fx_vec4 v = fx_vec4_make(a, b, c, d);
+        fx_mat4_mul_vec4(&n, v);
+        fx_mat4_mul_vec4_fast(&n, v);
+        fx_mat4_mul_point3(&n, fx_vec3_make(a, b, c));
+        fx_vec3 ndc = fx_perspective_divide(v);
+        fx_viewport vp = {a >> 8, b >> 8, (c & 0xFFFF), (d & 0xFFFF)};
+        fx_viewport_apply(&vp, ndc);
+        fx_quat q = {a, b, c, d}, r = {e, f, a, b};
+        fx_quat_mul(q, r);
+        fx_quat_normalize(q);
+        fx_quat_rotate_vec3(q, fx_vec3_make(e, f, a));
+        fx_quat_to_mat4(&o, q);
+        fx_quat u = fx_quat_slerp(q, r, e & 0xFFFF), w = fx_quat_nlerp(q, r, f & 0xFFFF);
+        if (q.x | q.y | q.z | q.w) {   // results of interpolation are unit (or identity)
+            double lu = std::sqrt((double)u.x * u.x + (double)u.y * u.y + (double)u.z * u.z + (double)u.w * u.w);
+            double lw = std::sqrt((double)w.x * w.x + (double)w.y * w.y + (double)w.z * w.z + (double)w.w * w.w);
+            ASSERT_NEAR(lu, 65536.0, 4.0);
+            ASSERT_NEAR(lw, 65536.0, 2.0);
+        }
+        fx_quat_from_axis_angle(fx_vec3_make(a, b, c), d);
+        fx_vec3_normalize(fx_vec3_make(a, b, c));
+        fx_vec3_cross(fx_vec3_make(a, b, c), fx_vec3_make(d, e, f));
+        fx_vec4_length(v);
+        fx_lerp(a, b, c);
+        fx_atan2(a, b);
+    }
+}
+
+} // namespace
