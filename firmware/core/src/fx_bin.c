@@ -117,7 +117,8 @@ void fx__bin_replay(fx_context *ctx)
             fx_raster_vertex v[3];
             memcpy(v, payload, h.kind == REC_TRI ? sizeof v : h.kind == REC_LINE ? 2 * sizeof *v : sizeof *v);
             if (h.kind == REC_TRI)
-                fx__draw_triangle(ctx, &ctx->state, &v[0], &v[1], &v[2]);
+                fx__draw_triangle(ctx, &ctx->state, &v[0], &v[1], &v[2],
+                                  fx__area2(&v[0], &v[1], &v[2]));
             else if (h.kind == REC_LINE)
                 fx__draw_line(ctx, &ctx->state, &v[0], &v[1]);
             else

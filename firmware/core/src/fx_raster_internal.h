@@ -75,9 +75,9 @@ uint32_t fx_pack_pixel(const fx_context *ctx, int x, int y, unsigned r, unsigned
 void fx_band_clear(fx_context *ctx, void *buf, int rows);
 
 /* Draw into the current band without culling or recording (the triangle may have either
- * winding). Vertices must be inside the guard band. */
+ * winding). Vertices must be inside the guard band; area2 = fx__area2(v0, v1, v2). */
 void fx__draw_triangle(fx_context *ctx, const fx_state *st, const fx_raster_vertex *v0,
-                       const fx_raster_vertex *v1, const fx_raster_vertex *v2);
+                       const fx_raster_vertex *v1, const fx_raster_vertex *v2, int64_t area2);
 void fx__draw_line(fx_context *ctx, const fx_state *st, const fx_raster_vertex *v0,
                    const fx_raster_vertex *v1);
 void fx__draw_point(fx_context *ctx, const fx_state *st, const fx_raster_vertex *v, int size);
@@ -93,11 +93,22 @@ void fx__bin_replay(fx_context *ctx);
 void fx__band_start(fx_context *ctx, int band);
 void fx__band_finish(fx_context *ctx);
 
-/* 1 when every vertex is inside the guard band. */
+/* 1 when the vertex is inside the guard band, -2^17 <= x, y < 2^17 (1/16 px):
+ * x + 2^17 then fits in 18 bits, so several vertices are checked with one OR. */
+static inline uint32_t fx__guard_bits(const fx_raster_vertex *v)
+{
+    return ((uint32_t)v->x + FX_GUARD_HALF) | ((uint32_t)v->y + FX_GUARD_HALF);
+}
 static inline int fx__in_guard(const fx_raster_vertex *v)
 {
-    return v->x >= -FX_GUARD_SUB && v->x <= FX_GUARD_SUB && v->y >= -FX_GUARD_SUB &&
-           v->y <= FX_GUARD_SUB;
+    return (fx__guard_bits(v) >> 18) == 0;
+}
+
+/* Doubled signed area (shoelace, seed §2.2.3) in 1/256 px^2; > 0: clockwise on screen. */
+static inline int64_t fx__area2(const fx_raster_vertex *a, const fx_raster_vertex *b,
+                                const fx_raster_vertex *c)
+{
+    return (int64_t)(b->x - a->x) * (c->y - a->y) - (int64_t)(c->x - a->x) * (b->y - a->y);
 }
 
 /* floor(n / d) and ceil(n / d) for d > 0, any sign of n. */

@@ -83,7 +83,8 @@ static void plane(fx_tri *T, int i, const fx_area_recip *rc, int64_t a0, int64_t
     int64_t d1 = a1 - a0, d2 = a2 - a0;
     int64_t gx = fx__grad(rc, d1 * T->dy2 - d2 * T->dy1);
     int64_t gy = fx__grad(rc, d2 * T->dx1 - d1 * T->dx2);
-    if (gx > FX_GRAD_MAX || gx < -FX_GRAD_MAX || gy > FX_GRAD_MAX || gy < -FX_GRAD_MAX) {
+    /* both within +-2^40 <=> both shifted values below 2^41 <=> their OR is */
+    if ((((uint64_t)gx + (uint64_t)FX_GRAD_MAX) | ((uint64_t)gy + (uint64_t)FX_GRAD_MAX)) >> 41) {
         T->gx[i] = T->gy[i] = 0;
         T->base[i] = (uint32_t)provoking + bias;
         return;
@@ -254,40 +255,44 @@ static void walk_chunked(fx_context *ctx, const fx_tri *T, fx_edge *L, fx_edge *
 
 #endif
 
-/* Rows [y, yend) between edges L (left, written back) and R (right): the affine case,
- * walked by the trapezoid loop fused with the state's span loop. The left edge's values
- * step by gy + q gx per row, plus gx when the DDA's remainder carries. */
-static void walk(fx_context *ctx, const fx_tri *T, fx_edge *L, fx_edge *R, int y, int yend,
-                 const fx_span *s, const fx_span_entry *fn)
+/* The affine case: trapezoids walked by the loop fused with the state's span loop
+ * (fx_trap_walk.inc). left_edge() points the trapezoid at a new left edge starting on
+ * row y: the attribute values there, exactly from the planes, and their per-row steps
+ * gy + q gx (plus gx when the DDA's remainder carries). The walker writes back where it
+ * stopped, so a long left edge carries its values into the second half unchanged. */
+static void trap_begin(fx_trap *t, fx_context *ctx, const fx_span *s, int y)
 {
-    fx_trap t;
     const int ry = y - ctx->band_y0;
     const int mono = ctx->format == FX_FMT_MONO1_PAGE;
+    t->width = ctx->width;
+    t->stride = ctx->stride;
+    t->band_y0 = ctx->band_y0;
+    t->ctx = ctx;
+    t->row = (uint8_t *)ctx->color[ctx->cur_buf] + (size_t)(mono ? ry >> 3 : ry) * (size_t)ctx->stride;
+    t->drow = s->depth ? ctx->depth + (size_t)ry * (size_t)ctx->width : NULL;
+    t->dz = s->dz, t->dr = s->dr, t->dg = s->dg, t->db = s->db, t->da = s->da;
+}
+
+static void left_edge(fx_trap *t, const fx_tri *T, const fx_edge *L, int y, int alpha)
+{
     const uint32_t q = (uint32_t)L->q;
-    t.l = *L;
-    t.r = *R;
-    t.y = y;
-    t.yend = yend;
-    t.width = ctx->width;
-    t.stride = ctx->stride;
-    t.band_y0 = ctx->band_y0;
-    t.ctx = ctx;
-    t.row = (uint8_t *)ctx->color[ctx->cur_buf] + (size_t)(mono ? ry >> 3 : ry) * (size_t)ctx->stride;
-    t.drow = s->depth ? ctx->depth + (size_t)ry * (size_t)ctx->width : NULL;
-    t.dz = s->dz, t.dr = s->dr, t.dg = s->dg, t.db = s->db, t.da = s->da;
-    t.sz = (uint32_t)T->gy[AZ] + q * t.dz;
-    t.sr = (uint32_t)T->gy[AR] + q * t.dr;
-    t.sg = (uint32_t)T->gy[AG] + q * t.dg;
-    t.sb = (uint32_t)T->gy[AB] + q * t.db;
-    t.sa = (uint32_t)T->gy[AA] + q * t.da;
-    t.z = attr_at(T, AZ, L->x, y);
-    t.r_ = attr_at(T, AR, L->x, y);
-    t.g = attr_at(T, AG, L->x, y);
-    t.b = attr_at(T, AB, L->x, y);
-    t.a = attr_at(T, AA, L->x, y);
-    fn->trap(&t);
-    *L = t.l;
-    *R = t.r;
+    const int64_t ox = 16 * (int64_t)L->x + 8 - T->x0, oy = 16 * (int64_t)y + 8 - T->y0;
+    t->l = *L;
+    t->sz = (uint32_t)T->gy[AZ] + q * t->dz;
+    t->sr = (uint32_t)T->gy[AR] + q * t->dr;
+    t->sg = (uint32_t)T->gy[AG] + q * t->dg;
+    t->sb = (uint32_t)T->gy[AB] + q * t->db;
+    t->z = T->base[AZ] + (uint32_t)((T->gx[AZ] * ox + T->gy[AZ] * oy + 8) >> 4);
+    t->r_ = T->base[AR] + (uint32_t)((T->gx[AR] * ox + T->gy[AR] * oy + 8) >> 4);
+    t->g = T->base[AG] + (uint32_t)((T->gx[AG] * ox + T->gy[AG] * oy + 8) >> 4);
+    t->b = T->base[AB] + (uint32_t)((T->gx[AB] * ox + T->gy[AB] * oy + 8) >> 4);
+    if (alpha) {
+        t->sa = (uint32_t)T->gy[AA] + q * t->da;
+        t->a = T->base[AA] + (uint32_t)((T->gx[AA] * ox + T->gy[AA] * oy + 8) >> 4);
+    } else {
+        t->sa = 0;
+        t->a = T->base[AA];
+    }
 }
 
 static unsigned channel(const fx_raster_vertex *v, int ch)
@@ -301,12 +306,11 @@ static int64_t clamp_z(uint32_t z)
 }
 
 void fx__draw_triangle(fx_context *ctx, const fx_state *st, const fx_raster_vertex *a,
-                       const fx_raster_vertex *b, const fx_raster_vertex *c)
+                       const fx_raster_vertex *b, const fx_raster_vertex *c, int64_t area)
 {
     const fx_raster_vertex *v[3], *t;
     const fx_raster_vertex *prov = c; /* GL: the last vertex provokes flat colour */
     const fx_span_entry *fn = fx_span_get(ctx->span_index);
-    int64_t area;
     int ytop, ymid, ybot, ya, yb, i;
     int32_t xmin, xmax;
     fx_area_recip rc;
@@ -316,13 +320,16 @@ void fx__draw_triangle(fx_context *ctx, const fx_state *st, const fx_raster_vert
 
     if (!fn)
         return;
+    if (area == 0)
+        return;
+    /* sort by y; each swap reverses the winding */
     v[0] = a, v[1] = b, v[2] = c;
     if (v[1]->y < v[0]->y)
-        t = v[0], v[0] = v[1], v[1] = t;
+        t = v[0], v[0] = v[1], v[1] = t, area = -area;
     if (v[2]->y < v[1]->y)
-        t = v[1], v[1] = v[2], v[2] = t;
+        t = v[1], v[1] = v[2], v[2] = t, area = -area;
     if (v[1]->y < v[0]->y)
-        t = v[0], v[0] = v[1], v[1] = t;
+        t = v[0], v[0] = v[1], v[1] = t, area = -area;
 
     ytop = fx__ceil16(v[0]->y - 8);
     ybot = fx__ceil16(v[2]->y - 8);
@@ -335,10 +342,6 @@ void fx__draw_triangle(fx_context *ctx, const fx_state *st, const fx_raster_vert
     xmax = a->x > b->x ? a->x : b->x;
     xmax = c->x > xmax ? c->x : xmax;
     if (xmax <= 8 || xmin > 16 * ctx->width - 8)
-        return;
-    area = (int64_t)(v[1]->x - v[0]->x) * (v[2]->y - v[0]->y) -
-           (int64_t)(v[2]->x - v[0]->x) * (v[1]->y - v[0]->y);
-    if (area == 0)
         return;
     ymid = fx__ceil16(v[1]->y - 8);
 
@@ -412,55 +415,84 @@ void fx__draw_triangle(fx_context *ctx, const fx_state *st, const fx_raster_vert
     s.da = (uint32_t)T.gx[AA];
     s.depth = (st->depth_test && ctx->depth) ? ctx->depth : NULL;
 
-#if FX_CONFIG_PERSPECTIVE
-#define WALK(...) (T.chunked ? walk_chunked(__VA_ARGS__) : walk(__VA_ARGS__))
-#else
-#define WALK walk
-#endif
-    /* The long edge v0 -> v2 runs through both halves; area > 0: it is the left one. */
     edge_init(&L, v[0], v[2], ya);
-    if (ya < ymid) {
-        int y1 = ymid < yb ? ymid : yb;
-        edge_init(&E, v[0], v[1], ya);
-        if (area > 0)
-            WALK(ctx, &T, &L, &E, ya, y1, &s, fn);
-        else
-            WALK(ctx, &T, &E, &L, ya, y1, &s, fn);
-        ya = y1;
+#if FX_CONFIG_PERSPECTIVE
+    if (T.chunked) {
+        /* The long edge v0 -> v2 runs through both halves; area > 0: it is the left one. */
+        if (ya < ymid) {
+            int y1 = ymid < yb ? ymid : yb;
+            edge_init(&E, v[0], v[1], ya);
+            if (area > 0)
+                walk_chunked(ctx, &T, &L, &E, ya, y1, &s, fn);
+            else
+                walk_chunked(ctx, &T, &E, &L, ya, y1, &s, fn);
+            ya = y1;
+        }
+        if (ya < yb) {
+            edge_init(&E, v[1], v[2], ya);
+            if (area > 0)
+                walk_chunked(ctx, &T, &L, &E, ya, yb, &s, fn);
+            else
+                walk_chunked(ctx, &T, &E, &L, ya, yb, &s, fn);
+        }
+        return;
     }
-    if (ya < yb) {
-        edge_init(&E, v[1], v[2], ya);
-        if (area > 0)
-            WALK(ctx, &T, &L, &E, ya, yb, &s, fn);
-        else
-            WALK(ctx, &T, &E, &L, ya, yb, &s, fn);
+#endif
+    {
+        fx_trap t;
+        const int alpha = st->blend == FX_BLEND_ALPHA;
+        trap_begin(&t, ctx, &s, ya);
+        if (area > 0) { /* long edge on the left: its values run through both halves */
+            left_edge(&t, &T, &L, ya, alpha);
+            if (ya < ymid) {
+                edge_init(&t.r, v[0], v[1], ya);
+                t.y = ya;
+                t.yend = ymid < yb ? ymid : yb;
+                fn->trap(&t);
+                ya = t.yend;
+            }
+            if (ya < yb) {
+                edge_init(&t.r, v[1], v[2], ya);
+                t.y = ya;
+                t.yend = yb;
+                fn->trap(&t);
+            }
+        } else { /* long edge on the right, a new left edge per half */
+            t.r = L;
+            if (ya < ymid) {
+                edge_init(&E, v[0], v[1], ya);
+                left_edge(&t, &T, &E, ya, alpha);
+                t.y = ya;
+                t.yend = ymid < yb ? ymid : yb;
+                fn->trap(&t);
+                ya = t.yend;
+            }
+            if (ya < yb) {
+                edge_init(&E, v[1], v[2], ya);
+                left_edge(&t, &T, &E, ya, alpha);
+                t.y = ya;
+                t.yend = yb;
+                fn->trap(&t);
+            }
+        }
     }
-}
-
-/* Shoelace sign (seed §2.2.3) on screen, y down: negative is counter-clockwise = front. */
-static int culled(const fx_state *st, const fx_raster_vertex *a, const fx_raster_vertex *b,
-                  const fx_raster_vertex *c)
-{
-    int64_t area = (int64_t)(b->x - a->x) * (c->y - a->y) - (int64_t)(c->x - a->x) * (b->y - a->y);
-    if (area == 0)
-        return 1;
-    if (st->cull == FX_CULL_BACK)
-        return area > 0;
-    if (st->cull == FX_CULL_FRONT)
-        return area < 0;
-    return 0;
 }
 
 void fx_raster_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
                         const fx_raster_vertex *v2)
 {
+    int64_t area;
+    uint8_t cull;
     if (ctx->mode == FX_MODE_IDLE)
         return;
-    if (!fx__in_guard(v0) || !fx__in_guard(v1) || !fx__in_guard(v2)) {
+    if ((fx__guard_bits(v0) | fx__guard_bits(v1) | fx__guard_bits(v2)) >> 18) {
         ctx->rejected++;
         return;
     }
-    if (culled(&ctx->state, v0, v1, v2))
+    /* Shoelace sign on screen, y down: negative is counter-clockwise = front. */
+    area = fx__area2(v0, v1, v2);
+    cull = ctx->state.cull;
+    if (area == 0 || (cull == FX_CULL_BACK && area > 0) || (cull == FX_CULL_FRONT && area < 0))
         return;
 #if FX_CONFIG_BIN
     if (ctx->mode == FX_MODE_RECORD) {
@@ -471,5 +503,5 @@ void fx_raster_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_ra
         return;
     }
 #endif
-    fx__draw_triangle(ctx, &ctx->state, v0, v1, v2);
+    fx__draw_triangle(ctx, &ctx->state, v0, v1, v2, area);
 }

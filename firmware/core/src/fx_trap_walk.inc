@@ -6,7 +6,8 @@
  *   FX_TRAP_BPP     bytes per pixel of the colour row (1 for MONO1 page rows)
  *   FX_TRAP_MONO    1 for the MONO1 page layout (a page row holds 8 pixel rows)
  *   FX_TRAP_DEPTH   1: depth rows present, 0: absent, -1: decided by t->drow at run time
- * Both edges are written back (a triangle's long edge continues into its second half).
+ * Everything that moves is written back (edges, left-edge values, row pointers), so a
+ * triangle's second half continues where the first stopped.
  */
 {
     fx_edge l = t->l, r = t->r;
@@ -67,4 +68,7 @@
     }
     t->l = l;
     t->r = r;
+    t->z = z, t->r_ = cr, t->g = cg, t->b = cb, t->a = ca;
+    t->row = row;
+    t->drow = drow;
 }

@@ -69,11 +69,14 @@
 extern "C" {
 #endif
 
-/* The guard band: vertex x and y (in 1/16 px) must satisfy |x|, |y| <= FX_GUARD_SUB,
- * i.e. |coordinate| <= 8191 px. Primitives with a vertex outside are rejected whole
- * (counted in fx_context_rejected()); clipping them is the vertex stage's job. */
+/* The guard band: vertex x and y (in 1/16 px) must satisfy -2^17 <= x, y < 2^17, which
+ * includes |x|, |y| <= FX_GUARD_SUB (8191.94 px). Primitives with a vertex outside are
+ * rejected whole (counted in fx_context_rejected()); clipping them is the vertex stage's
+ * job. Inside it every set-up product stays below 2^40. Targets are at most FX_GUARD_PX
+ * pixels wide and high. */
 #define FX_GUARD_PX 8191
-#define FX_GUARD_SUB (FX_GUARD_PX * 16)
+#define FX_GUARD_HALF 131072u /* 2^17 */
+#define FX_GUARD_SUB 131071   /* 2^17 - 1: the largest |x| accepted either way */
 
 /* The bin arena must be aligned to this many bytes. */
 #define FX_BIN_ALIGN 4
