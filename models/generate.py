@@ -205,7 +205,7 @@ class Gltf:
         return attrs
 
     def png_texture(self, pixels, sampler=None, name=None):
-        image = self.add("images", {"name": name, "mimeType": "image/png",
+        image = self.add("images", {"name": name or "image", "mimeType": "image/png",
                                     "uri": data_uri("image/png", png_bytes(pixels))})
         texture = {"source": image}
         if sampler is not None:
@@ -400,10 +400,10 @@ def make_torus(major=32, minor=16, big_r=1.0, small_r=0.35):
 
     g = Gltf("torus as triangle strips over accessor windows, u8 normalised vertex colours, "
              "emissive material")
-    views = {
-        "POSITION": (g.view(np.asarray(positions, "<f4").tobytes(), ARRAY_BUFFER), 12),
-        "NORMAL": (g.view(np.asarray(normals, "<f4").tobytes(), ARRAY_BUFFER), 12),
-        "COLOR_0": (g.view(colours.tobytes(), ARRAY_BUFFER), 4),
+    views = {  # glTF wants byteStride on a view that several vertex accessors share
+        "POSITION": (g.view(np.asarray(positions, "<f4").tobytes(), ARRAY_BUFFER, 12), 12),
+        "NORMAL": (g.view(np.asarray(normals, "<f4").tobytes(), ARRAY_BUFFER, 12), 12),
+        "COLOR_0": (g.view(colours.tobytes(), ARRAY_BUFFER, 4), 4),
     }
     indices = g.indices(strip)
     material = g.add("materials", {"name": "torus_glow", "pbrMetallicRoughness": {

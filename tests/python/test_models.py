@@ -191,6 +191,12 @@ def test_buffer_views_and_accessors_in_range_and_aligned(readers, filename):
         if i in vertex_accessors:
             assert stride % 4 == 0 and (view["byteOffset"] + offset) % 4 == 0
             assert view.get("target") == 34962
+    shared = {}
+    for a in vertex_accessors:
+        shared.setdefault(doc["accessors"][a]["bufferView"], set()).add(a)
+    for view, users in shared.items():
+        if len(users) > 1:
+            assert "byteStride" in doc["bufferViews"][view], "shared vertex view needs a stride"
     for mesh in doc["meshes"]:
         for prim in mesh["primitives"]:
             if "indices" in prim:
@@ -502,6 +508,15 @@ def test_teapot_patches_match_the_reference_data(readers):
 
 # ------------------------------------------------------------------ the project's importer
 
+def canonical(tris):
+    """Each triangle rotated to start at its smallest index: the same triangles with the same
+    winding compare equal whichever vertex a strip or fan rule lists first."""
+    tris = np.asarray(tris, np.int64).reshape(-1, 3)
+    first = np.argmin(tris, axis=1)
+    rows = np.arange(len(tris))[:, None]
+    return tris[rows, (first[:, None] + np.arange(3)[None, :]) % 3]
+
+
 @pytest.mark.parametrize("filename", FILES)
 def test_importer_loads_with_the_same_counts(readers, filename):
     from fixel import gltf
@@ -521,8 +536,7 @@ def test_importer_loads_with_the_same_counts(readers, filename):
     for mesh, dmesh in zip(model.meshes, r.doc["meshes"]):
         for prim, dprim in zip(mesh.primitives, dmesh["primitives"]):
             assert np.array_equal(prim.positions, r.accessor(dprim["attributes"]["POSITION"]))
-            assert np.array_equal(prim.triangles.reshape(-1, 3) if len(prim.triangles) else
-                                  np.zeros((0, 3), np.int64), r.triangles(dprim).reshape(-1, 3))
+            assert np.array_equal(canonical(prim.triangles), canonical(r.triangles(dprim)))
             if "WEIGHTS_0" in dprim["attributes"]:
                 w = r.accessor(dprim["attributes"]["WEIGHTS_0"])
                 assert np.allclose(prim.weights, w, atol=1e-6)
