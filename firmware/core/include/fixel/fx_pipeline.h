@@ -1,6 +1,14 @@
 /*
  * fx_pipeline.h — the vertex stage: primitives in object space to fx_raster_* calls.
  *
+ *   static fx_pipeline_vertex cache[MESH_VERTICES];   // optional: NULL, 0 works too
+ *   fx_pipeline pipe;
+ *   fx_pipeline_init(&pipe, &ctx, cache, MESH_VERTICES);
+ *   fx_pipeline_set_matrices(&pipe, &proj, &view, &model);
+ *   fx_vertex_arrays va = {positions, colours, NULL, NULL, MESH_VERTICES};
+ *   ... inside the band loop of fx_render.h:
+ *   fx_draw_triangles(&pipe, &va, indices, index_count);   // FX_ERR_RANGE: bad index
+ *
  * Seed §1.2.1 and §6 (vertex post-processing), in this order for every primitive:
  *   1. clip = MVP * (x, y, z, 1), products summed in int64, rounded once to Q16.16;
  *   2. trivial reject when every vertex is outside the same plane of the view volume;
