@@ -163,14 +163,6 @@ static fx32 dot4_small(fx32 m0, fx32 x, fx32 m1, fx32 y, fx32 m2, fx32 z, fx32 m
     return (fx32)s;
 }
 
-/* Row r of MVP * (x, y, z, 1): m points at element (r, 0), pos at the vertex. */
-static fx32 mvp_row(const fx32 *m, const fx32 *pos, int fast)
-{
-    if (fast)
-        return dot4_small(m[0], pos[0], m[4], pos[1], m[8], pos[2], m[12]);
-    return dot4(m[0], pos[0], m[4], pos[1], m[8], pos[2], m[12]);
-}
-
 /* Vertex i of va in clip space: MVP * (x, y, z, 1), colour, uv. */
 static void transform_clip(const fx_pipeline *p, const fx_vertex_arrays *va, uint32_t i,
                            fx_clip_vertex *c)
@@ -178,11 +170,20 @@ static void transform_clip(const fx_pipeline *p, const fx_vertex_arrays *va, uin
     const fx32 *m = p->mvp.m;
     const fx32 *pos = va->position + 3 * (size_t)i;
     const uint8_t *col = va->color ? va->color + 4 * (size_t)i : p->color;
-    int fast = p->mvp_small && small(pos[0]) && small(pos[1]) && small(pos[2]);
-    c->x = mvp_row(m + 0, pos, fast);
-    c->y = mvp_row(m + 1, pos, fast);
-    c->z = mvp_row(m + 2, pos, fast);
-    c->w = mvp_row(m + 3, pos, fast);
+    fx32 out[4];
+    int r;
+    /* A loop over the rows: compact at -Os, unrolled at -O2. */
+    if (p->mvp_small && small(pos[0]) && small(pos[1]) && small(pos[2])) {
+        for (r = 0; r < 4; r++)
+            out[r] = dot4_small(m[r], pos[0], m[4 + r], pos[1], m[8 + r], pos[2], m[12 + r]);
+    } else {
+        for (r = 0; r < 4; r++)
+            out[r] = dot4(m[r], pos[0], m[4 + r], pos[1], m[8 + r], pos[2], m[12 + r]);
+    }
+    c->x = out[0];
+    c->y = out[1];
+    c->z = out[2];
+    c->w = out[3];
     c->r = col[0];
     c->g = col[1];
     c->b = col[2];
