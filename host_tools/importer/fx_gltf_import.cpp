@@ -330,7 +330,7 @@ class Builder {
  private:
   void check_index(int index, std::size_t size, const std::string &ctx, const char *what) const {
     if (index < -1 || (index >= 0 && std::size_t(index) >= size))
-      fail(ctx, ": ", what, " ", index, " does not exist (", size, " ", what, "s)");
+      fail(ctx, ": ", what, " ", index, " does not exist (the file has ", size, ")");
   }
 
   void check_extensions() {
@@ -606,6 +606,7 @@ class Builder {
     const tg::Mesh &src = g_.meshes[std::size_t(i)];
     Mesh m;
     m.name = src.name;
+    if (src.primitives.empty()) fail("mesh ", i, ": has no primitives");
     for (std::size_t p = 0; p < src.primitives.size(); p++) m.primitives.push_back(primitive(i, int(p)));
     m.weights.assign(src.weights.begin(), src.weights.end());
     std::size_t targets = m.primitives.empty() ? 0 : m.primitives[0].targets.size();
