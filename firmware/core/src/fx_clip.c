@@ -166,7 +166,10 @@ static int clip_pass(const fx_pipeline *p, int plane, const fx_clip_vertex *in,
     int i, m = 0;
     for (i = 0; i < n; i++)
         d[i] = plane_dist(p, plane, &in[i]);
-    for (i = 0; i < n; i++) {
+    /* A convex polygon gains at most one vertex per plane (3 + 7 <= 12). Rounding can
+     * make a nearly degenerate one a hair non-convex, so the bound is enforced too:
+     * nothing is ever written past the buffers (a vertex more would only be a sliver). */
+    for (i = 0; i < n && m + 2 <= FX_PIPELINE_MAX_POLY; i++) {
         int j = (i + 1 == n) ? 0 : i + 1;
         if (d[i] >= 0) {
             out[m] = in[i];
