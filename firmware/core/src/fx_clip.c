@@ -28,23 +28,31 @@ static int64_t plane_dist(const fx_pipeline *p, int plane, const fx_clip_vertex 
     }
 }
 
-/* The signs of plane_dist for all eleven planes (same inequalities, fewer products). */
+/* The signs of plane_dist for all eleven planes (same inequalities, fewer products).
+ * With k >= 1 a vertex inside the view volume on an axis is inside the guard planes
+ * of that axis too (|x| <= w <= k w), so their int64 products are only formed for
+ * vertices outside it (every vertex with w < 0 is). */
 uint32_t fxp_outcode(const fx_pipeline *p, const fx_clip_vertex *v)
 {
-    int64_t w = v->w, gx = (int64_t)p->guard_kx * v->w, gy = (int64_t)p->guard_ky * v->w;
-    int64_t x = Q32(v->x), y = Q32(v->y);
+    int64_t w = v->w;
     uint32_t code = 0;
     if (w < FX_PIPELINE_W_MIN) code |= FX_CLIP_WMIN;
     if (v->z < -w) code |= FX_CLIP_NEAR;
     if (v->z > w) code |= FX_CLIP_FAR;
-    if (gx + x < 0) code |= FX_CLIP_GL;
-    if (gx - x < 0) code |= FX_CLIP_GR;
-    if (gy + y < 0) code |= FX_CLIP_GB;
-    if (gy - y < 0) code |= FX_CLIP_GT;
     if (v->x < -w) code |= FX_VIEW_L;
     if (v->x > w) code |= FX_VIEW_R;
     if (v->y < -w) code |= FX_VIEW_B;
     if (v->y > w) code |= FX_VIEW_T;
+    if ((code & (FX_VIEW_L | FX_VIEW_R)) || p->guard_kx < FX_ONE) {
+        int64_t g = (int64_t)p->guard_kx * v->w, x = Q32(v->x);
+        if (g + x < 0) code |= FX_CLIP_GL;
+        if (g - x < 0) code |= FX_CLIP_GR;
+    }
+    if ((code & (FX_VIEW_B | FX_VIEW_T)) || p->guard_ky < FX_ONE) {
+        int64_t g = (int64_t)p->guard_ky * v->w, y = Q32(v->y);
+        if (g + y < 0) code |= FX_CLIP_GB;
+        if (g - y < 0) code |= FX_CLIP_GT;
+    }
     return code;
 }
 
