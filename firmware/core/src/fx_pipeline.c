@@ -328,6 +328,29 @@ static void emit_line(fetcher *f, uint32_t ka, uint32_t kb)
     fxp_line(f->p, a, b);
 }
 
+/* The hot loop of an indexed list whose mesh fits the cache: everything in registers. */
+static void draw_indexed_direct(fx_pipeline *p, const fx_vertex_arrays *va,
+                                const uint16_t *ix, uint32_t count)
+{
+    fx_pipeline_vertex *cache = p->cache;
+    fx_context *ctx = p->ctx;
+    uint32_t k;
+    for (k = 0; k + 2 < count; k += 3) {
+        uint32_t ia = ix[k], ib = ix[k + 1], ic = ix[k + 2];
+        fx_pipeline_vertex *a = &cache[ia], *b = &cache[ib], *c = &cache[ic];
+        if (a->tag != ia + 1)
+            transform(p, va, ia, a);
+        if (b->tag != ib + 1)
+            transform(p, va, ib, b);
+        if (c->tag != ic + 1)
+            transform(p, va, ic, c);
+        if (!((a->outcode | b->outcode | c->outcode) & (FX_CLIP_MASK | FX_VIEW_ALL)))
+            fx_raster_triangle(ctx, &a->out, &b->out, &c->out);
+        else
+            fxp_triangle(p, a, b, c);
+    }
+}
+
 fx_status fx_draw_triangles(fx_pipeline *p, const fx_vertex_arrays *va,
                             const uint16_t *indices, uint32_t count)
 {
@@ -336,6 +359,10 @@ fx_status fx_draw_triangles(fx_pipeline *p, const fx_vertex_arrays *va,
     fx_status s = fetcher_begin(&f, p, va, indices, count);
     if (s != FX_OK)
         return s;
+    if (f.direct && indices) {
+        draw_indexed_direct(p, va, indices, count);
+        return FX_OK;
+    }
     for (k = 0; k + 2 < count; k += 3)
         emit_triangle(&f, k, k + 1, k + 2);
     return FX_OK;
