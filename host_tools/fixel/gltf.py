@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass, field
-from typing import List, Optional
+from typing import Dict, List, Optional
 
 import numpy as np
 
@@ -83,7 +83,8 @@ class Primitive:
     ``indices`` (uint32) are as declared, or 0..N-1 when the file has none (``indexed`` False).
     ``mode`` is kept (see MODE_NAMES); ``triangles`` ``(T, 3)`` is the primitive as a triangle
     list (strips and fans expanded with glTF's winding rules; empty for points and lines) and
-    ``lines`` ``(L, 2)`` the line list of line modes (empty otherwise).
+    ``lines`` ``(L, 2)`` the line list of line modes (empty otherwise). ``targets`` are the
+    morph targets; ``custom`` maps attributes glTF does not define (``_NAME``) to ``(N, C)``.
     """
     mode: int
     material: int
@@ -100,6 +101,7 @@ class Primitive:
     triangles: np.ndarray
     lines: np.ndarray
     targets: List[MorphTarget]
+    custom: Dict[str, np.ndarray]
 
     @property
     def uv0(self) -> Optional[np.ndarray]:
@@ -303,6 +305,30 @@ class Model:
     @property
     def joint_count(self) -> int:
         return sum(len(s.joints) for s in self.skins)
+
+    def scene_nodes(self) -> List[int]:
+        """Nodes of the default scene, parents before children (depth first from the roots)."""
+        order, stack = [], list(reversed(self.scene_roots))
+        while stack:
+            i = stack.pop()
+            order.append(i)
+            stack.extend(reversed(self.nodes[i].children))
+        return order
+
+    def mesh_instances(self) -> List["MeshInstance"]:
+        """Every mesh drawn by the default scene, with its node's world matrix and skin."""
+        return [MeshInstance(node=i, mesh=self.nodes[i].mesh, skin=self.nodes[i].skin,
+                             world_matrix=self.nodes[i].world_matrix)
+                for i in self.scene_nodes() if self.nodes[i].mesh >= 0]
+
+
+@dataclass
+class MeshInstance:
+    """A mesh placed by a node of the scene (see Model.mesh_instances)."""
+    node: int
+    mesh: int
+    skin: int
+    world_matrix: np.ndarray
 
 
 def _texref(d) -> TextureRef:

@@ -496,7 +496,9 @@ class Builder {
       } else if (name.rfind("JOINTS_", 0) == 0 || name.rfind("WEIGHTS_", 0) == 0) {
         continue;  // below, as sets
       } else {
-        m_.notes.push_back(ctx + ": attribute " + name + " is kept out (not used)");
+        const Decoded c = vertex_attribute(ctx, name, acc, {1, 2, 3, 4, 9, 16}, p.vertex_count);
+        p.custom.push_back({name, c.ncomp, to_floats(c)});
+        m_.notes.push_back(ctx + ": attribute " + name + " is kept as custom (not used)");
       }
     }
     skin_attributes(src, ctx, &p);
@@ -595,8 +597,10 @@ class Builder {
           mt.normals = to_floats(vertex_attribute(c, kv.first, kv.second, {3}, p->vertex_count));
         else if (kv.first == "TANGENT")
           mt.tangents = to_floats(vertex_attribute(c, kv.first, kv.second, {3}, p->vertex_count));
-        else
-          m_.notes.push_back(c + ": attribute " + kv.first + " is kept out (not used)");
+        else {  // still checked, though not kept
+          (void)vertex_attribute(c, kv.first, kv.second, {1, 2, 3, 4}, p->vertex_count);
+          m_.notes.push_back(c + ": attribute " + kv.first + " is ignored");
+        }
       }
       p->targets.push_back(std::move(mt));
     }

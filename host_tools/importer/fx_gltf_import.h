@@ -78,6 +78,13 @@ struct Primitive {
   std::vector<uint32_t> indices;
   bool indexed = false;
   std::vector<MorphTarget> targets;  // kept, not applied by the importer
+  // Attributes glTF does not define (e.g. _TEMPERATURE), checked like the others and kept.
+  struct Custom {
+    std::string name;
+    int components = 0;
+    std::vector<float> values;  // components per vertex
+  };
+  std::vector<Custom> custom;
 
   bool is_triangles() const { return mode >= MODE_TRIANGLES; }
   bool is_lines() const { return mode >= MODE_LINES && mode <= MODE_LINE_STRIP; }

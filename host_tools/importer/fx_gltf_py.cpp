@@ -71,6 +71,9 @@ py::dict primitive(const fxgltf::Primitive &p) {
     targets.append(td);
   }
   d["targets"] = targets;
+  py::dict custom;
+  for (const auto &c : p.custom) custom[py::str(c.name)] = array(c.values, {n, c.components});
+  d["custom"] = custom;
   return d;
 }
 

@@ -438,3 +438,64 @@ def test_quantized_and_normalized_attributes(tmp_path):
     np.testing.assert_allclose(p.uv0, uv / 65535.0, rtol=1e-6)
     np.testing.assert_allclose(p.colors, col / 255.0, rtol=1e-6)
     assert p.normals.min() == -1.0
+
+
+def test_cameras_and_a_file_without_scenes(tmp_path):
+    doc = {
+        "asset": {"version": "2.0"},
+        "extensionsUsed": ["KHR_materials_unlit", "KHR_texture_transform"],
+        "cameras": [{"type": "perspective", "name": "eye",
+                     "perspective": {"yfov": 0.8, "znear": 0.1, "zfar": 50, "aspectRatio": 1.5}},
+                    {"type": "orthographic", "orthographic": {"xmag": 2, "ymag": 1.5, "znear": 0.5, "zfar": 9}}],
+        "materials": [{"extensions": {"KHR_materials_unlit": {}}, "emissiveFactor": [0.5, 0.25, 0],
+                       "alphaMode": "BLEND", "doubleSided": True}],
+        "nodes": [{"camera": 0, "translation": [1, 2, 3], "children": [2]}, {"camera": 1}, {"scale": [2, 2, 2]}],
+    }
+    (tmp_path / "cams.gltf").write_text(json.dumps(doc))
+    m = gltf.load(tmp_path / "cams.gltf")
+    persp, ortho = m.cameras
+    assert (persp.type, persp.name, persp.yfov, persp.znear, persp.zfar, persp.aspect_ratio) == \
+        ("perspective", "eye", 0.8, 0.1, 50, 1.5)
+    assert (ortho.type, ortho.xmag, ortho.ymag, ortho.znear, ortho.zfar) == ("orthographic", 2, 1.5, 0.5, 9)
+    assert [n.camera for n in m.nodes] == [0, 1, -1]
+    assert m.scene == -1 and m.scene_roots == [0, 1]  # no scenes: every parentless node
+    assert m.nodes[2].world_matrix[:3, 3].tolist() == [1, 2, 3] and m.nodes[2].world_matrix[0, 0] == 2
+    mt = m.materials[0]
+    assert mt.unlit and mt.alpha_mode == "BLEND" and mt.double_sided and mt.emissive_factor.tolist() == [0.5, 0.25, 0]
+    assert mt.base_color_factor.tolist() == [1, 1, 1, 1] and mt.base_color_texture.index == -1
+    assert any("KHR_texture_transform" in n for n in m.notes)
+    assert not any("KHR_materials_unlit" in n for n in m.notes)
+    assert "KHR_mesh_quantization" in gltf.supported_extensions()
+
+
+def test_matrix_accessor_columns_are_padded_to_four_bytes(tmp_path):
+    """A MAT3 of bytes stores each 3-byte column in 4 bytes (glTF alignment rule)."""
+    cols = [[1, 2, 3], [4, 5, 6], [7, 8, 9]]
+    blob = b"".join(bytes(c) + b"\0" for c in cols)
+    doc = {
+        "asset": {"version": "2.0"},
+        "buffers": [{"byteLength": 12,
+                     "uri": "data:application/octet-stream;base64," + base64.b64encode(blob).decode()}],
+        "bufferViews": [{"buffer": 0, "byteLength": 12}],
+        "accessors": [{"bufferView": 0, "componentType": 5121, "count": 1, "type": "MAT3"},
+                      {"bufferView": 0, "componentType": 5126, "count": 1, "type": "VEC3"}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 1, "_CUSTOM": 0}, "mode": 0}]}],
+    }
+    (tmp_path / "mat.gltf").write_text(json.dumps(doc))
+    m = gltf.load(tmp_path / "mat.gltf")
+    assert m.primitives[0].custom["_CUSTOM"].tolist() == [[1, 2, 3, 4, 5, 6, 7, 8, 9]]  # column-major
+    assert any("_CUSTOM" in n for n in m.notes)
+
+
+def test_mesh_instances_of_the_default_scene():
+    path = shared("khronos", "Box", "glTF", "Box.gltf")
+    m = gltf.load(path)
+    doc, _ = read_container(path)
+    (inst,) = m.mesh_instances()
+    parent = np.array(doc["nodes"][0]["matrix"]).reshape(4, 4).T  # glTF: column-major
+    assert inst.node == 1 and inst.mesh == 0 and inst.skin == -1
+    np.testing.assert_allclose(inst.world_matrix, parent)
+    assert m.scene_nodes() == [0, 1]
+    fox = gltf.load(shared("khronos", "Fox", "glTF", "Fox.gltf"))
+    assert [(i.mesh, i.skin) for i in fox.mesh_instances()] == [(0, 0)]
+    assert sorted(fox.scene_nodes()) == list(range(len(fox.nodes)))

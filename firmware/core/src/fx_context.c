@@ -26,6 +26,9 @@ void fx_state_default(fx_state *st)
     st->blend = FX_BLEND_OFF;
     st->cull = FX_CULL_NONE;
     st->shade = FX_SHADE_GOURAUD;
+    st->texenv = 0; /* FX_TEXENV_MODULATE */
+    st->alpha_ref = 128;
+    st->persp_step = 8;
 }
 
 fx_status fx_context_init(fx_context *ctx, const fx_target_config *c)

@@ -22,6 +22,7 @@
  * 2^-24 px across the attribute) makes that attribute constant (the provoking vertex's).
  */
 #include "fx_raster_internal.h"
+#include "fx_texture_internal.h"
 #include "fx_tri_setup.h"
 
 enum { AZ = 0, AR, AG, AB, AA, AQ, FX_NATTR };
@@ -318,6 +319,12 @@ void fx__draw_triangle(fx_context *ctx, const fx_state *st, const fx_raster_vert
     fx_edge L, E;
     fx_span s;
 
+#if FX_CONFIG_TEXTURE
+    if (ctx->tex) { /* textured: fx_raster_tex.c */
+        fx__draw_triangle_tex(ctx, st, a, b, c, area);
+        return;
+    }
+#endif
     if (!fn)
         return;
     if (area == 0)

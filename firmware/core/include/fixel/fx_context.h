@@ -114,6 +114,12 @@ struct fx_context {
     uint8_t bin_state_dirty;    /* the state changed since the last bin state record */
     fx_status status;
     uint32_t rejected;          /* primitives rejected outside the guard band (cumulative) */
+    /* texturing (fixel/fx_texture.h, fx_bind_texture / fx_bind_colormap) */
+    const struct fx_texture *tex;
+    const struct fx_sampler *sampler;
+    const uint8_t *colormap;    /* I8 targets: rows x 256 */
+    const uint8_t *blend_table; /* I8 targets: 256 x 256 */
+    int colormap_rows;
 };
 
 /* Number of primitives rejected so far because a vertex was outside the guard band. */

@@ -89,6 +89,12 @@ typedef struct fx_state {
     uint8_t shade;           /* fx_shade: flat takes the colour of the provoking (last) vertex */
     uint8_t dither;          /* 1: ordered 4x4 Bayer dither where the format loses precision */
     uint8_t perspective;     /* 1: colour (and u, v) interpolated perspective-correct via 1/w */
+    /* Texturing (fixel/fx_texture.h); appended so older initialisers stay valid. */
+    uint8_t texenv;          /* fx_texenv: MODULATE (default), REPLACE, DECAL */
+    uint8_t alpha_test;      /* 1: keep a fragment only when its alpha >= alpha_ref (glTF MASK) */
+    uint8_t alpha_ref;       /* 0..255 (glTF alphaCutoff x 255; 128 for the default 0.5) */
+    uint8_t persp_step;      /* textures: 0 affine, 1 exact, 2..16 (power of two) pixels
+                                between perspective divides; fx_state_default: 8 */
 } fx_state;
 
 /* A vertex after projection: what the rasteriser consumes. */
