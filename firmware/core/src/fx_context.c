@@ -98,6 +98,7 @@ void fx_set_state(fx_context *ctx, const fx_state *st)
         ctx->state.cull = FX_CULL_NONE;
     ctx->depth_mask = depth_masks[ctx->state.depth_func];
     ctx->span_index = fx_span_index(ctx, &ctx->state);
+    ctx->span_depth = (uint8_t)fx_span_uses_depth(ctx, &ctx->state, ctx->span_index);
     ctx->bin_state_dirty = 1;
 }
 

@@ -63,6 +63,9 @@ typedef struct fx_span_entry {
 /* Span loop selection: fx_span_index() once per state change, fx_span_get() per primitive;
  * NULL when nothing in this build can draw the state. */
 uint8_t fx_span_index(const fx_context *ctx, const fx_state *st);
+/* 1 when the loop at index reads the depth buffer (a minimal build may fall back to a
+ * depth loop for a state without depth test). */
+int fx_span_uses_depth(const fx_context *ctx, const fx_state *st, uint8_t index);
 const fx_span_entry *fx_span_get(uint8_t index);
 
 /* The ordered-dither thresholds, 4x4 Bayer, values 0..15, indexed [y & 3][x & 3]. */

@@ -37,9 +37,10 @@ static void emit(fx_context *ctx, const fx_state *st, fx_span *s, int x, int y, 
     s->x = x;
     s->y = y;
     s->color = pixel_addr(ctx, x, y);
-    s->depth = (st->depth_test && ctx->depth)
+    s->depth = ctx->span_depth
                    ? ctx->depth + (size_t)(y - ctx->band_y0) * (size_t)ctx->width + (size_t)x
                    : NULL;
+    (void)st;
     fn(s);
 }
 

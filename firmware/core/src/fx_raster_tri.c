@@ -70,12 +70,6 @@ static inline int edge_step(fx_edge *E)
     return 0;
 }
 
-static uint32_t attr_at(const fx_tri *T, int i, int32_t px, int32_t row)
-{
-    int64_t v = T->gx[i] * (16 * (int64_t)px + 8 - T->x0) +
-                T->gy[i] * (16 * (int64_t)row + 8 - T->y0);
-    return T->base[i] + (uint32_t)((v + 8) >> 4);
-}
 
 /* Plane of one attribute from its three vertex values (sorted order). */
 static void plane(fx_tri *T, int i, const fx_area_recip *rc, int64_t a0, int64_t a1, int64_t a2,
@@ -102,6 +96,18 @@ static void constant(fx_tri *T, int i, int64_t value, uint32_t bias)
 }
 
 #if FX_CONFIG_PERSPECTIVE
+static uint32_t attr_at(const fx_tri *T, int i, int32_t px, int32_t row)
+{
+    int64_t v = T->gx[i] * (16 * (int64_t)px + 8 - T->x0) +
+                T->gy[i] * (16 * (int64_t)row + 8 - T->y0);
+    return T->base[i] + (uint32_t)((v + 8) >> 4);
+}
+
+static unsigned channel(const fx_raster_vertex *v, int ch)
+{
+    return ch == 0 ? v->r : ch == 1 ? v->g : ch == 2 ? v->b : v->a;
+}
+
 /* 1/((1/w) normalised): c = cq / q with q = 2^30 wmin / w; clamps the tiny errors. */
 static uint32_t unq(uint32_t cq, uint32_t q)
 {
@@ -296,11 +302,6 @@ static void left_edge(fx_trap *t, const fx_tri *T, const fx_edge *L, int y, int 
     }
 }
 
-static unsigned channel(const fx_raster_vertex *v, int ch)
-{
-    return ch == 0 ? v->r : ch == 1 ? v->g : ch == 2 ? v->b : v->a;
-}
-
 static int64_t clamp_z(uint32_t z)
 {
     return z > FX_Z_MAX ? (int64_t)FX_Z_MAX : (int64_t)z;
@@ -312,7 +313,7 @@ void fx__draw_triangle(fx_context *ctx, const fx_state *st, const fx_raster_vert
     const fx_raster_vertex *v[3], *t;
     const fx_raster_vertex *prov = c; /* GL: the last vertex provokes flat colour */
     const fx_span_entry *fn = fx_span_get(ctx->span_index);
-    int ytop, ymid, ybot, ya, yb, i;
+    int ytop, ymid, ybot, ya, yb;
     int32_t xmin, xmax;
     fx_area_recip rc;
     fx_tri T;
@@ -366,6 +367,7 @@ void fx__draw_triangle(fx_context *ctx, const fx_state *st, const fx_raster_vert
 #if FX_CONFIG_PERSPECTIVE
     if ((st->perspective || st->wbuffer) && v[0]->w > 0 && v[1]->w > 0 && v[2]->w > 0) {
         int64_t q[3];
+        int i;
         fx32 wmin = v[0]->w;
         wmin = v[1]->w < wmin ? v[1]->w : wmin;
         wmin = v[2]->w < wmin ? v[2]->w : wmin;
@@ -388,7 +390,7 @@ void fx__draw_triangle(fx_context *ctx, const fx_state *st, const fx_raster_vert
         }
     }
 #endif
-    if (st->depth_test || T.wbuffer)
+    if (ctx->span_depth || T.wbuffer)
         plane(&T, AZ, &rc, clamp_z(v[0]->z), clamp_z(v[1]->z), clamp_z(v[2]->z),
               clamp_z(prov->z), FX_BIAS);
     else
@@ -420,7 +422,7 @@ void fx__draw_triangle(fx_context *ctx, const fx_state *st, const fx_raster_vert
     s.dg = (uint32_t)T.gx[AG];
     s.db = (uint32_t)T.gx[AB];
     s.da = (uint32_t)T.gx[AA];
-    s.depth = (st->depth_test && ctx->depth) ? ctx->depth : NULL;
+    s.depth = ctx->span_depth ? ctx->depth : NULL;
 
     edge_init(&L, v[0], v[2], ya);
 #if FX_CONFIG_PERSPECTIVE

@@ -39,6 +39,6 @@ const fx_span_entry fx_spangen_table[FX_SPANGEN_COUNT] = {
 
 #else
 
-const fx_span_entry fx_spangen_table[FX_SPANGEN_COUNT] = {NULL};
+typedef int fx_span_generic_left_out; /* FX_CONFIG_GENERIC=0: an empty unit is not C99 */
 
 #endif

@@ -10,7 +10,8 @@
  * depth kind 0: none, 1: LEQUAL + write, 2: LESS + write. */
 #define FX_SPAN565_COUNT 36
 #define FX_SPAN565_INDEX(be, flat, dk, blend) ((((be) * 2 + (flat)) * 3 + (dk)) * 3 + (blend))
-extern const fx_span_entry fx_span565_table[FX_SPAN565_COUNT];
+/* The loop at an index, or NULL when this build left it out. */
+const fx_span_entry *fx_span565_get(int index);
 
 /* fx_format values as preprocessor numbers (for #if in the templates). */
 #define FX__F565LE 0
@@ -26,6 +27,8 @@ typedef char fx__format_numbers_check[(FX_FMT_RGB565_LE == FX__F565LE && FX_FMT_
 
 /* Generic path: index format * 3 + blend. */
 #define FX_SPANGEN_COUNT (FX_FMT_COUNT * 3)
+#if FX_CONFIG_GENERIC
 extern const fx_span_entry fx_spangen_table[FX_SPANGEN_COUNT];
+#endif
 
 #endif

@@ -9,13 +9,15 @@
  * Build-time switches (define to 0 on the compiler command line to leave code out).
  * A state whose span loop was left out is drawn by the nearest loop that was kept
  * (blending and flat shading fall back to the plain Gouraud loop; depth compare
- * functions other than LEQUAL/LESS fall back to LEQUAL), so a minimal build still
- * draws every primitive — only those states are approximated.
+ * functions other than LEQUAL/LESS, and no depth test, fall back to LEQUAL with write;
+ * other formats draw nothing without the generic path), so a minimal build still draws
+ * every RGB565 primitive — only those states are approximated.
  *
  *   FX_CONFIG_SPAN_FLAT      specialised flat-shaded RGB565 loops (flat also works, slower,
  *                            through the Gouraud loop with zero gradients)       default 1
  *   FX_CONFIG_SPAN_BLEND     RGB565 loops with alpha and additive blending        default 1
  *   FX_CONFIG_SPAN_NODEPTH   RGB565 loops without a depth test                    default 1
+ *                            (the Gouraud + LEQUAL little-endian loop is always built)
  *   FX_CONFIG_SPAN_LESS      RGB565 loops for FX_DEPTH_LESS                       default 1
  *   FX_CONFIG_RGB565_BE      big-endian RGB565 loops                              default 1
  *   FX_CONFIG_GENERIC        the generic path: every other format, every depth
@@ -99,6 +101,7 @@ struct fx_context {
     /* draw state and what is derived from it once per state change */
     fx_state state;
     uint8_t span_index;         /* which specialised span loop the state selects */
+    uint8_t span_depth;         /* 1: that loop reads and writes the depth buffer */
     uint8_t depth_mask;         /* pass bits: 1 less, 2 equal, 4 greater */
     uint8_t clear_rgb[3];
     uint16_t clear_depth;

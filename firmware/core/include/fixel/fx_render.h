@@ -11,11 +11,50 @@
  *
  * Picture loop (no bin arena): each pass of the loop draws into the current band and
  * fx_frame_next() flushes it and starts the next, returning 0 after the last band.
- * Bin mode (a bin arena was given): the first pass only records set-up triangles in the
- * arena; fx_frame_next() then renders and flushes every band from the arena and returns 0.
+ * Bin mode (a bin arena was given): the first pass only records primitives in the
+ * arena (screen vertices after culling and the guard-band check, the rows they touch, and
+ * a state record whenever the state changed: 92 bytes a triangle, 64 a line, 36 a point,
+ * 20 a state change); fx_frame_next() then renders and flushes every band from the arena,
+ * replaying only what touches each band, and returns 0.
  * If the arena filled up, fx_frame_status() is FX_ERR_ARENA_FULL and fx_frame_next()
  * falls back to the picture loop for this frame: it returns 1 and the app's draw calls
  * run once per band, so the frame is still complete. Nothing is ever written past the arena.
+ *
+ * Bands: band k is rows [k * band_height, min((k + 1) * band_height, height)). With two
+ * colour buffers band k uses color[k & 1]; wait(user, buf) is called before a buffer that
+ * was flushed is drawn into again (so the app's DMA of it can still run), flush(user, 0,
+ * y0, width, rows, buf) after each band. At band start the colour buffer is cleared to the
+ * clear colour and the depth buffer (shared by all bands, never flushed) to the clear
+ * depth. Colour buffers are row-major, tightly packed (stride = width * bytes per pixel;
+ * MONO1: width bytes per 8-row page). Ordered dithering is keyed to frame coordinates,
+ * so bands join seamlessly: every band height gives the same bytes.
+ *
+ * Rasterisation rules (fx_raster_triangle):
+ * - Pixel centres at (i + 1/2, j + 1/2); top-left fill rule (a centre exactly on a left
+ *   edge or a top horizontal edge is in, on a right or bottom edge out): coverage equals an
+ *   edge-function rasteriser's with that rule, shared edges are drawn exactly once.
+ * - Vertices must lie in the guard band -2^17 <= x, y < 2^17 (1/16 px, about +-8192 px);
+ *   a primitive with a vertex outside is rejected whole and counted in
+ *   fx_context_rejected() (the vertex stage clips before that). Nothing overflows inside.
+ * - Culling by the shoelace sign on screen (y down): counter-clockwise is front. Zero area
+ *   draws nothing.
+ * - Attributes are planes through the three vertices, evaluated at pixel centres:
+ *   colour with 16 fraction bits (rounded to 8 bits per pixel; drift < 1/256 over 300 px),
+ *   depth z (Q16.16 buffer units, rounded to 16 bits). Flat shading takes the last vertex.
+ *   With state.perspective, colour (and u, v later) is interpolated as c/w and 1/w, divided
+ *   every 8 pixels (fewer where 1/w changes by more than 1/16 along a run) with linear
+ *   steps between: within 2 of the exact value in the tests. With state.wbuffer the stored
+ *   depth is (w - near) / (far - near) * 65535 (fx_set_wbuffer_range), from the same runs:
+ *   within 24 units of 65535 in the tests.
+ * - Blending reads the destination back in the target format: alpha
+ *   round((s a + d (255 - a)) / 255) (a = 255 gives s, a = 0 gives d), additive
+ *   min(255, s + d).
+ * Lines (fx_raster_line): Bresenham from the pixel containing v0 (floor(x / 16),
+ * floor(y / 16)) towards the pixel containing v1, stepping the minor axis when the error
+ * reaches 1/2, drawing every pixel up to but NOT including the end pixel (a line inside one
+ * pixel draws nothing); colour and depth linear along the major axis; depth test and
+ * blending apply. Points (fx_raster_point): the pixels whose centres lie in the size x size
+ * square centred on the vertex, in its colour and depth.
  */
 #ifndef FIXEL_FX_RENDER_H
 #define FIXEL_FX_RENDER_H
@@ -79,6 +118,8 @@ typedef enum fx_blend { FX_BLEND_OFF = 0, FX_BLEND_ALPHA, FX_BLEND_ADD } fx_blen
 typedef enum fx_cull { FX_CULL_NONE = 0, FX_CULL_BACK, FX_CULL_FRONT } fx_cull;
 typedef enum fx_shade { FX_SHADE_GOURAUD = 0, FX_SHADE_FLAT } fx_shade;
 
+/* Which specialised span loop draws a state is chosen once per fx_set_state() (see
+ * fixel/fx_context.h for the FX_CONFIG_* switches that leave loops out). */
 typedef struct fx_state {
     uint8_t depth_test;      /* 0: no test, no write */
     uint8_t depth_func;      /* fx_depth_func, default FX_DEPTH_LEQUAL (the seed's x <= D) */
