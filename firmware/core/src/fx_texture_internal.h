@@ -1,0 +1,200 @@
+/*
+ * fx_texture_internal.h — texel decoding, wrap, filter weights and LOD maths shared by the
+ * reference sampler (fx_texture.c) and the textured span loops (not public API). The
+ * definitions are those of fixel/fx_texture.h.
+ */
+#ifndef FIXEL_FX_TEXTURE_INTERNAL_H
+#define FIXEL_FX_TEXTURE_INTERNAL_H
+
+#include <stdint.h>
+
+#include "fixel/fx_texture.h"
+
+/* round(65536 log2(1 + i/32)), i = 0..32 (fx_texture.c). */
+extern const uint32_t fx__tex_log2_table[33];
+
+static inline int fx__tex_lw(const fx_texture *t, int l)
+{
+    return t->log2_w > l ? t->log2_w - l : 0;
+}
+static inline int fx__tex_lh(const fx_texture *t, int l)
+{
+    return t->log2_h > l ? t->log2_h - l : 0;
+}
+
+/* GL wrap of integer texel index i on an axis of 2^n texels. */
+static inline int fx__tex_wrap(int wrap, int i, int n)
+{
+    int w = 1 << n;
+    if (wrap == FX_WRAP_CLAMP)
+        return i < 0 ? 0 : i >= w ? w - 1 : i;
+    if (wrap == FX_WRAP_MIRROR) /* i mod 2w; the upper half reflected: ~m & (w - 1) */
+        return (i & w) ? (~i & (w - 1)) : (i & (w - 1));
+    return i & (w - 1);
+}
+
+static inline unsigned fx__tex_u16(const uint8_t *p)
+{
+    return (unsigned)p[0] | ((unsigned)p[1] << 8);
+}
+
+static inline unsigned fx__tex_rep5(unsigned c5)
+{
+    return (c5 << 3) | (c5 >> 2);
+}
+
+static inline void fx__tex_palette(const fx_texture *t, unsigned i, uint8_t rgba[4])
+{
+    rgba[0] = t->palette[3 * i];
+    rgba[1] = t->palette[3 * i + 1];
+    rgba[2] = t->palette[3 * i + 2];
+    rgba[3] = t->palette_alpha ? t->palette_alpha[i] : 255;
+}
+
+/* The raw texel index (I8 / I4) at (x, y) of level l. */
+static inline unsigned fx__tex_index(const fx_texture *t, int l, int x, int y)
+{
+    const uint8_t *p = (const uint8_t *)t->level[l];
+    int lw = fx__tex_lw(t, l);
+    if (t->format == FX_TEX_I4) {
+        int rowb = lw ? 1 << (lw - 1) : 1;
+        unsigned b = p[(size_t)y * (size_t)rowb + (size_t)(x >> 1)];
+        return (x & 1) ? b >> 4 : b & 15;
+    }
+    return p[((size_t)y << lw) + (size_t)x];
+}
+
+/* Decoded RGBA8 of texel (x, y) of level l (in range). */
+static inline void fx__tex_texel(const fx_texture *t, int l, int x, int y, uint8_t rgba[4])
+{
+    const uint8_t *p = (const uint8_t *)t->level[l];
+    size_t o = ((size_t)y << fx__tex_lw(t, l)) + (size_t)x;
+    unsigned v;
+    switch (t->format) {
+    case FX_TEX_RGB565:
+        v = fx__tex_u16(p + 2 * o);
+        rgba[0] = (uint8_t)fx__tex_rep5(v >> 11);
+        rgba[1] = (uint8_t)((((v >> 5) & 63) << 2) | (((v >> 5) & 63) >> 4));
+        rgba[2] = (uint8_t)fx__tex_rep5(v & 31);
+        rgba[3] = 255;
+        return;
+    case FX_TEX_ARGB1555:
+        v = fx__tex_u16(p + 2 * o);
+        rgba[0] = (uint8_t)fx__tex_rep5((v >> 10) & 31);
+        rgba[1] = (uint8_t)fx__tex_rep5((v >> 5) & 31);
+        rgba[2] = (uint8_t)fx__tex_rep5(v & 31);
+        rgba[3] = (v & 0x8000u) ? 255 : 0;
+        return;
+    case FX_TEX_ARGB4444:
+        v = fx__tex_u16(p + 2 * o);
+        rgba[0] = (uint8_t)(((v >> 8) & 15) * 17);
+        rgba[1] = (uint8_t)(((v >> 4) & 15) * 17);
+        rgba[2] = (uint8_t)((v & 15) * 17);
+        rgba[3] = (uint8_t)((v >> 12) * 17);
+        return;
+    case FX_TEX_L8:
+        rgba[0] = rgba[1] = rgba[2] = p[o];
+        rgba[3] = 255;
+        return;
+    default: /* I8, I4 */
+        fx__tex_palette(t, fx__tex_index(t, l, x, y), rgba);
+        return;
+    }
+}
+
+/* Bilinear mix of four 8-bit values, weights fx, fy in 0..255 (of 256). */
+static inline unsigned fx__tex_bilerp(unsigned c00, unsigned c10, unsigned c01, unsigned c11,
+                                      unsigned fx, unsigned fy)
+{
+    unsigned top = c00 * (256 - fx) + c10 * fx, bot = c01 * (256 - fx) + c11 * fx;
+    return (top * (256 - fy) + bot * fy + 32768u) >> 16;
+}
+
+/* Nearest-MIP level for lambda (Q8.8) > 0: ceil(lambda + 1/2) - 1, clamped to last. */
+static inline int fx__tex_level_nearest(int32_t lod, int last)
+{
+    int l;
+    if (lod <= 128)
+        return 0;
+    l = (int)((lod + 128 + 255) >> 8) - 1;
+    return l > last ? last : l;
+}
+
+static inline int fx__tex_bitlen64(uint64_t v)
+{
+    int n = 0;
+    if (v >> 32) { v >>= 32; n += 32; }
+    if (v >> 16) { v >>= 16; n += 16; }
+    if (v >> 8) { v >>= 8; n += 8; }
+    if (v >> 4) { v >>= 4; n += 4; }
+    if (v >> 2) { v >>= 2; n += 2; }
+    if (v >> 1) { v >>= 1; n += 1; }
+    return n + (int)v;
+}
+
+/* log2(x / 65536) in Q8.8, x > 0 (x == 0 gives a very negative value): the integer part
+ * from the bit length, the fraction from the table with linear interpolation on the next
+ * 13 bits (error below 1/1000 of a level before the final rounding down to 1/256). */
+static inline int32_t fx__tex_log2_q8(uint64_t x)
+{
+    int bl, i;
+    uint32_t m, f, t;
+    if (!x)
+        return -(64 << 8);
+    bl = fx__tex_bitlen64(x) - 1;
+    m = bl >= 13 ? (uint32_t)(x >> (bl - 13)) & 0x1FFFu : (uint32_t)(x << (13 - bl)) & 0x1FFFu;
+    i = (int)(m >> 8);
+    f = m & 255u;
+    t = fx__tex_log2_table[i] + (((fx__tex_log2_table[i + 1] - fx__tex_log2_table[i]) * f) >> 8);
+    return (int32_t)(bl - 16) * 256 + (int32_t)(t >> 8);
+}
+
+/* lambda (Q8.8) from the squared texel-space lengths of the derivative vectors d/dx and
+ * d/dy, given as len2 = (dU^2 + dV^2) with dU, dV in Q16.16 texels per pixel, each scaled
+ * down by 2^shift (so the true squared length is len2 * 4^shift): log2 rho = (log2 len2
+ * + 2 shift) / 2, relative to Q16.16. */
+static inline int32_t fx__tex_lambda(uint64_t len2x, uint64_t len2y, int shift)
+{
+    uint64_t m = len2x > len2y ? len2x : len2y;
+    /* log2 of m as Q32.32 (squared Q16.16), via the Q16.16 function: log2(m / 2^32) */
+    int32_t l2 = fx__tex_log2_q8(m) - 16 * 256; /* fx__tex_log2_q8 assumes 2^16 = 1 */
+    return (l2 + 2 * shift * 256) >> 1;
+}
+
+/* The colour-map row for a light level 0..255: fx_colormap_row() of fx_palette.h,
+ * round(level (rows - 1) / 255) without a divide (rows 2..256). */
+static inline unsigned fx__tex_cmap_row(unsigned level, unsigned rows)
+{
+    unsigned x = level * (rows - 1u) + 128u;
+    return (x + (x >> 8)) >> 8;
+}
+
+/* A run of textured pixels (one span, or one perspective chunk of it): values at the
+ * first pixel and per-pixel steps. Colour and depth as fx_span (Q8.16 / Q16.16 + 1/2);
+ * u, v level-0 texel coordinates Q16.16 (modulo 2^32); lod lambda Q8.8; level the MIP
+ * level the nearest-MIP and single-level loops use. */
+typedef struct fx_tex_run {
+    uint8_t *color;
+    uint16_t *depth; /* NULL: no depth test */
+    int n, x, y;
+    uint32_t z, r, g, b, a, dz, dr, dg, db, da;
+    uint32_t u, v, du, dv;
+    int32_t lod;
+    int level;
+    const fx_context *ctx;
+} fx_tex_run;
+
+typedef void (*fx_tex_run_fn)(const fx_tex_run *r);
+
+#if FX_CONFIG_TEXTURE
+/* The textured triangle (fx_raster_tex.c); fx__draw_triangle hands over when a texture
+ * is bound. */
+void fx__draw_triangle_tex(fx_context *ctx, const fx_state *st, const fx_raster_vertex *v0,
+                           const fx_raster_vertex *v1, const fx_raster_vertex *v2, int64_t area);
+/* The specialised loop for the context's state and texture, or NULL (generic). */
+fx_tex_run_fn fx__tex_select(const fx_context *ctx, const fx_state *st, int filter_base);
+/* The generic loop: every format, state and filter (fx_span_tex_generic.c). */
+void fx__tex_run_generic(const fx_tex_run *r);
+#endif
+
+#endif
