@@ -1,0 +1,371 @@
+// test_texture_raster.cpp — textured triangles through the span loops: the specialised
+// loops equal the generic (reference-sampler) loop bit for bit; texel coordinates against
+// the exact perspective formula in double (N = 1 exact, 8 / 16 / affine measured and
+// bounded); an aligned quad equals fx_texture_sample per pixel; alpha test (glTF MASK)
+// and blending with texture x vertex alpha; MIP level choice on planes tilted at known
+// angles against the analytic lambda.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include "fixel/fx_texture.h"
+#include "unit/raster_util.h"
+
+namespace {
+
+fx32 F(double x) { return (fx32)std::lround(x * 65536.0); }
+
+struct Vtx {
+    double x, y, w, u, v;
+    uint8_t r = 255, g = 255, b = 255, a = 255;
+};
+using Tri = std::array<Vtx, 3>;
+
+fx_raster_vertex toV(const Vtx &p) {
+    fx_raster_vertex v = rt::V((int32_t)std::lround(p.x * 16), (int32_t)std::lround(p.y * 16), p.r,
+                               p.g, p.b, p.a, 0, F(p.w));
+    v.u = F(p.u);
+    v.v = F(p.v);
+    return v;
+}
+
+// Exact perspective-correct (u, v) at pixel centre (px, py) of a triangle (snapped
+// positions), and whether the pixel is covered.
+bool exact_uv(const Tri &t, int px, int py, double x, double y, double &u, double &v) {
+    fx_raster_vertex a = toV(t[0]), b = toV(t[1]), c = toV(t[2]);
+    if (!rt::covers(a, b, c, px, py))
+        return false;
+    double X[3] = {a.x / 16.0, b.x / 16.0, c.x / 16.0}, Y[3] = {a.y / 16.0, b.y / 16.0, c.y / 16.0};
+    double area = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
+    double l1 = ((x - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (y - Y[0])) / area;
+    double l2 = ((X[1] - X[0]) * (y - Y[0]) - (x - X[0]) * (Y[1] - Y[0])) / area;
+    double l0 = 1 - l1 - l2, L[3] = {l0, l1, l2};
+    double q = 0, uq = 0, vq = 0;
+    for (int i = 0; i < 3; i++) {
+        double w = t[i].w;
+        q += L[i] / w;
+        uq += L[i] * t[i].u / w;
+        vq += L[i] * t[i].v / w;
+    }
+    u = uq / q;
+    v = vq / q;
+    return true;
+}
+
+constexpr int W = 128, H = 128;
+
+struct Render {
+    rt::Target tg{W, H, H, FX_FMT_RGB565_LE};
+    std::vector<uint16_t> px;
+    void run(const std::vector<Tri> &tris, const fx_texture *tex, const fx_sampler *s,
+             const fx_state &st) {
+        fx_set_state(&tg.ctx, &st);
+        fx_set_clear_color(&tg.ctx, 10, 20, 30);
+        EXPECT_EQ(fx_bind_texture(&tg.ctx, tex, s), FX_OK);
+        tg.run([&](fx_context *ctx) {
+            for (const Tri &t : tris) {
+                fx_raster_vertex a = toV(t[0]), b = toV(t[1]), c = toV(t[2]);
+                fx_raster_triangle(ctx, &a, &b, &c);
+            }
+        });
+        px.resize(W * H);
+        for (int y = 0; y < H; y++)
+            for (int x = 0; x < W; x++)
+                px[y * W + x] = tg.px16(x, y);
+        EXPECT_TRUE(tg.guards_ok());
+    }
+};
+
+fx_state state(int persp_step, int env = FX_TEXENV_REPLACE) {
+    fx_state st;
+    fx_state_default(&st);
+    st.depth_test = 0;
+    st.persp_step = (uint8_t)persp_step;
+    st.texenv = (uint8_t)env;
+    return st;
+}
+
+fx_sampler sampler(int filter, int wrap = FX_WRAP_REPEAT, int reference = 0) {
+    fx_sampler s{};
+    s.wrap_u = s.wrap_v = (uint8_t)wrap;
+    s.filter = (uint8_t)filter;
+    s.reference = (uint8_t)reference;
+    return s;
+}
+
+// A unit quad tilted by theta about the horizontal axis, seen by a pinhole camera
+// (focal f px, centre of the 128 x 128 frame), u and v repeating `rep` times across it.
+std::vector<Tri> tilted_quad(double theta_deg, double rep, double D = 3.0, double f = 60.0) {
+    double th = theta_deg * M_PI / 180;
+    auto P = [&](double s, double t) {
+        double X = s, Y = t * std::cos(th), Z = -D - t * std::sin(th);
+        Vtx p;
+        p.x = 64 + f * X / -Z;
+        p.y = 64 - f * Y / -Z;
+        p.w = -Z;
+        p.u = (s + 1) / 2 * rep;
+        p.v = (1 - t) / 2 * rep;
+        return p;
+    };
+    Vtx a = P(-1, -1), b = P(1, -1), c = P(1, 1), d = P(-1, 1);
+    return {Tri{a, b, c}, Tri{a, c, d}};
+}
+
+// 32 x 32 RGB565 texture whose texel (x, y) is r5 = x, g6 = 2 y: the pixel tells the texel.
+struct CodeTexture {
+    uint16_t t[32 * 32];
+    fx_texture tex{};
+    CodeTexture() {
+        for (int y = 0; y < 32; y++)
+            for (int x = 0; x < 32; x++)
+                t[y * 32 + x] = (uint16_t)((x << 11) | ((2 * y) << 5) | 7);
+        EXPECT_EQ(fx_texture_init(&tex, FX_TEX_RGB565, 32, 32, t, nullptr), FX_OK);
+    }
+};
+
+int wrap32(int i) { return ((i % 32) + 32) % 32; }
+int cdist(int a, int b) {  // distance on the 32-periodic axis
+    int d = std::abs(a - b) % 32;
+    return d > 16 ? 32 - d : d;
+}
+
+}  // namespace
+
+TEST(TextureRaster, SpecialisedLoopsEqualTheReferenceLoop) {
+    CodeTexture ct;
+    int tested = 0;
+    for (int filter : {FX_FILTER_NEAREST, FX_FILTER_BILINEAR})
+        for (int step : {0, 1, 8, 16})
+            for (int env : {FX_TEXENV_MODULATE, FX_TEXENV_REPLACE})
+                for (int blend : {FX_BLEND_OFF, FX_BLEND_ALPHA})
+                    for (int depth : {0, 1})
+                        for (int wrap : {FX_WRAP_REPEAT, FX_WRAP_CLAMP, FX_WRAP_MIRROR}) {
+                            auto tris = tilted_quad(60, 2.5);
+                            for (Tri &t : tris)
+                                for (int k = 0; k < 3; k++)
+                                    t[k].r = (uint8_t)(80 + 60 * k), t[k].a = (uint8_t)(100 + 70 * k),
+                                    t[k].u -= 0.7;
+                            fx_state st = state(step, env);
+                            st.blend = (uint8_t)blend;
+                            st.depth_test = (uint8_t)depth;
+                            fx_sampler fast = sampler(filter, wrap, 0), ref = sampler(filter, wrap, 1);
+                            Render a, b;
+                            a.run(tris, &ct.tex, &fast, st);
+                            b.run(tris, &ct.tex, &ref, st);
+                            ASSERT_EQ(a.px, b.px) << "filter " << filter << " step " << step
+                                                  << " env " << env << " blend " << blend
+                                                  << " depth " << depth << " wrap " << wrap;
+                            tested++;
+                        }
+    EXPECT_EQ(tested, 2 * 4 * 2 * 2 * 2 * 3);
+}
+
+TEST(TextureRaster, TexelCoordinatesAgainstExactPerspective) {
+    CodeTexture ct;
+    fx_sampler s = sampler(FX_FILTER_NEAREST);
+    for (double theta : {30.0, 60.0, 75.0}) {
+        auto tris = tilted_quad(theta, 3.0, 3.0, 100.0);
+        for (int step : {1, 8, 16, 0}) {
+            Render R;
+            R.run(tris, &ct.tex, &s, state(step));
+            int n = 0, off = 0, far = 0, maxd = 0;
+            for (int y = 0; y < H; y++)
+                for (int x = 0; x < W; x++) {
+                    double u, v;
+                    bool in = false;
+                    for (const Tri &t : tris)
+                        if (exact_uv(t, x, y, x + 0.5, y + 0.5, u, v)) {
+                            in = true;
+                            break;
+                        }
+                    if (!in)
+                        continue;
+                    n++;
+                    uint16_t p = R.px[y * W + x];
+                    int tx = p >> 11, ty = ((p >> 5) & 63) >> 1;
+                    double U = u * 32, V = v * 32;
+                    int ex = wrap32((int)std::floor(U)), ey = wrap32((int)std::floor(V));
+                    int d = std::max(cdist(tx, ex), cdist(ty, ey));
+                    maxd = std::max(maxd, d);
+                    if (d) {
+                        off++;
+                        // at N = 1 a mismatch is allowed only within 1/256 texel of a boundary
+                        double bu = std::fabs(U - std::round(U)), bv = std::fabs(V - std::round(V));
+                        if (std::min(bu, bv) > 1.0 / 256)
+                            far++;
+                    }
+                }
+            std::printf("tilt %2.0f deg persp_step %2d: %d px, %d with another texel (%.2f %%), "
+                        "%d not at a texel boundary, max %d texel(s)\n",
+                        theta, step, n, off, 100.0 * off / n, far, maxd);
+            ASSERT_GT(n, 1000);
+            if (step == 1) {
+                EXPECT_EQ(far, 0);
+                EXPECT_LE(maxd, 1);
+            } else if (step == 8) {
+                EXPECT_LE(maxd, 1);
+                EXPECT_LT(off, n / 10);
+            } else if (step == 16) {
+                EXPECT_LE(maxd, 2);
+                EXPECT_LT(off, n / 4);
+            } else {
+                EXPECT_GT(off, n / 20);  // affine is visibly wrong on a tilted plane
+            }
+        }
+    }
+}
+
+TEST(TextureRaster, AlignedQuadEqualsTheReferenceSampler) {
+    // 64 x 64 px quad, u, v 0..1 over a 32 x 32 texture: U = (x + 1/2) / 2 texels exactly.
+    uint8_t l8[32 * 32];
+    for (int i = 0; i < 32 * 32; i++)
+        l8[i] = (uint8_t)((i * 73) ^ (i >> 3));
+    fx_texture tex;
+    ASSERT_EQ(fx_texture_init(&tex, FX_TEX_L8, 32, 32, l8, nullptr), FX_OK);
+    Vtx a{16, 16, 1, 0, 0}, b{80, 16, 1, 1, 0}, c{80, 80, 1, 1, 1}, d{16, 80, 1, 0, 1};
+    std::vector<Tri> tris = {Tri{a, b, c}, Tri{a, c, d}};
+    for (int filter : {FX_FILTER_NEAREST, FX_FILTER_BILINEAR})
+        for (int step : {0, 1, 8}) {
+            fx_sampler s = sampler(filter);
+            Render R;
+            R.run(tris, &tex, &s, state(step));
+            int bad = 0;
+            for (int y = 16; y < 80; y++)
+                for (int x = 16; x < 80; x++) {
+                    uint8_t c4[4];
+                    fx_texture_sample(&tex, &s, F((x - 16 + 0.5) / 64), F((y - 16 + 0.5) / 64), 0, c4);
+                    uint16_t want = (uint16_t)(((c4[0] >> 3) << 11) | ((c4[1] >> 2) << 5) | (c4[2] >> 3));
+                    bad += R.px[y * W + x] != want;
+                }
+            EXPECT_EQ(bad, 0) << "filter " << filter << " step " << step;
+        }
+}
+
+TEST(TextureRaster, AlphaTestMaskAndBlendWithVertexAlpha) {
+    // 2 x 1 ARGB1555: texel 0 opaque red, texel 1 transparent green.
+    const uint8_t t1555[4] = {0x00, 0xFC, 0xE0, 0x03};
+    fx_texture tex;
+    ASSERT_EQ(fx_texture_init(&tex, FX_TEX_ARGB1555, 2, 1, t1555, nullptr), FX_OK);
+    fx_sampler s = sampler(FX_FILTER_NEAREST, FX_WRAP_CLAMP);
+    Vtx a{0, 0, 1, 0, 0}, b{64, 0, 1, 1, 0}, c{64, 8, 1, 1, 1}, d{0, 8, 1, 0, 1};
+    std::vector<Tri> tris = {Tri{a, b, c}, Tri{a, c, d}};
+    fx_state st = state(0, FX_TEXENV_MODULATE);
+    st.depth_test = 1;
+    st.alpha_test = 1;
+    st.alpha_ref = 128;
+    Render R;
+    R.run(tris, &tex, &s, st);
+    uint16_t bg = (uint16_t)(((10 >> 3) << 11) | ((20 >> 2) << 5) | (30 >> 3));
+    for (int x = 0; x < 64; x++) {
+        uint16_t want = x < 32 ? 0xF800 : bg;  // the transparent half is cut out
+        EXPECT_EQ(R.px[4 * W + x], want) << x;
+        uint16_t dz = ((uint16_t *)(void *)R.tg.depth.data())[4 * W + x];
+        EXPECT_EQ(dz, x < 32 ? 0 : 0xFFFF) << "depth written only where kept, x " << x;
+    }
+    // BLEND: ARGB4444 texel a = 8 (136) x vertex alpha 128 -> 68 over the background
+    const uint8_t t4444[2] = {0xF0, 0x80};  // a 8, r 0, g 15, b 0
+    ASSERT_EQ(fx_texture_init(&tex, FX_TEX_ARGB4444, 1, 1, t4444, nullptr), FX_OK);
+    for (Tri &t : tris)
+        for (Vtx &v : t)
+            v.a = 128;
+    st.alpha_test = 0;
+    st.blend = FX_BLEND_ALPHA;
+    Render B;
+    B.run(tris, &tex, &s, st);
+    unsigned ta = (136 * 128 + 127) / 255;  // round(136 * 128 / 255) = 68
+    EXPECT_EQ(ta, 68u);
+    // the background (10, 20, 30) as stored in RGB565 and read back: 8, 20, 24
+    const unsigned br = 8, bgc = 20, bb = 24;
+    auto mix = [&](unsigned s_, unsigned d_) { return (2 * (s_ * ta + d_ * (255 - ta)) + 255) / 510; };
+    unsigned rr = mix(0, br), gg = mix(255, bgc), bl = mix(0, bb);
+    uint16_t want = (uint16_t)(((rr >> 3) << 11) | ((gg >> 2) << 5) | (bl >> 3));
+    for (int x = 0; x < 64; x++)
+        EXPECT_EQ(B.px[4 * W + x], want) << x;
+}
+
+TEST(TextureRaster, MipLevelOnTiltedPlanesMatchesAnalyticLambda) {
+    static uint8_t l0[64 * 64];
+    std::vector<uint8_t> chain(fx_texture_mip_bytes(FX_TEX_L8, 64, 64));
+    fx_texture tex;
+    ASSERT_EQ(fx_texture_init(&tex, FX_TEX_L8, 64, 64, l0, nullptr), FX_OK);
+    ASSERT_EQ(fx_texture_build_mips(&tex, chain.data(), chain.size()), FX_OK);
+    for (int l = 0; l < tex.levels; l++) {
+        int side = 64 >> l;
+        std::memset((void *)tex.level[l], 40 * l, (size_t)side * side);
+    }
+    fx_sampler s = sampler(FX_FILTER_NEAREST_MIPMAP_NEAREST);
+    const int last = tex.levels - 1;
+    for (double theta : {0.0, 30.0, 60.0, 75.0}) {
+        auto tris = tilted_quad(theta, 6.0);
+        for (int step : {1, 8, 16, 0}) {
+            Render R;
+            R.run(tris, &tex, &s, state(step));
+            int n = 0, bad = 0;
+            double maxdev = 0;
+            for (int y = 0; y < H; y++)
+                for (int x = 0; x < W; x++) {
+                    const Tri *tri = nullptr;
+                    double u, v;
+                    for (const Tri &t : tris)
+                        if (exact_uv(t, x, y, x + 0.5, y + 0.5, u, v)) {
+                            tri = &t;
+                            break;
+                        }
+                    if (!tri)
+                        continue;
+                    // analytic derivatives of the exact mapping (central differences)
+                    double h = 1e-3, ux1, vx1, ux0, vx0, uy1, vy1, uy0, vy0;
+                    auto uvat = [&](double X, double Y, double &uu, double &vv) {
+                        fx_raster_vertex a = toV((*tri)[0]), b = toV((*tri)[1]), c = toV((*tri)[2]);
+                        (void)a, (void)b, (void)c;
+                        // the same barycentric formula without the coverage test
+                        double Xs[3], Ys[3];
+                        for (int i = 0; i < 3; i++)
+                            Xs[i] = std::lround((*tri)[i].x * 16) / 16.0, Ys[i] = std::lround((*tri)[i].y * 16) / 16.0;
+                        double area = (Xs[1] - Xs[0]) * (Ys[2] - Ys[0]) - (Xs[2] - Xs[0]) * (Ys[1] - Ys[0]);
+                        double l1 = ((X - Xs[0]) * (Ys[2] - Ys[0]) - (Xs[2] - Xs[0]) * (Y - Ys[0])) / area;
+                        double l2 = ((Xs[1] - Xs[0]) * (Y - Ys[0]) - (X - Xs[0]) * (Ys[1] - Ys[0])) / area;
+                        double L[3] = {1 - l1 - l2, l1, l2}, q = 0, uq = 0, vq = 0;
+                        for (int i = 0; i < 3; i++) {
+                            double w = std::lround((*tri)[i].w * 65536) / 65536.0;
+                            q += L[i] / w;
+                            uq += L[i] * (*tri)[i].u / w;
+                            vq += L[i] * (*tri)[i].v / w;
+                        }
+                        uu = uq / q, vv = vq / q;
+                    };
+                    double cx = x + 0.5, cy = y + 0.5;
+                    uvat(cx + h, cy, ux1, vx1);
+                    uvat(cx - h, cy, ux0, vx0);
+                    uvat(cx, cy + h, uy1, vy1);
+                    uvat(cx, cy - h, uy0, vy0);
+                    double dudx = (ux1 - ux0) / (2 * h) * 64, dvdx = (vx1 - vx0) / (2 * h) * 64;
+                    double dudy = (uy1 - uy0) / (2 * h) * 64, dvdy = (vy1 - vy0) / (2 * h) * 64;
+                    double rho = std::max(std::hypot(dudx, dvdx), std::hypot(dudy, dvdy));
+                    double lam = std::log2(rho);
+                    if (lam < 0.6 || lam > last - 0.6)
+                        continue;  // clamped ranges: nothing to choose
+                    n++;
+                    int level = (int)std::lround((R.px[y * W + x] >> 11 << 3) / 40.0);
+                    double dev = std::fabs(level - lam);
+                    maxdev = std::max(maxdev, dev);
+                    if (dev > 0.5 + 0.02)
+                        bad++;
+                }
+            std::printf("tilt %2.0f deg persp_step %2d: %d px in 0.6 <= lambda <= %.1f, "
+                        "max |level - lambda| %.3f, %d beyond 0.52\n",
+                        theta, step, n, last - 0.6, maxdev, bad);
+            if (n == 0)
+                continue;
+            if (step == 1 || theta == 0.0) {
+                EXPECT_EQ(bad, 0) << "tilt " << theta << " step " << step;
+            } else if (step != 0) {
+                EXPECT_LE(maxdev, 0.5 + 0.25) << "tilt " << theta << " step " << step;
+            }
+        }
+    }
+}
