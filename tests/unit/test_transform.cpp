@@ -352,13 +352,29 @@ TEST(FxMat, PerspectiveDivideAndViewport)
 TEST(FxMat, InverseAgainstGlm)
 {
     Gen g(17);
-    ErrorTracker ea("fx_mat4_inverse(affine)", 1.0), eg("fx_mat4_inverse(general)", 1.0),
-        en("fx_mat4_normal_matrix", 1.0);
+    ErrorTracker ea("fx_mat4_inverse(affine 3x3)", 0.51), et("fx_mat4_inverse(affine translation)", 1.0),
+        eg("fx_mat4_inverse(general)", 1.0), en("fx_mat4_normal_matrix", 0.51);
     for (int i = 0; i < kN; i++) {
         fx_mat4 m = rand_affine(g), inv;
+        if (i & 1) {   // far translations too
+            m.m[12] = g.fx(-3000, 3000);
+            m.m[13] = g.fx(-3000, 3000);
+            m.m[14] = g.fx(-3000, 3000);
+        }
         ASSERT_EQ(fx_mat4_inverse(&inv, &m), 1);
         glm::dmat4 gi = glm::inverse(G(m));
-        ea.check_err(mat_err(inv, gi), "affine");
+        double e3 = 0, amax = 0, tmax = 0;
+        for (int c = 0; c < 3; c++)
+            for (int r = 0; r < 3; r++) {
+                e3 = std::max(e3, std::fabs(inv.m[c * 4 + r] - gi[c][r] * kOne));
+                amax = std::max(amax, std::fabs(gi[c][r]));
+            }
+        for (int r = 0; r < 3; r++) tmax = std::max(tmax, std::fabs(G(m)[3][r]));
+        ea.check_err(e3, "affine 3x3");
+        double tb = 0.5 + 3 * tmax * amax * std::exp2(-15);   // the header's translation bound
+        for (int r = 0; r < 3; r++) et.check_err(std::fabs(inv.m[12 + r] - gi[3][r] * kOne) / tb, "translation (units of bound)");
+        EXPECT_EQ(inv.m[3] | inv.m[7] | inv.m[11], 0);
+        EXPECT_EQ(inv.m[15], FX_ONE);
         fx_mat4 nm;
         ASSERT_EQ(fx_mat4_normal_matrix(&nm, &m), 1);
         glm::dmat3 gn = glm::transpose(glm::inverse(glm::dmat3(G(m))));

@@ -77,7 +77,9 @@ static int log2_64(uint64_t u)
 /* Multiplies v by 2^k (k > 0, exact) or divides it by 2^-k (floor). */
 static int64_t shift_by(int64_t v, int k)
 {
-    return k >= 0 ? v * ((int64_t)1 << k) : v >> -k;
+    /* the unsigned shift is the exact product here (callers keep the result in range)
+     * and, unlike a multiply by 2^k, costs no library call on Cortex-M0+ */
+    return k >= 0 ? (int64_t)((uint64_t)v << k) : v >> -k;
 }
 
 /* For u != 0: shifts u left by *s to m in [2^31, 2^32) and returns 2^62 / m in Q30
@@ -200,7 +202,7 @@ uint64_t fx_isqrt64_round(uint64_t n)
 {
     uint64_t r = fx_isqrt64(n);
     /* (r + 1/2)^2 = r^2 + r + 1/4: round up when n > r^2 + r. */
-    return (n - r * r > r) ? r + 1 : r;
+    return (n - fx_umul64((uint32_t)r, (uint32_t)r) > r) ? r + 1 : r;
 }
 
 fx32 fx_sqrt(fx32 a)
@@ -416,14 +418,13 @@ fx32 fx_lerp(fx32 a, fx32 b, fx32 t)
 
 int fx_normalize_n(const int64_t *v, int n, int32_t *out, int frac_bits)
 {
-    int64_t c[4];
+    int32_t c[4];
     uint64_t m = 0, sum = 0, r;
     int i, sh;
     for (i = 0; i < n; i++) {
         uint64_t u = v[i] < 0 ? 0u - (uint64_t)v[i] : (uint64_t)v[i];
         if (u > m)
             m = u;
-        c[i] = v[i];
     }
     if (m == 0) {
         for (i = 0; i < n; i++)
@@ -431,12 +432,14 @@ int fx_normalize_n(const int64_t *v, int n, int32_t *out, int frac_bits)
         return 0;
     }
     /* Scale so the largest component is in [2^29, 2^30): the sum of squares of up
-     * to four stays below 2^62 and its root R is in [2^29, 2^31). */
+     * to four stays below 2^62 and its root R is in [2^29, 2^31]. */
     sh = 29 - log2_64(m);
     for (i = 0; i < n; i++)
-        c[i] = shift_by(c[i], sh);
-    for (i = 0; i < n; i++)
-        sum += (uint64_t)fx_mul64((int32_t)c[i], (int32_t)c[i]);   /* |c| < 2^30 now */
+        c[i] = (int32_t)shift_by(v[i], sh);
+    for (i = 0; i < n; i++) {
+        uint32_t mag = c[i] < 0 ? 0u - (uint32_t)c[i] : (uint32_t)c[i];
+        sum += fx_umul64(mag, mag);
+    }
     r = fx_isqrt64_round(sum);
     /* c / R * 2^frac with 1/R from the reciprocal table (no 64-bit divide):
      * rq = 2^62 / (R * 2^s), so c / R * 2^frac = c * rq / 2^(62 - frac - s). R has its
@@ -446,7 +449,7 @@ int fx_normalize_n(const int64_t *v, int n, int32_t *out, int frac_bits)
         uint32_t rq = fx_recip_q30((uint32_t)r, &s);
         osh = 62 - frac_bits - s;
         for (i = 0; i < n; i++) {
-            uint32_t mag = c[i] < 0 ? (uint32_t)-c[i] : (uint32_t)c[i];   /* < 2^30 */
+            uint32_t mag = c[i] < 0 ? 0u - (uint32_t)c[i] : (uint32_t)c[i];   /* < 2^30 */
             uint32_t q = (uint32_t)((fx_umul64(mag, rq) + ((uint64_t)1 << (osh - 1))) >> osh);
             out[i] = c[i] < 0 ? -(int32_t)q : (int32_t)q;
         }

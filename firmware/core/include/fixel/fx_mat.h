@@ -64,9 +64,11 @@ fx_vec3 fx_mat4_mul_point3(const fx_mat4 *m, fx_vec3 p);
 fx_vec3 fx_mat4_mul_dir3(const fx_mat4 *m, fx_vec3 d);
 void fx_mat4_transpose(fx_mat4 *out, const fx_mat4 *m);
 /* Inverse. Returns 0 (out set to identity) when m is singular (determinant 0).
- * Affine m (last row 0 0 0 1) whose 3x3 elements are below 8.0: the exact adjugate and
- * determinant of the 3x3 in integers, then one rounding: <= 1 LSB per element, the
- * translation included. (Larger elements are first rounded to 19 significant bits.)
+ * Affine m (last row 0 0 0 1) whose 3x3 elements A are below 8.0: the exact adjugate and
+ * determinant of A in integers, A^-1 kept to 2^-31 relative, one rounding per element:
+ * the 3x3 part <= 0.51 LSB, the translation -A^-1 t <= 0.5 + 3 |t| |A^-1| 2^-15 LSB
+ * (|t|, |A^-1| largest magnitudes in real units; <= 1 LSB while |t| |A^-1| < 5000).
+ * (Larger elements of A are first rounded to 19 significant bits.)
  * General m: the same with 4x4 cofactors and the determinant rounded to 2^-37 of its
  * scale: <= 1 + 0.5 * |m| * |m^-1|^2 LSB (infinity norms, in real units).
  * Results beyond the fx32 range saturate. */
