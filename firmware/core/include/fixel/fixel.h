@@ -11,5 +11,6 @@
 #include "fixel/fx_render.h"
 #include "fixel/fx_context.h"
 #include "fixel/fx_pipeline.h"
+#include "fixel/fx_texture.h"
 
 #endif
