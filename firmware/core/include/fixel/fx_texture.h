@@ -58,8 +58,10 @@
  * In bin mode the texture bound when the frame is replayed is used for all textured
  * triangles of the frame (bindings are not recorded yet).
  *
- * Build switch FX_CONFIG_TEXTURE (default 1): 0 leaves all texturing out (binding is then a
- * no-op returning FX_ERR_FORMAT).
+ * Build switches: FX_CONFIG_TEXTURE (default 1): 0 leaves all texturing out (binding is
+ * then a no-op returning FX_ERR_FORMAT). FX_CONFIG_TEXTURE_SPANS (default 1): 0 leaves the
+ * specialised textured loops out (about 22 KB at -O2 on Cortex-M0+; fx_span_tex.c lists
+ * them) and draws everything through the generic textured loop (same pixels, slower).
  */
 #ifndef FIXEL_FX_TEXTURE_H
 #define FIXEL_FX_TEXTURE_H
@@ -72,6 +74,9 @@
 
 #ifndef FX_CONFIG_TEXTURE
 #define FX_CONFIG_TEXTURE 1
+#endif
+#ifndef FX_CONFIG_TEXTURE_SPANS
+#define FX_CONFIG_TEXTURE_SPANS 1
 #endif
 
 #ifdef __cplusplus
