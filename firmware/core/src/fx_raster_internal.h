@@ -120,6 +120,11 @@ static inline int64_t fx__floor_div64(int64_t n, int64_t d)
     int64_t q = n / d;
     return (n % d != 0 && n < 0) ? q - 1 : q;
 }
+static inline int32_t fx__floor_div32(int32_t n, int32_t d)
+{
+    int32_t q = n / d;
+    return (n % d != 0 && n < 0) ? q - 1 : q;
+}
 static inline int32_t fx__ceil16(int32_t n) /* ceil(n / 16) */
 {
     return (int32_t)((n + 15) >> 4);

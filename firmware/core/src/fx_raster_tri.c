@@ -45,16 +45,21 @@ typedef struct fx_tri {
 static void edge_init(fx_edge *E, const fx_raster_vertex *a, const fx_raster_vertex *b, int row)
 {
     int32_t dy = b->y - a->y, dx = b->x - a->x;
-    int64_t d = 16 * (int64_t)dy;
+    const int32_t d = 16 * dy, step = 16 * dx; /* |16 dx|, 16 dy <= 2^22 */
     int64_t m = (int64_t)(a->x - 8) * dy + (int64_t)(16 * row + 8 - a->y) * dx;
-    int64_t x = fx__floor_div64(m + d - 1, d);
-    int64_t step = 16 * (int64_t)dx;
-    int64_t q = fx__floor_div64(step, d);
+    int64_t x;
+    int32_t q = fx__floor_div32(step, d);
+    /* 32-bit divides where the numerator allows (the common case; cheaper on cores
+     * without a 64-bit divide) */
+    if (m > -((int64_t)1 << 30) && m < ((int64_t)1 << 30))
+        x = fx__floor_div32((int32_t)m + d - 1, d);
+    else
+        x = fx__floor_div64(m + d - 1, d);
     E->x = (int32_t)x;
     E->e = (int32_t)(x * d - m);
-    E->d = (int32_t)d;
-    E->q = (int32_t)q;
-    E->r = (int32_t)(step - q * d);
+    E->d = d;
+    E->q = q;
+    E->r = step - q * d;
 }
 
 /* One row down; returns 1 when x moved one further than q (the remainder carried). */
