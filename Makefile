@@ -33,6 +33,7 @@ include mk/core.mk
 include tests/tests.mk
 -include sim/sim.mk
 -include mk/apps.mk
+include mk/fuzz.mk
 -include mk/importer.mk
 
 BOOTSTRAP_STAMP := $(VENV)/.fixel-bootstrap

@@ -1,0 +1,232 @@
+/*
+ * fx_asset.c — fx_asset_open: the header, the CRC-32 and the section table
+ * (docs/asset-format.md sections 1.1-1.5). The records are checked by fx_asset_check.c.
+ *
+ * All size arithmetic is done so that it cannot wrap: an offset o and a length n lie in a
+ * container of size s exactly when o <= s && n <= s - o, and products of counts and sizes
+ * are formed in uint64_t (a u32 count times a small size cannot overflow 64 bits).
+ */
+#include <string.h>
+
+#include "fixel/fx_asset.h"
+#include "fixel/fx_crc32.h"
+#include "fx_asset_internal.h"
+
+const fxa_kind_info fxa_kinds[FX_ASSET_KIND_COUNT] = {
+    {{'S', 'T', 'R', 'S'}, 1},  {{'V', 'T', 'X', 'D'}, 1},  {{'I', 'M', 'G', 'D'}, 1},
+    {{'A', 'N', 'M', 'D'}, 1},  {{'M', 'E', 'S', 'H'}, 80}, {{'P', 'R', 'I', 'M'}, 48},
+    {{'M', 'R', 'P', 'H'}, 28}, {{'M', 'A', 'T', 'L'}, 48}, {{'T', 'E', 'X', 'R'}, 56},
+    {{'P', 'A', 'L', 'T'}, 12}, {{'C', 'M', 'A', 'P'}, 16}, {{'B', 'L', 'N', 'D'}, 12},
+    {{'N', 'O', 'D', 'E'}, 56}, {{'S', 'K', 'I', 'N'}, 16}, {{'A', 'N', 'I', 'M'}, 16},
+    {{'C', 'H', 'A', 'N'}, 8},  {{'S', 'A', 'M', 'P'}, 16}, {{'C', 'A', 'M', 'R'}, 24},
+};
+
+#define SECTION_FLAG_REQUIRED 0x1u
+#define SECTION_MIN_ALIGN 16u
+#define SECTION_MAX_ALIGN 4096u
+
+/* Header fields (spec 1.1). */
+enum {
+    H_MAGIC = 0, H_MAJOR = 4, H_MINOR = 6, H_CRC = 8, H_TOTAL = 12, H_HSIZE = 16,
+    H_COUNT = 18, H_ESIZE = 20
+};
+/* Section table entry fields (spec 1.2). */
+enum { E_TYPE = 0, E_OFFSET = 4, E_SIZE = 8, E_COUNT = 12, E_ITEM = 16, E_ALIGN = 18, E_FLAGS = 20 };
+
+static int kind_of(const uint8_t *fourcc)
+{
+    int k;
+    for (k = 0; k < FX_ASSET_KIND_COUNT; k++)
+        if (memcmp(fxa_kinds[k].fourcc, fourcc, 4) == 0)
+            return k;
+    return -1;
+}
+
+/* Header checks up to and including total_size <= size (spec 1.5 step 2). */
+static fx_asset_status check_header(const uint8_t *p, size_t size, uint32_t *table_end)
+{
+    uint32_t hsize, count, esize, total, end;
+    if (size < FX_ASSET_HEADER_SIZE)
+        return FX_ASSET_ERR_TRUNCATED;
+    if (p[0] != 'F' || p[1] != 'X' || p[2] != 'A' || p[3] != 'S')
+        return FX_ASSET_ERR_MAGIC;
+    if (fxa_u16(p, H_MAJOR) != FX_ASSET_VERSION_MAJOR)
+        return FX_ASSET_ERR_VERSION;
+    hsize = fxa_u16(p, H_HSIZE);
+    count = fxa_u16(p, H_COUNT);
+    esize = fxa_u16(p, H_ESIZE);
+    total = fxa_u32(p, H_TOTAL);
+    if (hsize < FX_ASSET_HEADER_SIZE || (hsize & 3u) || esize < FX_ASSET_ENTRY_SIZE ||
+        (esize & 3u) || count > FX_ASSET_MAX_SECTIONS)
+        return FX_ASSET_ERR_HEADER;
+    end = hsize + count * esize; /* <= 65535 + 64 * 65535: no wrap */
+    if (total < end)
+        return FX_ASSET_ERR_HEADER;
+    if (total > size)
+        return FX_ASSET_ERR_TRUNCATED;
+    *table_end = end;
+    return FX_ASSET_OK;
+}
+
+/* The CRC over [0, 8) and [12, total) (spec 1.3). */
+static fx_asset_status check_crc(const uint8_t *p, uint32_t total)
+{
+    uint32_t crc = fx_crc32(0, p, H_CRC);
+    crc = fx_crc32(crc, p + H_CRC + 4, total - (H_CRC + 4));
+    return crc == fxa_u32(p, H_CRC) ? FX_ASSET_OK : FX_ASSET_ERR_CRC;
+}
+
+/* One table entry: bounds, alignment, sizes; a known kind is recorded in *a. */
+static fx_asset_status check_entry(const uint8_t *p, const uint8_t *e, uint32_t table_end,
+                                   uint32_t total, fx_asset *a)
+{
+    uint32_t offset = fxa_u32(e, E_OFFSET), size = fxa_u32(e, E_SIZE);
+    uint32_t count = fxa_u32(e, E_COUNT), item = fxa_u16(e, E_ITEM);
+    uint32_t align = fxa_u16(e, E_ALIGN), flags = fxa_u16(e, E_FLAGS);
+    int kind = kind_of(e + E_TYPE);
+
+    if (offset > total || size > total - offset)
+        return FX_ASSET_ERR_BOUNDS;
+    if (offset < table_end)
+        return FX_ASSET_ERR_OVERLAP;
+    if (align < SECTION_MIN_ALIGN || align > SECTION_MAX_ALIGN || (align & (align - 1u)) ||
+        (offset & (align - 1u)))
+        return FX_ASSET_ERR_ALIGN;
+    if ((uint64_t)count * item != size)
+        return FX_ASSET_ERR_SECTION_SIZE;
+    if (kind < 0)
+        return (flags & SECTION_FLAG_REQUIRED) ? FX_ASSET_ERR_UNSUPPORTED : FX_ASSET_OK;
+    if (a->section[kind].data != NULL)
+        return FX_ASSET_ERR_DUPLICATE;
+    if (fxa_is_blob(kind) ? item != 1u : (item < fxa_kinds[kind].record_size || (item & 3u)))
+        return FX_ASSET_ERR_SECTION_SIZE;
+    a->section[kind].data = p + offset;
+    a->section[kind].count = count;
+    a->section[kind].stride = item;
+    return FX_ASSET_OK;
+}
+
+/* No two non-empty sections share a byte (n <= 64: the quadratic scan is at most 2016 pairs). */
+static fx_asset_status check_overlaps(const uint8_t *p, uint32_t hsize, uint32_t esize,
+                                      uint32_t n)
+{
+    uint32_t i, j;
+    for (i = 0; i < n; i++) {
+        const uint8_t *ei = p + hsize + i * esize;
+        uint32_t oi = fxa_u32(ei, E_OFFSET), si = fxa_u32(ei, E_SIZE);
+        if (si == 0)
+            continue;
+        for (j = i + 1; j < n; j++) {
+            const uint8_t *ej = p + hsize + j * esize;
+            uint32_t oj = fxa_u32(ej, E_OFFSET), sj = fxa_u32(ej, E_SIZE);
+            /* Both lie within the file, so o + s cannot wrap. */
+            if (sj != 0 && oi < oj + sj && oj < oi + si)
+                return FX_ASSET_ERR_OVERLAP;
+        }
+    }
+    return FX_ASSET_OK;
+}
+
+static fx_asset_status check_table(const uint8_t *p, uint32_t table_end, fx_asset *a)
+{
+    uint32_t hsize = fxa_u16(p, H_HSIZE), n = fxa_u16(p, H_COUNT), esize = fxa_u16(p, H_ESIZE);
+    uint32_t i;
+    for (i = 0; i < n; i++) {
+        fx_asset_status st = check_entry(p, p + hsize + i * esize, table_end, a->total_size, a);
+        if (st != FX_ASSET_OK)
+            return st;
+    }
+    return check_overlaps(p, hsize, esize, n);
+}
+
+fx_asset_status fx_asset_open_flags(const void *bytes, size_t size, unsigned flags,
+                                    fx_asset *asset)
+{
+    const uint8_t *p = (const uint8_t *)bytes;
+    uint32_t table_end = 0;
+    fx_asset a;
+    fx_asset_status st;
+
+    if (asset == NULL)
+        return FX_ASSET_ERR_ARG;
+    memset(asset, 0, sizeof *asset);
+    if (p == NULL)
+        return FX_ASSET_ERR_ARG;
+    if (((uintptr_t)p & 3u) != 0)
+        return FX_ASSET_ERR_ALIGN;
+    st = check_header(p, size, &table_end);
+    if (st != FX_ASSET_OK)
+        return st;
+    memset(&a, 0, sizeof a);
+    a.bytes = p;
+    a.total_size = fxa_u32(p, H_TOTAL);
+    a.version_major = (uint16_t)fxa_u16(p, H_MAJOR);
+    a.version_minor = (uint16_t)fxa_u16(p, H_MINOR);
+    a.crc32 = fxa_u32(p, H_CRC);
+    if (!(flags & FX_ASSET_OPEN_SKIP_CRC)) {
+        st = check_crc(p, a.total_size);
+        if (st != FX_ASSET_OK)
+            return st;
+    }
+    st = check_table(p, table_end, &a);
+    if (st == FX_ASSET_OK)
+        st = fxa_check_records(&a);
+    if (st == FX_ASSET_OK)
+        *asset = a;
+    return st;
+}
+
+fx_asset_status fx_asset_open(const void *bytes, size_t size, fx_asset *asset)
+{
+    return fx_asset_open_flags(bytes, size, 0u, asset);
+}
+
+const char *fx_asset_strerror(fx_asset_status status)
+{
+    static const char *const text[] = {
+        "ok",
+        "NULL argument",
+        "truncated: the buffer is shorter than the header or the asset's total size",
+        "not an .fxa asset (bad magic)",
+        "unsupported .fxa major version",
+        "inconsistent header (header size, table entry size or section count)",
+        "CRC-32 mismatch: the data is corrupted",
+        "a section or array lies outside its container",
+        "misaligned buffer, section or array",
+        "section size is not count x item size, or records too small",
+        "sections overlap each other or the header",
+        "a section type appears twice",
+        "an unknown section is marked required",
+        "a field holds a value outside its allowed range",
+        "a reference to a record that does not exist",
+        "bad primitive (mode, counts or attributes)",
+        "a vertex index is not below the vertex count",
+        "a joint index is not below the skin's joint count (or a bad skin)",
+        "joint weights of a vertex do not sum to 255",
+        "bad texture (format, size not a power of two up to 1024, or levels)",
+        "bad palette count, or a table entry beyond the palette",
+        "a node's parent does not come before it",
+        "bad animation (sampler, channel, key times or components)",
+        "bad string table or name offset",
+    };
+    int i = -(int)status;
+    if (i < 0 || i > -FX_ASSET_STATUS_MIN)
+        return "unknown fx_asset status";
+    return text[i];
+}
+
+uint32_t fx_asset_count(const fx_asset *asset, fx_asset_kind kind)
+{
+    unsigned k = (unsigned)kind; /* enums may be unsigned (short enums on ARM EABI) */
+    if (asset == NULL || k >= (unsigned)FX_ASSET_KIND_COUNT)
+        return 0;
+    return asset->section[k].count;
+}
+
+const char *fx_asset_name(const fx_asset *asset, uint32_t name_offset)
+{
+    if (asset == NULL || name_offset == FX_ASSET_NONE32 ||
+        name_offset >= asset->section[FX_ASSET_STRINGS].count)
+        return NULL;
+    return (const char *)asset->section[FX_ASSET_STRINGS].data + name_offset;
+}

@@ -1,0 +1,53 @@
+/*
+ * fx_asset_internal.h — what the asset loader's files share: little-endian field reads,
+ * the record sizes of version 1.0, and record access. Not public.
+ */
+#ifndef FIXEL_FX_ASSET_INTERNAL_H
+#define FIXEL_FX_ASSET_INTERNAL_H
+
+#include "fixel/fx_asset.h"
+
+/* Byte-wise little-endian reads: independent of the host's byte order and alignment, and
+ * free of aliasing questions while the loader validates. */
+static inline uint32_t fxa_u8(const uint8_t *p, uint32_t off) { return p[off]; }
+static inline uint32_t fxa_u16(const uint8_t *p, uint32_t off)
+{
+    return (uint32_t)p[off] | ((uint32_t)p[off + 1] << 8);
+}
+static inline uint32_t fxa_u32(const uint8_t *p, uint32_t off)
+{
+    return (uint32_t)p[off] | ((uint32_t)p[off + 1] << 8) | ((uint32_t)p[off + 2] << 16) |
+           ((uint32_t)p[off + 3] << 24);
+}
+static inline int32_t fxa_i32(const uint8_t *p, uint32_t off)
+{
+    uint32_t u = fxa_u32(p, off);
+    /* Two's complement without implementation-defined conversion. */
+    return (u & 0x80000000u) ? -(int32_t)(~u) - 1 : (int32_t)u;
+}
+
+/* The fourcc and the 1.0 record size of each known section (blobs: 1). */
+typedef struct fxa_kind_info {
+    char fourcc[4];
+    uint16_t record_size;
+} fxa_kind_info;
+extern const fxa_kind_info fxa_kinds[FX_ASSET_KIND_COUNT];
+
+static inline int fxa_is_blob(int kind) { return kind <= FX_ASSET_ANIM_DATA; }
+
+/* Record i of a kind (the caller has checked i < count). */
+static inline const uint8_t *fxa_record(const fx_asset *a, fx_asset_kind kind, uint32_t i)
+{
+    return a->section[kind].data + (size_t)i * a->section[kind].stride;
+}
+
+/* Record validation (fx_asset_check.c): every record of every section, then cross checks. */
+fx_asset_status fxa_check_records(const fx_asset *a);
+
+/* A pointer into blob `kind` at offset off (validated), or NULL for NONE. */
+static inline const uint8_t *fxa_blob_ptr(const fx_asset *a, fx_asset_kind kind, uint32_t off)
+{
+    return off == FX_ASSET_NONE32 ? NULL : a->section[kind].data + off;
+}
+
+#endif

@@ -1,0 +1,342 @@
+/*
+ * fx_asset_view.c — zero-copy views of a validated asset: each decodes one record into a
+ * small struct of scalars and const pointers into the caller's buffer (spec section 3).
+ * fx_asset_open has checked everything these pointers reach, so no view checks data.
+ */
+#include <string.h>
+
+#include "fixel/fx_pipeline.h"
+#include "fx_asset_internal.h"
+
+/* Record i of kind, or NULL (and the view zeroed by the caller's macro) when out of range. */
+static const uint8_t *record_or_null(const fx_asset *a, fx_asset_kind kind, uint32_t i)
+{
+    if (a == NULL || i >= a->section[kind].count)
+        return NULL;
+    return fxa_record(a, kind, i);
+}
+
+#define VIEW_BEGIN(kind)                                                                   \
+    const uint8_t *r;                                                                      \
+    if (view == NULL)                                                                      \
+        return FX_ASSET_ERR_ARG;                                                           \
+    memset(view, 0, sizeof *view);                                                         \
+    if (a == NULL)                                                                         \
+        return FX_ASSET_ERR_ARG;                                                           \
+    r = record_or_null(a, kind, i);                                                        \
+    if (r == NULL)                                                                         \
+        return FX_ASSET_ERR_REF
+
+static const void *vtx(const fx_asset *a, uint32_t off)
+{
+    return fxa_blob_ptr(a, FX_ASSET_VERTEX_DATA, off);
+}
+
+static const void *anm(const fx_asset *a, uint32_t off)
+{
+    return fxa_blob_ptr(a, FX_ASSET_ANIM_DATA, off);
+}
+
+static fx_vec3 vec3_at(const uint8_t *r, uint32_t off)
+{
+    return fx_vec3_make(fxa_i32(r, off), fxa_i32(r, off + 4u), fxa_i32(r, off + 8u));
+}
+
+fx_asset_status fx_asset_mesh(const fx_asset *a, uint32_t i, fx_asset_mesh_view *view)
+{
+    uint32_t k;
+    VIEW_BEGIN(FX_ASSET_MESHES);
+    view->name = fx_asset_name(a, fxa_u32(r, 0));
+    view->first_primitive = fxa_u16(r, 4);
+    view->primitive_count = fxa_u16(r, 6);
+    for (k = 0; k < 3; k++) {
+        view->pos_offset[k] = fxa_i32(r, 8u + 4u * k);
+        view->pos_scale[k] = fxa_i32(r, 20u + 4u * k);
+    }
+    for (k = 0; k < 2; k++) {
+        view->uv_offset[k] = fxa_i32(r, 32u + 4u * k);
+        view->uv_scale[k] = fxa_i32(r, 40u + 4u * k);
+    }
+    view->bounds_min = vec3_at(r, 48);
+    view->bounds_max = vec3_at(r, 60);
+    return FX_ASSET_OK;
+}
+
+fx_asset_status fx_asset_primitive(const fx_asset *a, uint32_t i, fx_asset_primitive_view *view)
+{
+    uint32_t ioff;
+    VIEW_BEGIN(FX_ASSET_PRIMITIVES);
+    view->mode = (uint8_t)fxa_u8(r, 0);
+    view->index_size = (uint8_t)fxa_u8(r, 1);
+    view->attributes = (uint16_t)fxa_u16(r, 2);
+    view->material = (uint16_t)fxa_u16(r, 4);
+    view->vertex_count = fxa_u32(r, 8);
+    view->index_count = fxa_u32(r, 12);
+    view->positions = (const int16_t *)vtx(a, fxa_u32(r, 16));
+    view->normals = (const int8_t *)vtx(a, fxa_u32(r, 20));
+    view->uv0 = (const int16_t *)vtx(a, fxa_u32(r, 24));
+    view->colors0 = (const uint8_t *)vtx(a, fxa_u32(r, 28));
+    view->joints0 = (const uint8_t *)vtx(a, fxa_u32(r, 32));
+    view->weights0 = (const uint8_t *)vtx(a, fxa_u32(r, 36));
+    ioff = fxa_u32(r, 40);
+    if (view->index_size == 2u)
+        view->indices16 = (const uint16_t *)vtx(a, ioff);
+    else if (view->index_size == 4u)
+        view->indices32 = (const uint32_t *)vtx(a, ioff);
+    view->first_target = fxa_u16(r, 44);
+    view->target_count = fxa_u16(r, 46);
+    return FX_ASSET_OK;
+}
+
+fx_asset_status fx_asset_morph_target(const fx_asset *a, uint32_t i, fx_asset_morph_view *view)
+{
+    uint32_t k;
+    VIEW_BEGIN(FX_ASSET_MORPH_TARGETS);
+    view->name = fx_asset_name(a, fxa_u32(r, 0));
+    view->default_weight = fxa_i32(r, 4);
+    view->positions = (const int16_t *)vtx(a, fxa_u32(r, 8));
+    view->normals = (const int8_t *)vtx(a, fxa_u32(r, 12));
+    for (k = 0; k < 3; k++)
+        view->delta_scale[k] = fxa_i32(r, 16u + 4u * k);
+    return FX_ASSET_OK;
+}
+
+static fx_asset_texture_slot slot_at(const uint8_t *s)
+{
+    fx_asset_texture_slot t;
+    t.texture = (uint16_t)fxa_u16(s, 0);
+    t.texcoord = (uint8_t)fxa_u8(s, 2);
+    t.wrap_s = (uint8_t)(fxa_u8(s, 3) & 3u);
+    t.wrap_t = (uint8_t)((fxa_u8(s, 3) >> 2) & 3u);
+    t.mag_filter = (uint8_t)fxa_u8(s, 4);
+    t.min_filter = (uint8_t)fxa_u8(s, 5);
+    return t;
+}
+
+fx_asset_status fx_asset_material(const fx_asset *a, uint32_t i, fx_asset_material_view *view)
+{
+    VIEW_BEGIN(FX_ASSET_MATERIALS);
+    view->name = fx_asset_name(a, fxa_u32(r, 0));
+    memcpy(view->base_color, r + 4, 4);
+    view->base = slot_at(r + 8);
+    view->emissive_texture = slot_at(r + 16);
+    view->normal_texture = slot_at(r + 24);
+    memcpy(view->emissive, r + 32, 3);
+    view->alpha_mode = r[35];
+    view->alpha_cutoff = r[36];
+    view->flags = r[37];
+    view->metallic = r[38];
+    view->roughness = r[39];
+    view->colormap = (uint16_t)fxa_u16(r, 40);
+    view->blend_table = (uint16_t)fxa_u16(r, 42);
+    return FX_ASSET_OK;
+}
+
+fx_asset_status fx_asset_texture(const fx_asset *a, uint32_t i, fx_asset_texture_view *view)
+{
+    uint32_t l;
+    VIEW_BEGIN(FX_ASSET_TEXTURES);
+    view->name = fx_asset_name(a, fxa_u32(r, 0));
+    view->format = r[4];
+    view->log2_width = r[5];
+    view->log2_height = r[6];
+    view->level_count = r[7];
+    view->width = 1u << r[5];
+    view->height = 1u << r[6];
+    view->palette = (uint16_t)fxa_u16(r, 8);
+    for (l = 0; l < view->level_count; l++)
+        view->levels[l] = fxa_blob_ptr(a, FX_ASSET_IMAGE_DATA, fxa_u32(r, 12u + 4u * l));
+    return FX_ASSET_OK;
+}
+
+fx_asset_status fx_asset_palette(const fx_asset *a, uint32_t i, fx_asset_palette_view *view)
+{
+    VIEW_BEGIN(FX_ASSET_PALETTES);
+    view->name = fx_asset_name(a, fxa_u32(r, 0));
+    view->count = fxa_u16(r, 4);
+    view->rgb = fxa_blob_ptr(a, FX_ASSET_IMAGE_DATA, fxa_u32(r, 8));
+    return FX_ASSET_OK;
+}
+
+fx_asset_status fx_asset_colormap(const fx_asset *a, uint32_t i, fx_asset_colormap_view *view)
+{
+    VIEW_BEGIN(FX_ASSET_COLORMAPS);
+    view->name = fx_asset_name(a, fxa_u32(r, 0));
+    view->palette = (uint16_t)fxa_u16(r, 4);
+    view->rows = (uint16_t)fxa_u16(r, 6);
+    view->data = fxa_blob_ptr(a, FX_ASSET_IMAGE_DATA, fxa_u32(r, 8));
+    view->kind = r[12];
+    memcpy(view->fog_rgb, r + 13, 3);
+    return FX_ASSET_OK;
+}
+
+fx_asset_status fx_asset_blend_table(const fx_asset *a, uint32_t i, fx_asset_blend_view *view)
+{
+    VIEW_BEGIN(FX_ASSET_BLEND_TABLES);
+    view->palette = (uint16_t)fxa_u16(r, 0);
+    view->kind = r[2];
+    view->alpha = r[3];
+    view->data = fxa_blob_ptr(a, FX_ASSET_IMAGE_DATA, fxa_u32(r, 4));
+    view->name = fx_asset_name(a, fxa_u32(r, 8));
+    return FX_ASSET_OK;
+}
+
+fx_asset_status fx_asset_node(const fx_asset *a, uint32_t i, fx_asset_node_view *view)
+{
+    VIEW_BEGIN(FX_ASSET_NODES);
+    view->name = fx_asset_name(a, fxa_u32(r, 0));
+    view->parent = (uint16_t)fxa_u16(r, 4);
+    view->mesh = (uint16_t)fxa_u16(r, 6);
+    view->skin = (uint16_t)fxa_u16(r, 8);
+    view->camera = (uint16_t)fxa_u16(r, 10);
+    view->translation = vec3_at(r, 12);
+    view->rotation.x = fxa_i32(r, 24);
+    view->rotation.y = fxa_i32(r, 28);
+    view->rotation.z = fxa_i32(r, 32);
+    view->rotation.w = fxa_i32(r, 36);
+    view->scale = vec3_at(r, 40);
+    return FX_ASSET_OK;
+}
+
+fx_asset_status fx_asset_skin(const fx_asset *a, uint32_t i, fx_asset_skin_view *view)
+{
+    VIEW_BEGIN(FX_ASSET_SKINS);
+    view->name = fx_asset_name(a, fxa_u32(r, 0));
+    view->joint_count = fxa_u16(r, 4);
+    view->skeleton = (uint16_t)fxa_u16(r, 6);
+    view->joints = (const uint16_t *)anm(a, fxa_u32(r, 8));
+    view->inverse_bind = (const fx32 *)anm(a, fxa_u32(r, 12));
+    return FX_ASSET_OK;
+}
+
+fx_asset_status fx_asset_animation(const fx_asset *a, uint32_t i, fx_asset_animation_view *view)
+{
+    VIEW_BEGIN(FX_ASSET_ANIMATIONS);
+    view->name = fx_asset_name(a, fxa_u32(r, 0));
+    view->first_channel = fxa_u16(r, 4);
+    view->channel_count = fxa_u16(r, 6);
+    view->first_sampler = fxa_u16(r, 8);
+    view->sampler_count = fxa_u16(r, 10);
+    view->duration = fxa_i32(r, 12);
+    return FX_ASSET_OK;
+}
+
+fx_asset_status fx_asset_channel(const fx_asset *a, uint32_t anim, uint32_t c,
+                                 fx_asset_channel_view *view)
+{
+    fx_asset_animation_view an;
+    const uint8_t *r;
+    if (view == NULL)
+        return FX_ASSET_ERR_ARG;
+    memset(view, 0, sizeof *view);
+    if (a == NULL)
+        return FX_ASSET_ERR_ARG;
+    if (fx_asset_animation(a, anim, &an) != FX_ASSET_OK || c >= an.channel_count)
+        return FX_ASSET_ERR_REF;
+    r = fxa_record(a, FX_ASSET_CHANNELS, an.first_channel + c);
+    view->node = (uint16_t)fxa_u16(r, 0);
+    view->path = r[2];
+    view->sampler = an.first_sampler + fxa_u16(r, 4);
+    return FX_ASSET_OK;
+}
+
+fx_asset_status fx_asset_sampler(const fx_asset *a, uint32_t i, fx_asset_sampler_view *view)
+{
+    VIEW_BEGIN(FX_ASSET_SAMPLERS);
+    view->interpolation = r[0];
+    view->components = r[1];
+    view->key_count = fxa_u32(r, 4);
+    view->times = (const fx32 *)anm(a, fxa_u32(r, 8));
+    view->values = (const fx32 *)anm(a, fxa_u32(r, 12));
+    return FX_ASSET_OK;
+}
+
+fx_asset_status fx_asset_camera(const fx_asset *a, uint32_t i, fx_asset_camera_view *view)
+{
+    VIEW_BEGIN(FX_ASSET_CAMERAS);
+    view->name = fx_asset_name(a, fxa_u32(r, 0));
+    view->type = r[4];
+    view->yfov_or_xmag = fxa_i32(r, 8);
+    view->aspect_or_ymag = fxa_i32(r, 12);
+    view->znear = fxa_i32(r, 16);
+    view->zfar = fxa_i32(r, 20);
+    return FX_ASSET_OK;
+}
+
+uint32_t fx_asset_texture_level_bytes(const fx_asset_texture_view *t, uint32_t level,
+                                      uint32_t *width, uint32_t *height)
+{
+    uint32_t w, h;
+    if (t == NULL || level >= t->level_count)
+        return 0;
+    w = t->width >> level;
+    h = t->height >> level;
+    w = w ? w : 1u;
+    h = h ? h : 1u;
+    if (width)
+        *width = w;
+    if (height)
+        *height = h;
+    switch (t->format) {
+    case FX_ASSET_TEX_RGB565:
+    case FX_ASSET_TEX_ARGB1555:
+    case FX_ASSET_TEX_ARGB4444: return 2u * w * h;
+    case FX_ASSET_TEX_I4: return ((w + 1u) >> 1) * h;
+    default: return w * h;
+    }
+}
+
+fx_vec3 fx_asset_position(const fx_asset_mesh_view *m, const fx_asset_primitive_view *p,
+                          uint32_t v)
+{
+    const int16_t *q = p->positions + 3u * v;
+    /* Validated at open: |q * scale| <= 32768 * scale and the sum stays in int32. */
+    return fx_vec3_make(m->pos_offset[0] + (int32_t)q[0] * m->pos_scale[0],
+                        m->pos_offset[1] + (int32_t)q[1] * m->pos_scale[1],
+                        m->pos_offset[2] + (int32_t)q[2] * m->pos_scale[2]);
+}
+
+fx_vec2 fx_asset_uv(const fx_asset_mesh_view *m, const fx_asset_primitive_view *p, uint32_t v)
+{
+    fx_vec2 uv = {0, 0};
+    if (p->uv0 != NULL) {
+        uv.x = m->uv_offset[0] + (int32_t)p->uv0[2u * v] * m->uv_scale[0];
+        uv.y = m->uv_offset[1] + (int32_t)p->uv0[2u * v + 1u] * m->uv_scale[1];
+    }
+    return uv;
+}
+
+uint32_t fx_asset_index(const fx_asset_primitive_view *p, uint32_t k)
+{
+    if (p->indices16 != NULL)
+        return p->indices16[k];
+    if (p->indices32 != NULL)
+        return p->indices32[k];
+    return k;
+}
+
+void fx_asset_skin_inverse_bind(const fx_asset_skin_view *s, uint32_t j, fx_mat4 *out)
+{
+    uint32_t c, r;
+    memset(out, 0, sizeof *out);
+    for (c = 0; c < 4; c++)
+        for (r = 0; r < 3; r++)
+            out->m[c * 4u + r] = s->inverse_bind != NULL ? s->inverse_bind[12u * j + c * 3u + r]
+                                                         : (c == r ? FX_ONE : 0);
+    out->m[15] = FX_ONE;
+}
+
+uint32_t fx_asset_ram_bytes(const fx_asset *a, uint32_t cache_slots)
+{
+    uint32_t nodes, joints = 0, i;
+    if (a == NULL)
+        return 0;
+    nodes = a->section[FX_ASSET_NODES].count;
+    for (i = 0; i < a->section[FX_ASSET_SKINS].count; i++) {
+        uint32_t jc = fxa_u16(fxa_record(a, FX_ASSET_SKINS, i), 4);
+        joints = jc > joints ? jc : joints;
+    }
+    return (uint32_t)sizeof(fx_asset) + nodes * (uint32_t)sizeof(fx_mat4) +
+           (a->section[FX_ASSET_ANIMATIONS].count ? nodes * 40u : 0u) +
+           joints * (uint32_t)sizeof(fx_mat4) + cache_slots * (uint32_t)sizeof(fx_pipeline_vertex);
+}
