@@ -6,8 +6,9 @@
  * Planes (per triangle, int64): z, r, g, b, a (affine in screen space, as untextured) and
  *   affine (persp_step 0 or no valid w):  U = u * width, V = v * height (Q16.16 texels);
  *   perspective:  Q = 2^30 wmin / w, P = U Q / 2^30, R = V Q / 2^30, and per chunk of
- *   persp_step pixels U = P 2^30 / Q exactly (one 64-bit divide each for U and V) at its
- *   first pixel and at its last, linear between.
+ *   persp_step pixels U = P 2^30 / Q (one 64-bit reciprocal 2^62 / Q, then high-half
+ *   products for U and V: within one Q16.16 unit) at its first pixel and at its last,
+ *   linear between (the step (U1 - U0) / k is a 32-bit divide, k <= 16).
  * Every row's values are evaluated exactly from the planes at its first pixel, so errors do
  * not accumulate down the triangle.
  * LOD: affine — once per triangle from the U, V gradients; perspective — at the start of
@@ -131,10 +132,18 @@ static int level_for(const fx_context *ctx, int32_t lod)
     return 0;
 }
 
-/* U = P 2^30 / Q, rounded down (Q > 0 inside the triangle; clamped for rounding). */
-static int64_t persp_coord(int64_t p, int64_t q)
+/* 2^62 / Q: one 64-bit divide per chunk end serves both U and V (Q > 0 inside the
+ * triangle; clamped against rounding). */
+static uint64_t persp_recip(int64_t q)
 {
-    return fx__floor_div64(p * ((int64_t)1 << 30), q <= 0 ? 1 : q);
+    return ((uint64_t)1 << 62) / (uint64_t)(q <= 0 ? 1 : q);
+}
+
+/* U = P 2^30 / Q = P r / 2^32 with r = 2^62 / Q: the high half of (P 2^32) r, within one
+ * Q16.16 unit of the exact quotient (|P| < 2^31, see the limits in fx_texture.h). */
+static int64_t persp_coord(int64_t p, uint64_t r)
+{
+    return fx__mulhi((int64_t)((uint64_t)p << 32), r);
 }
 
 /* One span: [x0, x0 + n) on row y, first pixel values from the planes. */
@@ -156,20 +165,22 @@ static void span(const fx_context *ctx, const fx_state *st, const fx_ttri *T, fx
     }
     {
         int64_t P = at(T, TU, x, y), R = at(T, TV, x, y), Q = at(T, TQ, x, y);
-        int64_t U = persp_coord(P, Q), V = persp_coord(R, Q);
+        uint64_t rq = persp_recip(Q);
+        int64_t U = persp_coord(P, rq), V = persp_coord(R, rq);
         int left = r->n;
         fx_tex_run c = *r;
         while (left > 0) {
             int len = left > step ? step : left;
             int k = len < left ? len : len - 1; /* the end sample stays inside the span */
             int64_t P1 = P + k * T->gx[TU], R1 = R + k * T->gx[TV], Q1 = Q + k * T->gx[TQ];
-            int64_t U1 = persp_coord(P1, Q1), V1 = persp_coord(R1, Q1);
+            uint64_t rq1 = persp_recip(Q1);
+            int64_t U1 = persp_coord(P1, rq1), V1 = persp_coord(R1, rq1);
             c.n = len;
             c.u = (uint32_t)U;
             c.v = (uint32_t)V;
             if (k) {
-                c.du = (uint32_t)(int32_t)((U1 - U) / k);
-                c.dv = (uint32_t)(int32_t)((V1 - V) / k);
+                c.du = (uint32_t)((int32_t)(uint32_t)(U1 - U) / k); /* 32-bit divide */
+                c.dv = (uint32_t)((int32_t)(uint32_t)(V1 - V) / k);
             }
             if (T->mip) {
                 c.lod = chunk_lambda(T, P, R, Q);
@@ -190,7 +201,8 @@ static void span(const fx_context *ctx, const fx_state *st, const fx_ttri *T, fx
                 P = P1, R = R1, Q = Q1, U = U1, V = V1;
             } else {
                 P += len * T->gx[TU], R += len * T->gx[TV], Q += len * T->gx[TQ];
-                U = persp_coord(P, Q), V = persp_coord(R, Q);
+                rq = persp_recip(Q);
+                U = persp_coord(P, rq), V = persp_coord(R, rq);
             }
         }
     }
