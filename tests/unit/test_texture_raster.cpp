@@ -369,3 +369,149 @@ TEST(TextureRaster, MipLevelOnTiltedPlanesMatchesAnalyticLambda) {
         }
     }
 }
+
+TEST(TextureRaster, EveryFormatOnAnAlignedQuadEqualsTheReferenceSampler) {
+    static uint8_t bytes[32 * 32 * 2];
+    static uint8_t pal[768];
+    for (size_t i = 0; i < sizeof bytes; i++)
+        bytes[i] = (uint8_t)((i * 131) ^ (i >> 5) ^ 0x5A);
+    for (int i = 0; i < 768; i++)
+        pal[i] = (uint8_t)(i * 7 + 3);
+    Vtx a{16, 16, 1, 0, 0}, b{80, 16, 1, 1, 0}, c{80, 80, 1, 1, 1}, d{16, 80, 1, 0, 1};
+    std::vector<Tri> tris = {Tri{a, b, c}, Tri{a, c, d}};
+    for (int f = FX_TEX_RGB565; f <= FX_TEX_I4; f++)
+        for (int filter : {FX_FILTER_NEAREST, FX_FILTER_BILINEAR})
+            for (int env : {FX_TEXENV_REPLACE, FX_TEXENV_MODULATE}) {
+                fx_texture tex;
+                ASSERT_EQ(fx_texture_init(&tex, (fx_tex_format)f, 32, 32, bytes, pal), FX_OK);
+                fx_sampler s = sampler(filter, FX_WRAP_MIRROR);
+                Render R;
+                R.run(tris, &tex, &s, state(1, env));
+                int bad = 0;
+                for (int y = 16; y < 80; y++)
+                    for (int x = 16; x < 80; x++) {
+                        uint8_t c4[4];
+                        fx_texture_sample(&tex, &s, F((x - 16 + 0.5) / 64), F((y - 16 + 0.5) / 64), 0, c4);
+                        // vertex colour is white: MODULATE gives the texel too
+                        uint16_t want = (uint16_t)(((c4[0] >> 3) << 11) | ((c4[1] >> 2) << 5) | (c4[2] >> 3));
+                        bad += R.px[y * W + x] != want;
+                    }
+                EXPECT_EQ(bad, 0) << "format " << f << " filter " << filter << " env " << env;
+            }
+}
+
+TEST(TextureRaster, PaletteShadingThroughColourMapAndBlendTable) {
+    // I8 target, I8 texture: out = blend[cmap[row(lum) * 256 + texel] * 256 + dst]
+    static uint8_t pal[768], lut[4096], cmap[16 * 256], btab[256 * 256], tex8[16 * 16];
+    for (int i = 0; i < 768; i++)
+        pal[i] = (uint8_t)(i * 5);
+    for (int i = 0; i < 16 * 256; i++)
+        cmap[i] = (uint8_t)((i & 255) + 17 * (i >> 8));
+    for (int i = 0; i < 65536; i++)
+        btab[i] = (uint8_t)((i >> 8) ^ (i & 255) ^ 0x33);
+    for (int i = 0; i < 256; i++)
+        tex8[i] = (uint8_t)(i * 3 + 1);
+    fx_texture tex;
+    ASSERT_EQ(fx_texture_init(&tex, FX_TEX_I8, 16, 16, tex8, pal), FX_OK);
+    Vtx a{0, 0, 1, 0, 0}, b{32, 0, 1, 1, 0}, c{32, 32, 1, 1, 1}, d{0, 32, 1, 0, 1};
+    a.r = a.g = a.b = 40, b.r = b.g = b.b = 120, c.r = c.g = c.b = 250, d.r = d.g = d.b = 90;
+    std::vector<Tri> tris = {Tri{a, b, c}, Tri{a, c, d}};
+    for (int blend : {0, 1})
+        for (int depth : {0, 1})
+            for (int env : {FX_TEXENV_MODULATE, FX_TEXENV_REPLACE}) {
+                std::vector<uint8_t> out[2];
+                for (int ref = 0; ref < 2; ref++) {
+                    rt::Target tg(64, 64, 64, FX_FMT_I8, false, 0, true, pal, lut);
+                    ASSERT_EQ(tg.init_status, FX_OK);
+                    fx_state st = state(8, env);
+                    st.blend = (uint8_t)(blend ? FX_BLEND_ALPHA : FX_BLEND_OFF);
+                    st.depth_test = (uint8_t)depth;
+                    fx_set_state(&tg.ctx, &st);
+                    fx_sampler s = sampler(FX_FILTER_NEAREST, FX_WRAP_REPEAT, ref);
+                    ASSERT_EQ(fx_bind_texture(&tg.ctx, &tex, &s), FX_OK);
+                    fx_bind_colormap(&tg.ctx, cmap, 16, btab);
+                    tg.run([&](fx_context *ctx) {
+                        for (const Tri &t : tris) {
+                            fx_raster_vertex p = toV(t[0]), q = toV(t[1]), r = toV(t[2]);
+                            fx_raster_triangle(ctx, &p, &q, &r);
+                        }
+                    });
+                    out[ref].assign(tg.frame.begin(), tg.frame.begin() + 64 * 64);
+                }
+                ASSERT_EQ(out[0], out[1]) << "blend " << blend << " depth " << depth << " env " << env;
+                // pixel (x, y) by hand: texel (x / 2, y / 2), light from the vertex colours
+                uint8_t clear = out[0][63];  // outside the quad: the clear colour's index
+                int checked = 0;
+                for (int y = 1; y < 31; y += 5)
+                    for (int x = 1; x < 31; x += 3) {
+                        unsigned idx = tex8[(y / 2) * 16 + x / 2];
+                        unsigned o = idx;
+                        if (env == FX_TEXENV_MODULATE) {
+                            // the grey vertex colour interpolated: lum of (c, c, c) is c
+                            bool up = x > y;  // triangle a b c (upper right) or a c d
+                            double fx = (x + 0.5) / 32, fy = (y + 0.5) / 32, L;
+                            if (up)
+                                L = 40 + (120 - 40) * (fx - fy) / 1 + (250 - 40) * fy;
+                            else
+                                L = 40 + (250 - 90) * fx + (90 - 40) * fy;
+                            if (std::fabs(x - y) <= 1)
+                                continue;  // the diagonal: either triangle
+                            unsigned row = (unsigned)std::lround(L * 15 / 255.0);
+                            unsigned got_row_lo = row ? row - 1 : 0, got_row_hi = row + 1;
+                            // the row of the drawn pixel must be within 1 of the analytic one
+                            unsigned pix = out[0][y * 64 + x];
+                            bool ok = false;
+                            for (unsigned rr = got_row_lo; rr <= got_row_hi && rr < 16; rr++) {
+                                unsigned e = cmap[rr * 256 + idx];
+                                if (blend)
+                                    e = btab[e * 256 + clear];
+                                ok |= e == pix;
+                            }
+                            EXPECT_TRUE(ok) << x << "," << y;
+                            checked++;
+                            continue;
+                        }
+                        if (blend)
+                            o = btab[o * 256 + clear];
+                        EXPECT_EQ(out[0][y * 64 + x], o) << x << "," << y;
+                        checked++;
+                    }
+                EXPECT_GT(checked, 40);
+            }
+}
+
+TEST(TextureRaster, TrilinearRemovesTheSeamBetweenLevels) {
+    static uint8_t l0[64 * 64];
+    std::vector<uint8_t> chain(fx_texture_mip_bytes(FX_TEX_L8, 64, 64));
+    fx_texture tex;
+    ASSERT_EQ(fx_texture_init(&tex, FX_TEX_L8, 64, 64, l0, nullptr), FX_OK);
+    ASSERT_EQ(fx_texture_build_mips(&tex, chain.data(), chain.size()), FX_OK);
+    for (int l = 0; l < tex.levels; l++)
+        std::memset((void *)tex.level[l], 40 * l, (size_t)(64 >> l) * (64 >> l));
+    auto tris = tilted_quad(70, 8.0, 3.0, 100.0);
+    int steps[2];
+    for (int k = 0; k < 2; k++) {
+        fx_sampler s = sampler(k ? FX_FILTER_TRILINEAR : FX_FILTER_NEAREST_MIPMAP_NEAREST);
+        Render R;
+        R.run(tris, &tex, &s, state(1));
+        int maxstep = 0;
+        for (int y = 0; y + 1 < H; y++)
+            for (int x = 0; x < W; x++) {
+                double u, v;
+                bool in0 = false, in1 = false;
+                for (const Tri &t : tris) {
+                    in0 |= exact_uv(t, x, y, x + 0.5, y + 0.5, u, v);
+                    in1 |= exact_uv(t, x, y + 1, x + 0.5, y + 1.5, u, v);
+                }
+                if (!in0 || !in1)
+                    continue;
+                int a = (R.px[y * W + x] >> 11) << 3, b = (R.px[(y + 1) * W + x] >> 11) << 3;
+                maxstep = std::max(maxstep, std::abs(a - b));
+            }
+        steps[k] = maxstep;
+    }
+    std::printf("max step between vertical neighbours: nearest-MIP %d, trilinear %d\n", steps[0],
+                steps[1]);
+    EXPECT_GE(steps[0], 32);  // a whole level (40, in 5-bit red)
+    EXPECT_LT(steps[1], steps[0] / 2);
+}
