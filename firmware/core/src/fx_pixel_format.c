@@ -1,5 +1,6 @@
 /*
- * fx_pixel_format.c — format sizes, the band clear, the palette look-up table.
+ * fx_pixel_format.c — format sizes, pixel packing, the band clear (the palette look-up
+ * table of I8 targets is built in fx_palette.c).
  */
 #include <string.h>
 
@@ -123,23 +124,4 @@ void fx_band_clear(fx_context *ctx, void *buf, int rows)
     }
     if (ctx->depth)
         fill16(ctx->depth, px, ctx->clear_depth);
-}
-
-void fx_palette_build_lut(const uint8_t palette[768], uint8_t lut[4096])
-{
-    int cell;
-    for (cell = 0; cell < 4096; cell++) {
-        int r = ((cell >> 8) & 15) * 17, g = ((cell >> 4) & 15) * 17, b = (cell & 15) * 17;
-        int i, best = 0;
-        int32_t best_d = INT32_MAX;
-        for (i = 0; i < 256; i++) {
-            int dr = r - palette[3 * i], dg = g - palette[3 * i + 1], db = b - palette[3 * i + 2];
-            int32_t d = dr * dr + dg * dg + db * db;
-            if (d < best_d) {
-                best_d = d;
-                best = i;
-            }
-        }
-        lut[cell] = (uint8_t)best;
-    }
 }

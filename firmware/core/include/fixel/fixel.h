@@ -12,5 +12,6 @@
 #include "fixel/fx_context.h"
 #include "fixel/fx_pipeline.h"
 #include "fixel/fx_texture.h"
+#include "fixel/fx_palette.h"
 
 #endif
