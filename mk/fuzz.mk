@@ -21,11 +21,13 @@ $(B)/bin/fixel-asset-seeds: tests/fuzz/asset_seeds.cpp tests/unit/test_asset_bui
 	@mkdir -p $(@D)
 	$(HOST_CXX) $(HOST_OPT) $(TEST_CXXFLAGS) -o $@ tests/fuzz/asset_seeds.cpp $(B)/host/libfixel.a
 
-# The core is compiled into the fuzzer by clang with the fuzzer's instrumentation.
-$(B)/fuzz/fuzz_asset: tests/fuzz/fuzz_asset.c $(CORE_SRCS) $(CORE_HDRS)
+# The loader's part of the core (fx_asset*.c, fx_crc32.c: all it links against) is compiled
+# into the fuzzer by clang with the fuzzer's instrumentation.
+FUZZ_CORE_SRCS := $(wildcard firmware/core/src/fx_asset*.c) firmware/core/src/fx_crc32.c
+$(B)/fuzz/fuzz_asset: tests/fuzz/fuzz_asset.c $(FUZZ_CORE_SRCS) $(CORE_HDRS)
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -std=c99 -Wall -Wextra -Werror $(CORE_INC) -o $@ \
-	  tests/fuzz/fuzz_asset.c $(CORE_SRCS)
+	  tests/fuzz/fuzz_asset.c $(FUZZ_CORE_SRCS)
 
 ALL_BUILDS += $(B)/bin/fixel-asset-check $(B)/bin/fixel-asset-seeds
 
