@@ -10,11 +10,13 @@
  *   FX_X_ENV    0: MODULATE, 1: REPLACE
  * The results are those of fx__tex_run_generic (the tests compare them bit for bit): the
  * same wrap, texel decoding, bilinear weights, modulation and blend rounding, inlined.
- * Wrap is branch-free per pixel: clamp bounds (wide open for repeat / mirror), then the
- * mirror flip (~i when bit n of i is set, mirror only), then the mask.
+ * Wrap: REPEAT on both axes (the common case) is a mask; otherwise per axis clamp bounds
+ * (wide open for repeat / mirror), the mirror flip (~i when bit n of i is set, mirror
+ * only), then the mask. Which of the two is a loop-invariant test, not a switch.
  */
-#define FX_X_WRAP(i, n, lo, hi, mir) \
+#define FX_X_WRAP1(i, n, lo, hi, mir) \
     ((((i) < (lo) ? (lo) : (i) > (hi) ? (hi) : (i)) ^ (-(((i) >> (n)) & 1) & (mir))) & ((1 << (n)) - 1))
+#define FX_X_WRAP(i, n, lo, hi, mir) (plain ? (i) & ((1 << (n)) - 1) : FX_X_WRAP1(i, n, lo, hi, mir))
 
 static void FX_X_NAME(const fx_tex_run *s)
 {
@@ -31,6 +33,9 @@ static void FX_X_NAME(const fx_tex_run *s)
     const int32_t umir = sm->wrap_u == FX_WRAP_MIRROR ? -1 : 0;
     const int32_t vmir = sm->wrap_v == FX_WRAP_MIRROR ? -1 : 0;
     const uint8_t *tx = (const uint8_t *)tex->level[l];
+    const int plain = sm->wrap_u == FX_WRAP_REPEAT && sm->wrap_v == FX_WRAP_REPEAT;
+    const int n = s->n;
+    const uint32_t sdz = s->dz, sdr = s->dr, sdg = s->dg, sdb = s->db, sda = s->da;
     uint32_t u = s->u, v = s->v, z = s->z, r = s->r, g = s->g, b = s->b, a = s->a;
     const uint32_t du = s->du, dv = s->dv;
     int i;
@@ -46,8 +51,8 @@ static void FX_X_NAME(const fx_tex_run *s)
 #if FX_X_DEPTH
     uint16_t *d = s->depth;
 #endif
-    (void)a, (void)z, (void)r, (void)g, (void)b;
-    for (i = 0; i < s->n; i++) {
+    (void)a, (void)z, (void)r, (void)g, (void)b, (void)sdz, (void)sdr, (void)sdg, (void)sdb, (void)sda;
+    for (i = 0; i < n; i++) {
 #if FX_X_DEPTH
         const unsigned zz = z >> 16;
         if (zz <= d[i])
@@ -129,20 +134,21 @@ static void FX_X_NAME(const fx_tex_run *s)
         u += du;
         v += dv;
 #if FX_X_DEPTH
-        z += s->dz;
+        z += sdz;
 #endif
 #if (FX_X_ENV == 0) || (FX_X_TGT == 2)
-        r += s->dr;
-        g += s->dg;
-        b += s->db;
+        r += sdr;
+        g += sdg;
+        b += sdb;
 #endif
 #if FX_X_BLEND && FX_X_TGT != 2
-        a += s->da;
+        a += sda;
 #endif
     }
 }
 
 #undef FX_X_WRAP
+#undef FX_X_WRAP1
 #undef FX_X_NAME
 #undef FX_X_TGT
 #undef FX_X_FILT
