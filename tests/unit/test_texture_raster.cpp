@@ -515,3 +515,37 @@ TEST(TextureRaster, TrilinearRemovesTheSeamBetweenLevels) {
     EXPECT_GE(steps[0], 32);  // a whole level (40, in 5-bit red)
     EXPECT_LT(steps[1], steps[0] / 2);
 }
+
+TEST(TextureRaster, BandsAndBinModeGiveTheFullFrameBytes) {
+    CodeTexture ct;
+    auto tris = tilted_quad(50, 2.0, 3.0, 100.0);
+    for (Tri &t : tris)
+        for (int k = 0; k < 3; k++)
+            t[k].g = (uint8_t)(90 + 70 * k);
+    fx_state st = state(8, FX_TEXENV_MODULATE);
+    st.depth_test = 1;
+    fx_sampler s = sampler(FX_FILTER_BILINEAR, FX_WRAP_MIRROR);
+    auto draw = [&](rt::Target &tg) {
+        fx_set_state(&tg.ctx, &st);
+        EXPECT_EQ(fx_bind_texture(&tg.ctx, &ct.tex, &s), FX_OK);
+        tg.run([&](fx_context *ctx) {
+            for (const Tri &t : tris) {
+                fx_raster_vertex a = toV(t[0]), b = toV(t[1]), c = toV(t[2]);
+                fx_raster_triangle(ctx, &a, &b, &c);
+            }
+        });
+        EXPECT_TRUE(tg.guards_ok());
+        return std::vector<uint8_t>(tg.frame.begin(), tg.frame.begin() + W * H * 2);
+    };
+    rt::Target full(W, H, H, FX_FMT_RGB565_LE);
+    rt::Target bands(W, H, 24, FX_FMT_RGB565_LE, true);
+    rt::Target bin(W, H, 16, FX_FMT_RGB565_LE, true, 16384);
+    std::vector<uint8_t> a = draw(full), b = draw(bands), c = draw(bin);
+    EXPECT_EQ(fx_frame_status(&bin.ctx), FX_OK);
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(a, c);
+    int drawn = 0;
+    for (int i = 0; i < W * H; i++)
+        drawn += full.px16(i % W, i / W) != 0;
+    EXPECT_GT(drawn, 2000);
+}
