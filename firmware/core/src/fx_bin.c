@@ -14,7 +14,34 @@
 
 #if FX_CONFIG_BIN
 
-enum { REC_STATE = 1, REC_TRI, REC_LINE, REC_POINT };
+enum { REC_STATE = 1, REC_TRI, REC_LINE, REC_POINT, REC_TEX };
+
+/* The texture binding (fx_bind_texture, fx_bind_colormap) as a record: written with a
+ * state record only in frames that bind a texture, so untextured frames cost nothing. */
+typedef struct rec_tex {
+    const struct fx_texture *tex;
+    const struct fx_sampler *sampler;
+    const uint8_t *colormap, *blend_table;
+    int colormap_rows;
+} rec_tex;
+
+static void tex_save(const fx_context *ctx, rec_tex *t)
+{
+    t->tex = ctx->tex;
+    t->sampler = ctx->sampler;
+    t->colormap = ctx->colormap;
+    t->blend_table = ctx->blend_table;
+    t->colormap_rows = ctx->colormap_rows;
+}
+
+static void tex_restore(fx_context *ctx, const rec_tex *t)
+{
+    ctx->tex = t->tex;
+    ctx->sampler = t->sampler;
+    ctx->colormap = t->colormap;
+    ctx->blend_table = t->blend_table;
+    ctx->colormap_rows = t->colormap_rows;
+}
 
 typedef struct rec_header {
     uint8_t kind;
@@ -54,14 +81,26 @@ static int append_prim(fx_context *ctx, int kind, int size, int row0, int row1,
         row1 = ctx->height;
     if (row0 >= row1)
         return 1; /* touches no row of the frame: nothing to keep */
+    if (mark == 0)
+        ctx->bin_tex = NULL; /* a new frame: replay starts untextured */
     if (ctx->bin_state_dirty) {
         if (!append(ctx, REC_STATE, 0, 0, 0, &ctx->state, sizeof ctx->state))
             return 0;
+        if (ctx->tex || ctx->bin_tex) {
+            rec_tex t;
+            tex_save(ctx, &t);
+            if (!append(ctx, REC_TEX, 0, 0, 0, &t, sizeof t)) {
+                ctx->arena_used = mark;
+                return 0;
+            }
+        }
     }
     if (!append(ctx, kind, size, row0, row1, v, sizeof *v * (size_t)nv)) {
         ctx->arena_used = mark;
         return 0;
     }
+    if (ctx->bin_state_dirty)
+        ctx->bin_tex = ctx->tex;
     ctx->bin_state_dirty = 0;
     return 1;
 }
@@ -105,6 +144,10 @@ void fx__bin_replay(fx_context *ctx)
 {
     fx_state app_state = ctx->state;
     size_t at = 0;
+    rec_tex app_tex, none;
+    tex_save(ctx, &app_tex);
+    memset(&none, 0, sizeof none);
+    tex_restore(ctx, &none);
     while (at < ctx->arena_used) {
         rec_header h;
         const uint8_t *payload = ctx->arena + at + sizeof h;
@@ -113,6 +156,10 @@ void fx__bin_replay(fx_context *ctx)
             fx_state st;
             memcpy(&st, payload, sizeof st);
             fx_set_state(ctx, &st);
+        } else if (h.kind == REC_TEX) {
+            rec_tex t;
+            memcpy(&t, payload, sizeof t);
+            tex_restore(ctx, &t);
         } else if (h.row0 < ctx->band_y1 && h.row1 > ctx->band_y0) {
             fx_raster_vertex v[3];
             memcpy(v, payload, h.kind == REC_TRI ? sizeof v : h.kind == REC_LINE ? 2 * sizeof *v : sizeof *v);
@@ -127,6 +174,7 @@ void fx__bin_replay(fx_context *ctx)
         at += h.bytes;
     }
     fx_set_state(ctx, &app_state);
+    tex_restore(ctx, &app_tex);
 }
 
 #endif

@@ -123,6 +123,7 @@ struct fx_context {
     const uint8_t *colormap;    /* I8 targets: rows x 256 */
     const uint8_t *blend_table; /* I8 targets: 256 x 256 */
     int colormap_rows;
+    const struct fx_texture *bin_tex; /* bin mode: the binding the last record holds */
 };
 
 /* Number of primitives rejected so far because a vertex was outside the guard band. */
