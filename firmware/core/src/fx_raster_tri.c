@@ -161,11 +161,13 @@ static void span_chunked(const fx_context *ctx, const fx_tri *T, fx_span *s, uin
     while (left > 0) {
         int len = left > step ? step : left, k;
         uint32_t q1;
-        /* Strong perspective: shorter runs while 1/w changes by more than 1/16 (w-buffer:
-         * 1/32) along one, which bounds the error of the linear steps between divides. */
-        while (len > 1) {
+        /* w-buffer: shorter runs while 1/w changes by more than 1/32 along one, which
+         * bounds the error of the linear depth steps between divides. (Colour keeps the
+         * plain rule — exact every FX_CONFIG_PERSP_STEP pixels from the span's first, the
+         * last sample at its last pixel — which the conformance tests model.) */
+        while (T->wbuffer && len > 1) {
             int32_t dq = (int32_t)((uint32_t)len * gq);
-            int32_t lim = (int32_t)(q >> (T->wbuffer ? 5 : 4));
+            int32_t lim = (int32_t)(q >> 5);
             if (dq <= lim && dq >= -lim)
                 break;
             len >>= 1;

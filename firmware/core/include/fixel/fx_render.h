@@ -41,11 +41,12 @@
  * - Attributes are planes through the three vertices, evaluated at pixel centres:
  *   colour with 16 fraction bits (rounded to 8 bits per pixel; drift < 1/256 over 300 px),
  *   depth z (Q16.16 buffer units, rounded to 16 bits). Flat shading takes the last vertex.
- *   With state.perspective, colour (and u, v later) is interpolated as c/w and 1/w, divided
- *   every 8 pixels (fewer where 1/w changes by more than 1/16 along a run) with linear
- *   steps between: within 2 of the exact value in the tests. With state.wbuffer the stored
- *   depth is (w - near) / (far - near) * 65535 (fx_set_wbuffer_range), from the same runs:
- *   within 24 units of 65535 in the tests.
+ *   With state.perspective, colour (and u, v later) is interpolated as c/w and 1/w, exact
+ *   every FX_CONFIG_PERSP_STEP (8) pixels from each span's first pixel (the last sample at
+ *   its last pixel), linear between: within 6 of the exact value for w ratios up to 4 in
+ *   the tests. With state.wbuffer the stored depth is (w - near) / (far - near) * 65535
+ *   (fx_set_wbuffer_range), from runs that are also cut where 1/w changes by more than
+ *   1/32: within 24 units of 65535 in the tests.
  * - Blending reads the destination back in the target format: alpha
  *   round((s a + d (255 - a)) / 255) (a = 255 gives s, a = 0 gives d), additive
  *   min(255, s + d).
