@@ -549,3 +549,41 @@ TEST(TextureRaster, BandsAndBinModeGiveTheFullFrameBytes) {
         drawn += full.px16(i % W, i / W) != 0;
     EXPECT_GT(drawn, 2000);
 }
+
+TEST(TextureRaster, BinModeReplaysTextureBindingsInOrder) {
+    CodeTexture ct;
+    uint8_t l8[16] = {0, 50, 100, 150, 200, 250, 30, 60, 90, 120, 180, 210, 240, 15, 45, 75};
+    fx_texture t2;
+    ASSERT_EQ(fx_texture_init(&t2, FX_TEX_L8, 4, 4, l8, nullptr), FX_OK);
+    fx_sampler s = sampler(FX_FILTER_NEAREST), s2 = sampler(FX_FILTER_BILINEAR, FX_WRAP_CLAMP);
+    Vtx a{4, 4, 1, 0, 0}, b{60, 4, 1, 1, 0}, c{60, 60, 1, 1, 1};
+    Vtx d{70, 10, 1, 0, 0}, e{124, 10, 1, 1, 0}, f{124, 120, 1, 1, 1};
+    Vtx g{4, 70, 1, 0, 0}, h{60, 70, 1, 0, 0}, k{30, 124, 1, 0, 0};
+    g.r = 200, h.g = 200, k.b = 200;
+    fx_state st = state(8, FX_TEXENV_MODULATE);
+    auto draw = [&](rt::Target &tg) {
+        fx_set_state(&tg.ctx, &st);
+        EXPECT_EQ(fx_bind_texture(&tg.ctx, nullptr, nullptr), FX_OK);
+        tg.run([&](fx_context *ctx) {
+            Tri t1{a, b, c}, t2v{d, e, f}, t3{g, h, k};
+            fx_raster_vertex p, q, r;
+            fx_bind_texture(ctx, &ct.tex, &s);
+            p = toV(t1[0]), q = toV(t1[1]), r = toV(t1[2]);
+            fx_raster_triangle(ctx, &p, &q, &r);
+            fx_bind_texture(ctx, &t2, &s2);
+            p = toV(t2v[0]), q = toV(t2v[1]), r = toV(t2v[2]);
+            fx_raster_triangle(ctx, &p, &q, &r);
+            fx_bind_texture(ctx, nullptr, nullptr);
+            p = toV(t3[0]), q = toV(t3[1]), r = toV(t3[2]);
+            fx_raster_triangle(ctx, &p, &q, &r);
+        });
+        return std::vector<uint8_t>(tg.frame.begin(), tg.frame.begin() + W * H * 2);
+    };
+    rt::Target full(W, H, H, FX_FMT_RGB565_LE);
+    rt::Target bin(W, H, 16, FX_FMT_RGB565_LE, true, 16384);
+    std::vector<uint8_t> x = draw(full), y = draw(bin);
+    EXPECT_EQ(fx_frame_status(&bin.ctx), FX_OK);
+    EXPECT_EQ(x, y);
+    // the untextured triangle is Gouraud (not textured by the last binding)
+    EXPECT_NE(full.px16(30, 90), full.px16(31, 118));
+}

@@ -55,8 +55,8 @@
  *
  * Limits: texel coordinates are carried in int32 Q16.16, so |u| * width must stay below
  * 2^15 (repeat and mirror stay exact beyond that, modulo 2^16 texels; clamp does not).
- * In bin mode the texture bound when the frame is replayed is used for all textured
- * triangles of the frame (bindings are not recorded yet).
+ * Bin mode records the binding (texture, sampler, colour map, blend table: 8 + 5 words)
+ * with every state record of a frame that binds a texture, and replays it in order.
  *
  * Build switches: FX_CONFIG_TEXTURE (default 1): 0 leaves all texturing out (binding is
  * then a no-op returning FX_ERR_FORMAT). FX_CONFIG_TEXTURE_SPANS (default 1): 0 leaves the
