@@ -1,7 +1,7 @@
 /*
  * fx_crc32.h — CRC-32 of IEEE 802.3 / zlib / PNG (reflected polynomial 0xEDB88320, initial
  * value and final XOR 0xFFFFFFFF): fx_crc32(0, "123456789", 9) == 0xCBF43926.
- * Table driven (a 1 KiB const table in flash), about 10 cycles per byte on a Cortex-M0+.
+ * Table driven (a 1 KiB const table in flash): one load, one shift and two XORs per byte.
  * Shared by the asset loader (fx_asset) and the serial link.
  */
 #ifndef FIXEL_FX_CRC32_H
