@@ -394,3 +394,63 @@ def to_c_header(data: bytes, stem: str, source: str = "") -> str:
         lines.append("    " + ", ".join(f"0x{b:02x}" for b in data[i:i + 16]) + ",")
     lines += ["};", f"#endif /* FXA_{upper}_H */", ""]
     return "\n".join(lines)
+
+
+# ---- figures for `fixel inspect` (spec section 4) ----------------------------------------
+
+BOARD_SIZEOF_ASSET = 232      # sizeof(fx_asset) with 32-bit pointers (Cortex-M)
+SIZEOF_MAT4 = 64              # fx_mat4
+SIZEOF_POSE = 40              # TRS of one node
+SIZEOF_CACHE_SLOT = 48        # fx_pipeline_vertex
+RECORD_SECTION_NAMES = {
+    "MESH": "meshes", "PRIM": "primitives", "MRPH": "morph_targets", "MATL": "materials",
+    "TEXR": "textures", "PALT": "palettes", "CMAP": "colormaps", "BLND": "blend_tables",
+    "NODE": "nodes", "SKIN": "skins", "ANIM": "animations", "CHAN": "channels",
+    "SAMP": "samplers", "CAMR": "cameras",
+}
+
+
+def triangles_of(prim: dict) -> int:
+    """Triangles a PRIM record draws (0 for points and lines)."""
+    n = prim["index_count"] if prim["index_size"] else prim["vertex_count"]
+    if prim["mode"] == MODE_TRIANGLES:
+        return n // 3
+    if prim["mode"] in (MODE_TRIANGLE_STRIP, MODE_TRIANGLE_FAN):
+        return max(0, n - 2)
+    return 0
+
+
+def ram_bytes(f: "FxaFile", cache_slots: Optional[int] = None,
+              sizeof_asset: int = BOARD_SIZEOF_ASSET) -> int:
+    """The RAM the renderer needs for this model (spec section 4; fx_asset_ram_bytes in C).
+
+    cache_slots defaults to min(largest vertex count, 256), as `fixel inspect` reports it."""
+    prims = f.records("PRIM")
+    if cache_slots is None:
+        cache_slots = min(max([p["vertex_count"] for p in prims] or [0]), 256)
+    nodes = f.count("NODE")
+    joints = max([s["joint_count"] for s in f.records("SKIN")] or [0])
+    pose = nodes * SIZEOF_POSE if f.count("ANIM") else 0
+    return sizeof_asset + nodes * SIZEOF_MAT4 + pose + joints * SIZEOF_MAT4 + \
+        cache_slots * SIZEOF_CACHE_SLOT
+
+
+def summarize(f: "FxaFile") -> dict:
+    """The figures of `fixel inspect --json` for an .fxa file."""
+    prims = f.records("PRIM")
+    textures = [dict(index=i, name=f.string(t["name"]), width=1 << t["log2_width"],
+                     height=1 << t["log2_height"], levels=t["level_count"],
+                     format=TEX_FORMAT_NAMES.get(t["format"], str(t["format"])))
+                for i, t in enumerate(f.records("TEXR"))]
+    out = {name: f.count(t) for t, name in RECORD_SECTION_NAMES.items()}
+    out.update(
+        version=f"{f.version[0]}.{f.version[1]}",
+        size=f.total_size,
+        triangles=sum(triangles_of(p) for p in prims),
+        vertices=sum(p["vertex_count"] for p in prims),
+        joints=sum(s["joint_count"] for s in f.records("SKIN")),
+        texture_list=textures,
+        section_bytes={t: len(s.data) for t, s in f.sections.items()},
+        ram=ram_bytes(f),
+    )
+    return out

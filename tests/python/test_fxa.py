@@ -123,7 +123,15 @@ def test_c_loader_accepts_python_writer(tmp_path, cube_bytes):
     assert "texture 0 8x4 format 1 levels 4" in out
     assert "texture 1 4x4 format 5 levels 1" in out
     assert "node 2 parent 1 name tip" in out
-    assert int(f["ram"]) > 0
+    # fxa.summarize (what `fixel inspect` reports) agrees with the C loader's figures.
+    summary = fxa.summarize(fxa.read_fxa(cube_bytes))
+    for key in ("meshes", "textures", "nodes", "skins", "animations", "triangles", "vertices", "joints"):
+        assert summary[key] == int(f[key]), key
+    assert fxa.ram_bytes(fxa.read_fxa(cube_bytes), sizeof_asset=int(f["sizeof_asset"])) == int(f["ram"])
+    # 3 world matrices, 3 poses, 2 skinning matrices, 8 cache slots on a 32-bit board.
+    assert summary["ram"] == 232 + 3 * 64 + 3 * 40 + 2 * 64 + 8 * 48
+    assert summary["texture_list"][0]["format"] == "RGB565"
+    assert summary["section_bytes"]["IMGD"] == len(fxa.read_fxa(cube_bytes).blob("IMGD"))
 
 
 def test_python_reader_reads_what_the_writer_wrote(cube_bytes):

@@ -112,6 +112,7 @@ int main(int argc, char **argv)
     }
     /* The renderer's RAM with a vertex cache of min(largest vertex count, 256) slots. */
     printf("ram %lu\n", (unsigned long)fx_asset_ram_bytes(&a, (uint32_t)(max_verts < 256 ? max_verts : 256)));
+    printf("sizeof_asset %lu\n", (unsigned long)sizeof(fx_asset));
     free(data);
     return 0;
 }

@@ -134,7 +134,7 @@ typedef struct fx_asset_section {
     uint32_t stride;     /* record size in the file (>= the 1.0 size) */
 } fx_asset_section;
 
-/* An opened asset: the caller's buffer and its validated sections. About 230 bytes. */
+/* An opened asset: the caller's buffer and its validated sections (232 bytes on 32-bit targets). */
 typedef struct fx_asset {
     const uint8_t *bytes;
     uint32_t total_size;
