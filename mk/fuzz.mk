@@ -29,6 +29,12 @@ $(B)/fuzz/fuzz_asset: tests/fuzz/fuzz_asset.c $(FUZZ_CORE_SRCS) $(CORE_HDRS)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -std=c99 -Wall -Wextra -Werror $(CORE_INC) -o $@ \
 	  tests/fuzz/fuzz_asset.c $(FUZZ_CORE_SRCS)
 
+# The same with a planted out-of-bounds read: asset_fuzz.sh proves the fuzzer reports it.
+$(B)/fuzz/fuzz_asset_selftest: tests/fuzz/fuzz_asset.c $(FUZZ_CORE_SRCS) $(CORE_HDRS)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -DFXA_FUZZ_SELFTEST -std=c99 -Wall -Wextra -Werror $(CORE_INC) -o $@ \
+	  tests/fuzz/fuzz_asset.c $(FUZZ_CORE_SRCS)
+
 ALL_BUILDS += $(B)/bin/fixel-asset-check $(B)/bin/fixel-asset-seeds
 
 fuzz: $(B)/fuzz/fuzz_asset $(B)/bin/fixel-asset-seeds ## fuzz the .fxa loader for FUZZ_TIME seconds (default 60)

@@ -9,7 +9,8 @@ B=${B:-build}
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 
-if ! make --no-print-directory B="$B" "$B/fuzz/fuzz_asset" "$B/bin/fixel-asset-seeds" > "$TMP/build.log" 2>&1; then
+if ! make --no-print-directory B="$B" "$B/fuzz/fuzz_asset" "$B/fuzz/fuzz_asset_selftest" \
+        "$B/bin/fixel-asset-seeds" > "$TMP/build.log" 2>&1; then
     echo "FAIL: cannot build the libFuzzer target (clang -fsanitize=fuzzer: packages clang, libclang-rt-14-dev):"
     tail -20 "$TMP/build.log" | sed 's/^/    /'
     exit 1
@@ -21,6 +22,16 @@ if [ "$nseeds" -lt 5 ]; then
     echo "FAIL: only $nseeds seed files"
     exit 1
 fi
+# Self-test: the variant with a planted read past the buffer must be caught on the seeds.
+mkdir -p "$TMP/selftest"
+if timeout 60 "$B/fuzz/fuzz_asset_selftest" -runs=100 -artifact_prefix="$TMP/selftest/" \
+        "$TMP/seeds"/*.fxa > "$TMP/selftest.log" 2>&1 ||
+   ! grep -q "heap-buffer-overflow" "$TMP/selftest.log"; then
+    echo "FAIL: the self-test fuzzer (planted out-of-bounds read) was not caught"
+    tail -10 "$TMP/selftest.log" | sed 's/^/    /'
+    exit 1
+fi
+echo "self-test: a planted out-of-bounds read is reported (heap-buffer-overflow), as it should be"
 start=$(date +%s)
 if ! timeout 120 "$B/fuzz/fuzz_asset" -runs=20000 -seed=1 -max_len=4096 -artifact_prefix="$TMP/" \
         "$TMP/corpus" "$TMP/seeds" > "$TMP/fuzz.log" 2>&1; then

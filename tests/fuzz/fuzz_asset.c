@@ -133,8 +133,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         return 0;
     if (size)
         memcpy(buf, data, size);
-    if (fx_asset_open(buf, size, &a) == FX_ASSET_OK)
+    if (fx_asset_open(buf, size, &a) == FX_ASSET_OK) {
         walk(&a);
+#ifdef FXA_FUZZ_SELFTEST
+        /* The check's self-test: a planted read past the buffer must be reported. */
+        sink += buf[size];
+#endif
+    }
     if (size >= 16) {
         uint32_t total = (uint32_t)buf[12] | ((uint32_t)buf[13] << 8) | ((uint32_t)buf[14] << 16) |
                          ((uint32_t)buf[15] << 24);
