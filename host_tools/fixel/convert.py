@@ -1,0 +1,480 @@
+"""`fixel convert`: bakes a glTF model (fixel.gltf, the one importer) into a .fxa asset
+(docs/asset-format.md) or its C header, for a target with the given limits.
+
+bake(model, options) returns the .fxa bytes; every record is packed by fxa.py, so the bytes
+are exactly what the board's fx_asset_open reads. Problems are ConvertError (one line).
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from dataclasses import dataclass
+from typing import Dict, List, Optional
+
+import numpy as np
+
+from . import bake_animation as banim
+from . import bake_quantise as bq
+from . import bake_textures as btex
+from . import fxa, gltf
+from . import palette as pal
+
+
+class ConvertError(ValueError):
+    """A model that cannot be baked with the given options (message: one line, no path)."""
+
+
+@dataclass
+class Options:
+    normals: str = "int8"               # int8 | oct
+    max_texture: int = 256
+    mips: bool = True
+    texture_format: str = "auto"        # rgb565 argb4444 argb1555 l8 i8 i4 auto
+    palette: str = "median-cut"         # median-cut | kmeans | FILE
+    palette_given: bool = False
+    colormap_rows: int = 32
+    blend_table: bool = False
+    flatten: bool = False
+    resample: Optional[float] = None
+    max_joints: int = 256
+    max_triangles: Optional[int] = None
+    progress: bool = False
+
+
+def _name(m, kind, i):
+    return m.name if getattr(m, "name", "") else None
+
+
+def _prim_triangles(mode: int, n: int) -> int:
+    if mode == gltf.TRIANGLES:
+        return n // 3
+    if mode in (gltf.TRIANGLE_STRIP, gltf.TRIANGLE_FAN):
+        return max(0, n - 2)
+    return 0
+
+
+def _check_limits(model: gltf.Model, opt: Options) -> None:
+    for si, skin in enumerate(model.skins):
+        if len(skin.joints) > opt.max_joints:
+            raise ConvertError(f"skin {si} ({skin.name or 'unnamed'}) has {len(skin.joints)} joints, "
+                               f"more than --max-joints {opt.max_joints}")
+    if opt.max_triangles is not None:
+        per_mesh = [sum(len(p.triangles) for p in m.primitives) for m in model.meshes]
+        total = sum(per_mesh)
+        if total > opt.max_triangles:
+            big = int(np.argmax(per_mesh))
+            raise ConvertError(f"{total} triangles, more than --max-triangles {opt.max_triangles} "
+                               f"(largest: mesh {big} '{model.meshes[big].name}' with {per_mesh[big]})")
+
+
+def _decompose(m: np.ndarray):
+    """TRS of a 4x4 affine matrix (quaternion x, y, z, w)."""
+    t = m[:3, 3].copy()
+    a = m[:3, :3].copy()
+    s = np.linalg.norm(a, axis=0)
+    if np.linalg.det(a) < 0:
+        s[0] = -s[0]
+    r = a / np.where(s == 0, 1, s)
+    tr = np.trace(r)
+    if tr > 0:
+        w = np.sqrt(1 + tr) / 2
+        q = [(r[2, 1] - r[1, 2]) / (4 * w), (r[0, 2] - r[2, 0]) / (4 * w), (r[1, 0] - r[0, 1]) / (4 * w), w]
+    else:
+        i = int(np.argmax(np.diag(r)))
+        j, k = (i + 1) % 3, (i + 2) % 3
+        x = np.sqrt(max(0.0, 1 + r[i, i] - r[j, j] - r[k, k])) / 2
+        q = [0.0, 0.0, 0.0, 0.0]
+        q[i] = x
+        q[j] = (r[j, i] + r[i, j]) / (4 * x)
+        q[k] = (r[k, i] + r[i, k]) / (4 * x)
+        q[3] = (r[k, j] - r[j, k]) / (4 * x)
+    q = np.asarray(q)
+    return t, q / np.linalg.norm(q), s
+
+
+def _fx(v, what):
+    return tuple(int(x) for x in bq.to_fx32(v, what).reshape(-1))
+
+
+class _Baker:
+    def __init__(self, model: gltf.Model, opt: Options):
+        self.m, self.opt = model, opt
+        self.w = fxa.FxaWriter()
+        self.report: Dict[str, object] = {}
+
+    # ---------------------------------------------------------------- nodes
+    def node_order(self) -> List[int]:
+        """Scene nodes parents first, then nodes outside the scene that skins or animations
+        use (with their ancestors), so every reference has a target."""
+        order = list(self.m.scene_nodes())
+        seen = set(order)
+        needed = [j for s in self.m.skins for j in s.joints]
+        needed += [c.target_node for a in self.m.animations for c in a.channels]
+        for n in needed:
+            chain = []
+            while n >= 0 and n not in seen:
+                chain.append(n)
+                n = self.m.nodes[n].parent
+            for c in reversed(chain):
+                seen.add(c)
+                # Its descendants come with it, parents first.
+                stack = [c]
+                while stack:
+                    i = stack.pop()
+                    if i not in order:
+                        order.append(i)
+                    seen.add(i)
+                    stack.extend(reversed(self.m.nodes[i].children))
+        return order
+
+    # ---------------------------------------------------------------- meshes
+    def mesh_records(self, meshes, progress):
+        prims, morphs, recs = [], [], []
+        opt, w = self.opt, self.w
+        for mi, (name, parts) in enumerate(meshes):
+            what = f"mesh {mi} ({name or 'unnamed'})"
+            allpos = np.concatenate([p[0].positions for p in parts]).astype(np.float64)
+            try:
+                lo, hi = allpos.min(axis=0), allpos.max(axis=0)
+                off, sc = bq.quant_params(lo, hi, f"{what} positions")
+                uvs = [p[0].uv0 for p in parts if p[0].uv0 is not None]
+                if uvs:
+                    alluv = np.concatenate(uvs).astype(np.float64)
+                    uoff, usc = bq.quant_params(alluv.min(axis=0), alluv.max(axis=0), f"{what} UVs")
+                else:
+                    uoff, usc = np.zeros(2, dtype=np.int64), np.ones(2, dtype=np.int64)
+            except bq.QuantiseError as exc:
+                raise ConvertError(str(exc)) from None
+            first = len(prims)
+            for prim, mat, targets_w in parts:
+                prims.append(self.prim_record(prim, mat, off, sc, uoff, usc, morphs, targets_w, what))
+            dec = bq.dequantise(bq.quantise(allpos, off, sc), off, sc)
+            recs.append(dict(name=w.string(name), first_prim=first, prim_count=len(parts),
+                             pos_offset=tuple(int(v) for v in off), pos_scale=tuple(int(v) for v in sc),
+                             uv_offset=tuple(int(v) for v in uoff), uv_scale=tuple(int(v) for v in usc),
+                             bounds_min=_fx(dec.min(axis=0), what), bounds_max=_fx(dec.max(axis=0), what)))
+            progress.update(1)
+        w.records("MESH", recs)
+        w.records("PRIM", prims)
+        if morphs:
+            w.records("MRPH", morphs)
+
+    def prim_record(self, p, material, off, sc, uoff, usc, morphs, target_weights, what):
+        w, opt = self.w, self.opt
+        attrs = fxa.ATTR_POSITION
+        rec = dict(mode=p.mode, material=material if material >= 0 else fxa.NONE16,
+                   vertex_count=p.vertex_count)
+        rec["positions"] = w.blob("VTXD", bq.quantise(p.positions, off, sc).astype("<i2").tobytes())
+        if p.normals is not None:
+            if opt.normals == "oct":
+                rec["normals"] = w.blob("VTXD", bq.normals_oct(p.normals).tobytes())
+                attrs |= fxa.ATTR_NORMAL_OCT
+            else:
+                rec["normals"] = w.blob("VTXD", bq.normals_int8(p.normals).tobytes())
+                attrs |= fxa.ATTR_NORMAL
+        if p.uv0 is not None:
+            rec["uv0"] = w.blob("VTXD", bq.quantise(p.uv0, uoff, usc).astype("<i2").tobytes())
+            attrs |= fxa.ATTR_UV0
+        if p.colors is not None:
+            c = np.clip(np.rint(np.asarray(p.colors, dtype=np.float64) * 255), 0, 255).astype(np.uint8)
+            if c.shape[1] == 3:
+                c = np.concatenate([c, np.full((len(c), 1), 255, np.uint8)], axis=1)
+            rec["colors0"] = w.blob("VTXD", c.tobytes())
+            attrs |= fxa.ATTR_COLOR0
+        if p.joints is not None and p.weights is not None:
+            try:
+                j4, w4 = bq.weights_u8(p.joints, p.weights, what)
+            except bq.QuantiseError as exc:
+                raise ConvertError(str(exc)) from None
+            rec["joints0"] = w.blob("VTXD", j4.tobytes())
+            rec["weights0"] = w.blob("VTXD", w4.tobytes())
+            attrs |= fxa.ATTR_JOINTS0 | fxa.ATTR_WEIGHTS0
+        if p.indexed:
+            isize = 4 if p.vertex_count > 65536 else 2
+            rec["index_size"] = isize
+            rec["index_count"] = len(p.indices)
+            rec["indices"] = w.blob("VTXD", np.asarray(p.indices).astype("<u4" if isize == 4 else "<u2").tobytes())
+        rec["attributes"] = attrs
+        if p.targets:
+            rec["first_target"] = len(morphs)
+            rec["target_count"] = len(p.targets)
+            for ti, t in enumerate(p.targets):
+                dw = float(target_weights[ti]) if ti < len(target_weights) else 0.0
+                m = dict(default_weight=int(bq.to_fx32(dw, f"{what} morph weight")))
+                if t.positions is not None:
+                    d = np.asarray(t.positions, dtype=np.float64)
+                    big = np.abs(d).max(axis=0) if len(d) else np.zeros(3)
+                    ds = np.maximum(1, np.ceil(big * bq.FX_ONE / bq.I16_MAX)).astype(np.int64)
+                    if ds.max() > bq.FX_ONE:
+                        raise ConvertError(f"{what}: morph target {ti} deltas too large for int16")
+                    q = np.clip(np.rint(d * bq.FX_ONE / ds), -32768, 32767).astype("<i2")
+                    m["positions"] = w.blob("VTXD", q.tobytes())
+                    m["delta_scale"] = tuple(int(v) for v in ds)
+                if t.normals is not None:
+                    nd = np.zeros((len(t.normals), 4), dtype=np.int8)
+                    nd[:, :3] = np.clip(np.rint(np.asarray(t.normals) * 127), -127, 127)
+                    m["normals"] = w.blob("VTXD", nd.tobytes())
+                morphs.append(m)
+        return rec
+
+    # ---------------------------------------------------------------- materials, textures
+    def textures(self, progress):
+        m, opt, w = self.m, self.opt, self.w
+        used = sorted({ref.index for mat in m.materials
+                       for ref in (mat.base_color_texture, mat.emissive_texture, mat.normal_texture)
+                       if ref.index >= 0 and m.textures[ref.index].source >= 0})
+        imgs = {}
+        for ti in used:
+            src = m.images[m.textures[ti].source].rgba
+            imgs[ti] = btex.mip_chain(btex.resize_pot(src, opt.max_texture), opt.mips)
+        fmts = {ti: btex.format_for(opt.texture_format, imgs[ti][0]) for ti in used}
+        indexed = any(f in btex.INDEXED for f in fmts.values()) or \
+            opt.texture_format in ("i8", "i4")
+        want_palette = indexed or opt.palette_given or opt.blend_table
+        palette_idx = fxa.NONE16
+        pal_entries = None
+        if want_palette:
+            n = 16 if opt.texture_format == "i4" else 256
+            if opt.palette in ("median-cut", "kmeans"):
+                colours = [np.rint(np.asarray(mt.base_color_factor[:3]) * 255) for mt in m.materials]
+                pal_entries = btex.model_palette([imgs[t][0] for t in used], colours, opt.palette, n)
+            else:
+                try:
+                    pal_entries = btex.load_palette_file(opt.palette)
+                except ValueError as exc:
+                    raise ConvertError(str(exc)) from None
+                if len(pal_entries) > n:
+                    raise ConvertError(f"palette {opt.palette} has {len(pal_entries)} colours, "
+                                       f"I4 textures take at most 16")
+            off = w.blob("IMGD", pal_entries.astype(np.uint8).tobytes())
+            w.records("PALT", [dict(name=w.string("model"), count=len(pal_entries), entries=off)])
+            palette_idx = 0
+            cm = pal.colormap(pal_entries, opt.colormap_rows).astype(np.uint8)
+            w.records("CMAP", [dict(name=w.string("light"), palette=0, rows=opt.colormap_rows,
+                                    data=w.blob("IMGD", cm.tobytes()), kind=fxa.CMAP_LIGHT)])
+            if opt.blend_table:
+                bt = pal.blend_table(pal_entries).astype(np.uint8)
+                w.records("BLND", [dict(name=w.string("alpha50"), palette=0, kind=fxa.BLEND_ALPHA,
+                                        alpha=pal.BLEND_HALF, data=w.blob("IMGD", bt.tobytes()))])
+        recs, remap = [], {}
+        for ti in used:
+            levels = imgs[ti]
+            fmt = fmts[ti]
+            offs = []
+            for lv in levels:
+                offs.append(w.blob("IMGD", btex.encode(lv, fmt, pal_entries)))
+            h, wd = levels[0].shape[:2]
+            remap[ti] = len(recs)
+            recs.append(dict(name=w.string(m.textures[ti].name or None), format=fmt,
+                             log2_width=wd.bit_length() - 1, log2_height=h.bit_length() - 1,
+                             level_count=len(levels),
+                             palette=palette_idx if fmt in btex.INDEXED else fxa.NONE16,
+                             levels=tuple(offs + [fxa.NONE32] * (fxa.TEX_MAX_LEVELS - len(offs)))))
+            progress.update(1)
+        if recs:
+            w.records("TEXR", recs)
+        return remap, palette_idx != fxa.NONE16
+
+    def slot(self, prefix, ref, remap):
+        if ref.index < 0 or ref.index not in remap:
+            return {}
+        s = self.m.textures[ref.index].resolved_sampler
+        wrap = {gltf.REPEAT: fxa.WRAP_REPEAT, gltf.CLAMP_TO_EDGE: fxa.WRAP_CLAMP,
+                gltf.MIRRORED_REPEAT: fxa.WRAP_MIRROR}
+        minf = {gltf.NEAREST: 0, gltf.LINEAR: 1, gltf.NEAREST_MIPMAP_NEAREST: 2,
+                gltf.LINEAR_MIPMAP_NEAREST: 3, gltf.NEAREST_MIPMAP_LINEAR: 4,
+                gltf.LINEAR_MIPMAP_LINEAR: 5}.get(s.min_filter, 5)
+        if not self.opt.mips and minf >= 2:
+            minf = 0 if minf in (2, 4) else 1
+        return {prefix + "texture": remap[ref.index], prefix + "texcoord": 0,
+                prefix + "wrap": wrap.get(s.wrap_s, 0) | (wrap.get(s.wrap_t, 0) << 2),
+                prefix + "mag_filter": 0 if s.mag_filter == gltf.NEAREST else 1,
+                prefix + "min_filter": minf}
+
+    def materials(self, remap, has_palette):
+        w, recs = self.w, []
+        u8 = lambda v: int(np.clip(np.rint(float(v) * 255), 0, 255))  # noqa: E731
+        for mt in self.m.materials:
+            r = dict(name=w.string(mt.name or None), base_color=tuple(u8(c) for c in mt.base_color_factor),
+                     emissive=tuple(u8(c) for c in mt.emissive_factor[:3]),
+                     alpha_mode={"OPAQUE": 0, "MASK": 1, "BLEND": 2}.get(mt.alpha_mode, 0),
+                     alpha_cutoff=u8(mt.alpha_cutoff),
+                     flags=(fxa.MATERIAL_DOUBLE_SIDED if mt.double_sided else 0) |
+                           (fxa.MATERIAL_UNLIT if mt.unlit else 0),
+                     metallic=u8(mt.metallic_factor), roughness=u8(mt.roughness_factor))
+            r.update(self.slot("base_", mt.base_color_texture, remap))
+            r.update(self.slot("emissive_", mt.emissive_texture, remap))
+            r.update(self.slot("normal_", mt.normal_texture, remap))
+            if has_palette:
+                r["colormap"] = 0
+                if self.opt.blend_table and mt.alpha_mode == "BLEND":
+                    r["blend_table"] = 0
+            recs.append(r)
+        if recs:
+            w.records("MATL", recs)
+
+    # ---------------------------------------------------------------- nodes, skins, animations
+    def nodes(self, order, cam_ok):
+        w, recs = self.w, []
+        new = {old: i for i, old in enumerate(order)}
+        for old in order:
+            n = self.m.nodes[old]
+            if n.has_matrix:
+                t, q, s = _decompose(n.local_matrix)
+            else:
+                t, q, s = n.translation, n.rotation, n.scale
+            what = f"node {old} ({n.name or 'unnamed'})"
+            try:
+                recs.append(dict(name=w.string(n.name or None),
+                                 parent=new[n.parent] if n.parent >= 0 else fxa.NONE16,
+                                 mesh=n.mesh if n.mesh >= 0 else fxa.NONE16,
+                                 skin=n.skin if (n.skin >= 0 and n.mesh >= 0) else fxa.NONE16,
+                                 camera=n.camera if (n.camera >= 0 and n.camera in cam_ok) else fxa.NONE16,
+                                 translation=_fx(t, what), rotation=_fx(q, what), scale=_fx(s, what)))
+            except bq.QuantiseError as exc:
+                raise ConvertError(str(exc)) from None
+        if recs:
+            w.records("NODE", recs)
+        return new
+
+    def skins(self, new):
+        w, recs = self.w, []
+        for si, s in enumerate(self.m.skins):
+            joints = np.array([new[j] for j in s.joints], dtype="<u2")
+            ibm = np.asarray(s.inverse_bind_matrices, dtype=np.float64)
+            cols = np.stack([ibm[:, :3, c] for c in range(4)], axis=1).reshape(len(ibm), 12)
+            try:
+                ib = bq.to_fx32(cols, f"skin {si} inverse bind matrix").astype("<i4")
+            except bq.QuantiseError as exc:
+                raise ConvertError(str(exc)) from None
+            recs.append(dict(name=w.string(s.name or None), joint_count=len(s.joints),
+                             skeleton=new.get(s.skeleton, fxa.NONE16) if s.skeleton >= 0 else fxa.NONE16,
+                             joints=w.blob("ANMD", joints.tobytes()),
+                             inverse_bind=w.blob("ANMD", ib.tobytes())))
+        if recs:
+            w.records("SKIN", recs)
+
+    def animations(self, new, progress):
+        w, opt = self.w, self.opt
+        anims, chans, samps = [], [], []
+        for ai, a in enumerate(self.m.animations):
+            what = f"animation {ai} ({a.name or 'unnamed'})"
+            first_c, first_s = len(chans), len(samps)
+            rot = {c.sampler for c in a.channels if c.path == "rotation"}
+            duration = 0
+            for si, s in enumerate(a.samplers):
+                if opt.resample:
+                    times, values = banim.resample(s, opt.resample, si in rot)
+                    interp, flat = fxa.INTERP_LINEAR, values.reshape(-1)
+                else:
+                    times, interp, flat = s.times, banim.INTERP[s.interpolation], s.output
+                try:
+                    tq = bq.to_fx32(times, f"{what} key times").astype("<i4")
+                    vq = bq.to_fx32(flat, f"{what} values").astype("<i4")
+                except bq.QuantiseError as exc:
+                    raise ConvertError(str(exc)) from None
+                duration = max(duration, int(tq.max()) if len(tq) else 0)
+                samps.append(dict(interpolation=interp, components=int(np.asarray(s.values).reshape(len(s.times), -1).shape[1]),
+                                  key_count=len(tq), times=w.blob("ANMD", tq.tobytes()),
+                                  values=w.blob("ANMD", vq.tobytes())))
+            for c in a.channels:
+                chans.append(dict(node=new[c.target_node], path=banim.PATHS[c.path], sampler=c.sampler))
+            anims.append(dict(name=w.string(a.name or None), first_channel=first_c,
+                              channel_count=len(chans) - first_c, first_sampler=first_s,
+                              sampler_count=len(samps) - first_s, duration=duration))
+            progress.update(1)
+        if anims:
+            w.records("ANIM", anims)
+            w.records("CHAN", chans)
+            w.records("SAMP", samps)
+
+    def cameras(self):
+        recs, ok = [], set()
+        for ci, c in enumerate(self.m.cameras):
+            try:
+                if c.type == "perspective":
+                    r = dict(type=fxa.CAMERA_PERSPECTIVE, yfov=int(bq.to_fx32(c.yfov)),
+                             aspect=int(bq.to_fx32(c.aspect_ratio)), znear=int(bq.to_fx32(c.znear)),
+                             zfar=int(bq.to_fx32(c.zfar)))
+                else:
+                    r = dict(type=fxa.CAMERA_ORTHOGRAPHIC, yfov=int(bq.to_fx32(c.xmag)),
+                             aspect=int(bq.to_fx32(c.ymag)), znear=int(bq.to_fx32(c.znear)),
+                             zfar=int(bq.to_fx32(c.zfar)))
+            except bq.QuantiseError as exc:
+                raise ConvertError(f"camera {ci}: {exc}") from None
+            r["name"] = self.w.string(c.name or None)
+            ok.add(ci)
+            recs.append(r)
+        if recs:
+            self.w.records("CAMR", recs)
+        return ok
+
+
+def _progress(total, enabled):
+    if enabled:
+        from tqdm import tqdm
+        return tqdm(total=total, desc="baking", unit="step", file=sys.stderr, leave=False)
+
+    class _Null:
+        def update(self, n=1):
+            pass
+
+        def close(self):
+            pass
+    return _Null()
+
+
+def bake(model: gltf.Model, opt: Options) -> bytes:
+    """The .fxa image of model for the options."""
+    _check_limits(model, opt)
+    b = _Baker(model, opt)
+    if opt.flatten and (model.skins or model.animations):
+        raise ConvertError(f"--flatten bakes node transforms into the meshes, which loses the "
+                           f"{len(model.skins)} skin(s) and {len(model.animations)} animation(s); "
+                           f"convert without --flatten")
+    if opt.flatten:
+        meshes = []
+        for inst in model.mesh_instances():
+            mesh = model.meshes[inst.mesh]
+            wm = inst.world_matrix
+            nm = np.linalg.inv(wm[:3, :3]).T
+            parts = []
+            for p in mesh.primitives:
+                q = gltf.Primitive(**{k: getattr(p, k) for k in p.__dataclass_fields__})
+                q.positions = (np.c_[p.positions, np.ones(len(p.positions))] @ wm.T)[:, :3]
+                if p.normals is not None:
+                    q.normals = bq.unit(np.asarray(p.normals, dtype=np.float64) @ nm.T)
+                q.targets = []
+                parts.append((q, p.material, []))
+            meshes.append((mesh.name or model.nodes[inst.node].name or None, parts))
+    else:
+        meshes = [(m.name or None, [(p, p.material, list(m.weights)) for p in m.primitives])
+                  for m in model.meshes]
+    steps = len(meshes) + len(model.textures) + len(model.animations)
+    progress = _progress(steps, opt.progress)
+    try:
+        if meshes:
+            b.mesh_records(meshes, progress)
+        remap, has_palette = b.textures(progress)
+        b.materials(remap, has_palette)
+        cam_ok = b.cameras()
+        if not opt.flatten:
+            new = b.nodes(b.node_order(), cam_ok)
+            b.skins(new)
+            b.animations(new, progress)
+        return b.w.build()
+    finally:
+        progress.close()
+
+
+def write_output(data: bytes, out: str, source: str) -> None:
+    """Writes the .fxa bytes or the C header (kind from the extension)."""
+    ext = os.path.splitext(out)[1].lower()
+    if ext == ".h":
+        text = fxa.to_c_header(data, os.path.splitext(os.path.basename(out))[0], source)
+        with open(out, "w") as f:
+            f.write(text)
+    else:
+        with open(out, "wb") as f:
+            f.write(data)

@@ -1,0 +1,151 @@
+"""`fixel inspect`: what a .fxa, .glb or .gltf file holds, as text or JSON.
+
+summary(path) returns a dict whose integer keys `nodes`, `meshes`, `triangles`, `vertices`,
+`textures`, `joints`, `animations` are the same figures for every input kind; more detail
+(per texture, per section, RAM) is under other keys. Triangles count what a primitive draws:
+n / 3 for lists, n - 2 for strips and fans (n = indices, or vertices when non-indexed).
+RAM is docs/asset-format.md section 4 with a vertex cache of min(largest vertex count, 256).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from typing import Dict
+
+from . import fxa, gltf
+
+FX_ASSET_BYTES = 200          # sizeof(fx_asset) on 32-bit targets, about (spec section 4)
+MAT4_BYTES, TRS_BYTES, CACHE_SLOT_BYTES = 64, 40, 48
+
+
+class InspectError(ValueError):
+    """A file that cannot be inspected (one-line message, no path)."""
+
+
+def triangles_of(mode: int, n: int) -> int:
+    if mode == fxa.MODE_TRIANGLES:
+        return n // 3
+    if mode in (fxa.MODE_TRIANGLE_STRIP, fxa.MODE_TRIANGLE_FAN):
+        return max(0, n - 2)
+    return 0
+
+
+def ram_bytes(nodes: int, max_joints: int, max_vertices: int, animated: bool) -> Dict[str, int]:
+    slots = max(3, min(max_vertices, 256))
+    ram = {"asset": FX_ASSET_BYTES, "world_matrices": MAT4_BYTES * nodes,
+           "animated_pose": TRS_BYTES * nodes if animated else 0,
+           "skinning_matrices": MAT4_BYTES * max_joints, "vertex_cache": CACHE_SLOT_BYTES * slots}
+    ram["total"] = sum(ram.values())
+    return ram
+
+
+def _texel_bytes(fmt: int, w: int, h: int) -> int:
+    if fmt == fxa.TEX_I4:
+        return (w + 1) // 2 * h
+    return w * h * (1 if fmt in (fxa.TEX_L8, fxa.TEX_I8) else 2)
+
+
+def summary_fxa(data: bytes) -> dict:
+    try:
+        f = fxa.read_fxa(data)
+        prims = f.records("PRIM")
+        tex = f.records("TEXR")
+        skins = f.records("SKIN")
+        textures = []
+        for t in tex:
+            w, h = 1 << t["log2_width"], 1 << t["log2_height"]
+            nbytes = sum(_texel_bytes(t["format"], max(1, w >> l), max(1, h >> l))
+                         for l in range(t["level_count"]))
+            textures.append({"name": f.string(t["name"]), "format": fxa.TEX_FORMAT_NAMES.get(t["format"], str(t["format"])),
+                             "width": w, "height": h, "levels": t["level_count"], "bytes": nbytes})
+        names = [f.string(m["name"]) for m in f.records("MESH")]
+    except (fxa.FxaError, KeyError, IndexError) as exc:
+        raise InspectError(str(exc)) from None
+    tris = sum(triangles_of(p["mode"], p["index_count"] if p["index_size"] else p["vertex_count"])
+               for p in prims)
+    verts = sum(p["vertex_count"] for p in prims)
+    joints = sum(s["joint_count"] for s in skins)
+    nodes = f.count("NODE")
+    out = {
+        "kind": "fxa", "version": f"{f.version[0]}.{f.version[1]}", "size": f.total_size,
+        "crc32": f"0x{f.crc:08x}",
+        "nodes": nodes, "meshes": f.count("MESH"), "primitives": len(prims),
+        "triangles": tris, "vertices": verts, "textures": len(tex), "joints": joints,
+        "skins": len(skins), "animations": f.count("ANIM"), "channels": f.count("CHAN"),
+        "samplers": f.count("SAMP"), "materials": f.count("MATL"), "palettes": f.count("PALT"),
+        "colormaps": f.count("CMAP"), "blend_tables": f.count("BLND"), "cameras": f.count("CAMR"),
+        "morph_targets": f.count("MRPH"), "mesh_names": names, "texture_list": textures,
+        "sections": {t: {"bytes": len(f.sections[t].data), "count": f.sections[t].count}
+                     for t in f.order},
+    }
+    out["ram"] = ram_bytes(nodes, max([s["joint_count"] for s in skins] or [0]),
+                           max([p["vertex_count"] for p in prims] or [0]), out["animations"] > 0)
+    return out
+
+
+def summary_gltf(path: str) -> dict:
+    m = gltf.load(path)
+    textures = []
+    for t in m.textures:
+        im = m.images[t.source] if t.source >= 0 else None
+        textures.append({"name": t.name, "format": "RGBA8", "width": im.width if im else 0,
+                         "height": im.height if im else 0, "levels": 1,
+                         "bytes": im.width * im.height * 4 if im else 0})
+    prims = m.primitives
+    out = {
+        "kind": "glb" if path.lower().endswith(".glb") else "gltf", "size": os.path.getsize(path),
+        "generator": m.generator,
+        "nodes": len(m.nodes), "meshes": len(m.meshes), "primitives": len(prims),
+        "triangles": m.triangle_count, "vertices": m.vertex_count, "textures": len(m.textures),
+        "joints": m.joint_count, "skins": len(m.skins), "animations": len(m.animations),
+        "channels": sum(len(a.channels) for a in m.animations),
+        "samplers": sum(len(a.samplers) for a in m.animations), "materials": len(m.materials),
+        "cameras": len(m.cameras), "morph_targets": sum(len(p.targets) for p in prims),
+        "mesh_names": [me.name for me in m.meshes], "texture_list": textures,
+        "sections": {}, "notes": m.notes,
+    }
+    out["ram"] = ram_bytes(len(m.scene_nodes()), max([len(s.joints) for s in m.skins] or [0]),
+                           max([p.vertex_count for p in prims] or [0]), bool(m.animations))
+    return out
+
+
+def summary(path: str) -> dict:
+    """The figures of a file; InspectError / gltf.GltfError / OSError for bad input."""
+    with open(path, "rb") as fh:
+        head = fh.read(4)
+        if head == fxa.MAGIC:
+            return summary_fxa(head + fh.read())
+    if path.lower().endswith(".fxa"):
+        raise InspectError("not an .fxa file (bad magic)")
+    return summary_gltf(path)
+
+
+def text(path: str, s: dict) -> str:
+    """The readable summary."""
+    lines = [f"{path}: {s['kind']}" + (f" {s['version']}" if "version" in s else "") +
+             f", {s['size']} bytes"]
+    lines.append(f"  meshes {s['meshes']} ({s['primitives']} primitives), triangles {s['triangles']}, "
+                 f"vertices {s['vertices']}, morph targets {s['morph_targets']}")
+    lines.append(f"  nodes {s['nodes']}, skins {s['skins']} ({s['joints']} joints), animations "
+                 f"{s['animations']} ({s['channels']} channels, {s['samplers']} samplers), "
+                 f"cameras {s['cameras']}, materials {s['materials']}")
+    lines.append(f"  textures {s['textures']}")
+    for i, t in enumerate(s["texture_list"]):
+        lines.append(f"    {i}: {t['name'] or '(unnamed)'} {t['format']} {t['width']}x{t['height']}, "
+                     f"{t['levels']} level(s), {t['bytes']} bytes")
+    if "palettes" in s and s["palettes"]:
+        lines.append(f"  palettes {s['palettes']}, colour maps {s['colormaps']}, blend tables {s['blend_tables']}")
+    if s["sections"]:
+        lines.append("  sections:")
+        for t, v in s["sections"].items():
+            lines.append(f"    {t} {v['bytes']:>8} bytes, {v['count']} item(s)")
+    r = s["ram"]
+    lines.append(f"  RAM on the board: {r['total']} bytes (asset {r['asset']}, world matrices "
+                 f"{r['world_matrices']}, animated pose {r['animated_pose']}, skinning "
+                 f"{r['skinning_matrices']}, vertex cache {r['vertex_cache']})")
+    return "\n".join(lines)
+
+
+def to_json(s: dict) -> str:
+    return json.dumps(s, indent=2, sort_keys=False)
