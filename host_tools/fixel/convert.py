@@ -224,10 +224,13 @@ class _Baker:
         used = sorted({ref.index for mat in m.materials
                        for ref in (mat.base_color_texture, mat.emissive_texture, mat.normal_texture)
                        if ref.index >= 0 and m.textures[ref.index].source >= 0})
-        imgs = {}
+        imgs, by_source = {}, {}
         for ti in used:
-            src = m.images[m.textures[ti].source].rgba
-            imgs[ti] = btex.mip_chain(btex.resize_pot(src, opt.max_texture), opt.mips)
+            source = m.textures[ti].source       # textures sharing an image share its levels
+            if source not in by_source:
+                by_source[source] = btex.mip_chain(btex.resize_pot(m.images[source].rgba, opt.max_texture),
+                                                   opt.mips)
+            imgs[ti] = by_source[source]
         fmts = {ti: btex.format_for(opt.texture_format, imgs[ti][0]) for ti in used}
         indexed = any(f in btex.INDEXED for f in fmts.values()) or \
             opt.texture_format in ("i8", "i4")

@@ -390,8 +390,9 @@ def to_c_header(data: bytes, stem: str, source: str = "") -> str:
              f"#ifndef FXA_{upper}_H", f"#define FXA_{upper}_H", "#include <stdint.h>",
              f"#define FXA_{upper}_SIZE {len(data)}u",
              f"__attribute__((aligned(16))) const uint8_t fxa_{lower}[FXA_{upper}_SIZE] = {{"]
+    hexes = [f"0x{b:02x}" for b in range(256)]  # one lookup per byte: MB-sized assets in ~1 s
     for i in range(0, len(data), 16):
-        lines.append("    " + ", ".join(f"0x{b:02x}" for b in data[i:i + 16]) + ",")
+        lines.append("    " + ", ".join(map(hexes.__getitem__, data[i:i + 16])) + ",")
     lines += ["};", f"#endif /* FXA_{upper}_H */", ""]
     return "\n".join(lines)
 

@@ -4,7 +4,8 @@ summary(path) returns a dict whose integer keys `nodes`, `meshes`, `triangles`, 
 `textures`, `joints`, `animations` are the same figures for every input kind; more detail
 (per texture, per section, RAM) is under other keys. Triangles count what a primitive draws:
 n / 3 for lists, n - 2 for strips and fans (n = indices, or vertices when non-indexed).
-RAM is docs/asset-format.md section 4 with a vertex cache of min(largest vertex count, 256).
+RAM is docs/asset-format.md section 4 with a vertex cache of min(largest vertex count, 256)
+slots (fxa.ram_bytes, the figure fx_asset_ram_bytes computes on the board).
 """
 
 from __future__ import annotations
@@ -15,8 +16,7 @@ from typing import Dict
 
 from . import fxa, gltf
 
-FX_ASSET_BYTES = 200          # sizeof(fx_asset) on 32-bit targets, about (spec section 4)
-MAT4_BYTES, TRS_BYTES, CACHE_SLOT_BYTES = 64, 40, 48
+# The RAM figures are fxa.py's (spec section 4, the same as fx_asset_ram_bytes in C).
 
 
 class InspectError(ValueError):
@@ -24,18 +24,15 @@ class InspectError(ValueError):
 
 
 def triangles_of(mode: int, n: int) -> int:
-    if mode == fxa.MODE_TRIANGLES:
-        return n // 3
-    if mode in (fxa.MODE_TRIANGLE_STRIP, fxa.MODE_TRIANGLE_FAN):
-        return max(0, n - 2)
-    return 0
+    return fxa.triangles_of({"mode": mode, "index_size": 0, "index_count": 0, "vertex_count": n})
 
 
 def ram_bytes(nodes: int, max_joints: int, max_vertices: int, animated: bool) -> Dict[str, int]:
-    slots = max(3, min(max_vertices, 256))
-    ram = {"asset": FX_ASSET_BYTES, "world_matrices": MAT4_BYTES * nodes,
-           "animated_pose": TRS_BYTES * nodes if animated else 0,
-           "skinning_matrices": MAT4_BYTES * max_joints, "vertex_cache": CACHE_SLOT_BYTES * slots}
+    """Spec section 4 by part; the total equals fxa.ram_bytes() of the asset."""
+    ram = {"asset": fxa.BOARD_SIZEOF_ASSET, "world_matrices": fxa.SIZEOF_MAT4 * nodes,
+           "animated_pose": fxa.SIZEOF_POSE * nodes if animated else 0,
+           "skinning_matrices": fxa.SIZEOF_MAT4 * max_joints,
+           "vertex_cache": fxa.SIZEOF_CACHE_SLOT * min(max_vertices, 256)}
     ram["total"] = sum(ram.values())
     return ram
 
@@ -81,6 +78,7 @@ def summary_fxa(data: bytes) -> dict:
     }
     out["ram"] = ram_bytes(nodes, max([s["joint_count"] for s in skins] or [0]),
                            max([p["vertex_count"] for p in prims] or [0]), out["animations"] > 0)
+    assert out["ram"]["total"] == fxa.ram_bytes(f)
     return out
 
 
@@ -141,7 +139,7 @@ def text(path: str, s: dict) -> str:
         for t, v in s["sections"].items():
             lines.append(f"    {t} {v['bytes']:>8} bytes, {v['count']} item(s)")
     r = s["ram"]
-    lines.append(f"  RAM on the board: {r['total']} bytes (asset {r['asset']}, world matrices "
+    lines.append(f"  RAM on the board: {r['total']} bytes (fx_asset {r['asset']}, world matrices "
                  f"{r['world_matrices']}, animated pose {r['animated_pose']}, skinning "
                  f"{r['skinning_matrices']}, vertex cache {r['vertex_cache']})")
     return "\n".join(lines)

@@ -97,7 +97,7 @@ def loader_verdict(path):
 
 def header_bytes(text):
     body = text[text.index("= {") + 3:text.rindex("};")]
-    return bytes(int(h, 16) for h in re.findall(r"0x([0-9a-f]{2})", body))
+    return bytes.fromhex(re.sub(r"0x|[,\s]", "", body))
 
 
 def test_there_are_models():

@@ -68,9 +68,9 @@ def test_sections_and_ram_follow_the_spec(arm_fxa):
     prims = f.records("PRIM")
     nodes = f.count("NODE")
     joints = max(sk["joint_count"] for sk in f.records("SKIN"))
-    slots = max(3, min(max(p["vertex_count"] for p in prims), 256))
-    want = 200 + 64 * nodes + 40 * nodes + 64 * joints + 48 * slots
-    assert s["ram"]["total"] == want
+    slots = min(max(p["vertex_count"] for p in prims), 256)
+    want = fxa.BOARD_SIZEOF_ASSET + 64 * nodes + 40 * nodes + 64 * joints + 48 * slots
+    assert s["ram"]["total"] == want == fxa.ram_bytes(f)
 
 
 def test_texture_sizes_and_formats(tmp_path):
