@@ -15,7 +15,6 @@
 import io
 import json
 import os
-import re
 import struct
 import subprocess
 import warnings
@@ -97,7 +96,7 @@ def loader_verdict(path):
 
 def header_bytes(text):
     body = text[text.index("= {") + 3:text.rindex("};")]
-    return bytes.fromhex(re.sub(r"0x|[,\s]", "", body))
+    return bytes.fromhex(body.replace("0x", "").replace(",", "").replace(" ", "").replace("\n", ""))
 
 
 def test_there_are_models():
@@ -214,8 +213,9 @@ def _project(mvp, p, size):
 def test_dequantised_model_projects_within_bound(model):
     """The converted model drawn with the same MVP as the importer's float data: every
     vertex's screen position differs by less than the bound derived from the quantisation
-    error e (per axis scale/65536/2): |d screen| <= f (|e| / z + r |e| / z^2) per axis, f the
-    focal length in pixels, z >= the nearest depth, r the model's radius. Asserted: below
+    error e (per axis scale/65536/2): per vertex |d screen| <= f |e| (1 / z + |x| / z^2) per
+    axis (camera-space x, depth z), so for the model <= f (|e| / z_near + r |e| / z_near^2), f
+    the focal length in pixels, r the model's radius. Asserted: below
     1/16 pixel (fixel's sub-pixel precision) on a 240 x 240 viewport with the model filling it."""
     m = gltf.load(model)
     prims = _decoded_prims(convert.bake(m, convert.Options()))
@@ -233,11 +233,17 @@ def test_dequantised_model_projects_within_bound(model):
     mvp = proj @ view
     worst = bound_worst = 0.0
     for d, p in zip(prims, m.primitives):
-        a, _ = _project(mvp, p.positions.astype(np.float64), size)
+        pf = p.positions.astype(np.float64)
+        a, _ = _project(mvp, pf, size)
         b, _ = _project(mvp, d["pos"], size)
         e = float(np.linalg.norm(np.asarray(d["mesh"]["pos_scale"]) / 65536 / 2))
         fpx = f * size / 2
-        bound = fpx * (e / near + radius * e / near ** 2)
+        # Per vertex: screen x = fpx * xc / zc, so |d x| <= fpx * |e| * (1 / zc + |xc| / zc^2).
+        cam = (np.c_[pf, np.ones(len(pf))] @ view.T)[:, :3]
+        zc = -cam[:, 2]
+        per_vertex = fpx * e * (1 / zc[:, None] + np.abs(cam[:, :2]) / zc[:, None] ** 2)
+        assert np.all(np.abs(a - b) <= per_vertex * (1 + 1e-9))
+        bound = fpx * (e / near + radius * e / near ** 2)   # the whole model's bound
         diff = float(np.abs(a - b).max())
         assert diff <= bound
         worst, bound_worst = max(worst, diff), max(bound_worst, bound)
