@@ -15,7 +15,9 @@ class _Parser(argparse.ArgumentParser):
     """argparse, but a usage error is one `error:` line (no usage dump), exit status 2."""
 
     def error(self, message):
-        print(f"error: {self.prog}: {message}", file=sys.stderr)
+        files = [a for a in sys.argv[1:] if a.lower().endswith((".gltf", ".glb", ".fxa", ".h"))]
+        where = files[0] if files else self.prog
+        print(f"error: {where}: {message} (see {self.prog} --help)", file=sys.stderr)
         sys.exit(2)
 
 

@@ -297,3 +297,26 @@ def test_flatten_bakes_world_transforms():
     world = (np.c_[p, np.ones(len(p))] @ inst.world_matrix.T)[:, :3]
     step = np.asarray(prims[0]["mesh"]["pos_scale"]) / 65536 / 2
     assert np.all(np.abs(prims[0]["pos"] - world) <= step + 1e-9)
+
+
+def test_palette_from_a_file(tmp_path):
+    m = gltf.load("models/cube.gltf")
+    raw = tmp_path / "p.pal"
+    entries = bytes([0, 0, 0, 255, 255, 255, 255, 0, 0, 0, 0, 255])
+    raw.write_bytes(entries)
+    f = fxa.read_fxa(convert.bake(m, convert.Options(texture_format="i8", palette=str(raw), palette_given=True)))
+    p = f.records("PALT")[0]
+    assert p["count"] == 4
+    assert f.blob("IMGD")[p["entries"]:p["entries"] + 12] == entries
+    # Every texel is one of the 4 entries.
+    t = f.records("TEXR")[0]
+    w, h = 1 << t["log2_width"], 1 << t["log2_height"]
+    texels = f.blob("IMGD")[t["levels"][0]:t["levels"][0] + w * h]
+    assert set(texels) <= {0, 1, 2, 3}
+    from PIL import Image
+    img = tmp_path / "p.png"
+    Image.fromarray(np.array([[[10, 20, 30], [40, 50, 60]]], dtype=np.uint8)).save(img)
+    f = fxa.read_fxa(convert.bake(m, convert.Options(texture_format="i4", palette=str(img), palette_given=True)))
+    p = f.records("PALT")[0]
+    assert p["count"] == 2
+    assert f.blob("IMGD")[p["entries"]:p["entries"] + 6] == bytes([10, 20, 30, 40, 50, 60])
