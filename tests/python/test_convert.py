@@ -320,3 +320,26 @@ def test_palette_from_a_file(tmp_path):
     p = f.records("PALT")[0]
     assert p["count"] == 2
     assert f.blob("IMGD")[p["entries"]:p["entries"] + 6] == bytes([10, 20, 30, 40, 50, 60])
+
+
+def test_converted_header_compiles_and_opens_on_the_host(tmp_path):
+    """`fixel convert -o arm.h` from the command line, compiled into a C program with
+    libfixel: fx_asset_open accepts the array and counts the model's joints."""
+    libfixel = BUILD / "host" / "libfixel.a"
+    if not libfixel.exists():
+        pytest.fail(f"{libfixel} missing: build it with `make B={BUILD.name} {libfixel.relative_to(ROOT)}`")
+    h = tmp_path / "arm-model.h"
+    assert run_cli("convert", "models/arm.glb", "-o", str(h))[0] == 0
+    (tmp_path / "main.c").write_text(
+        '#include <stdio.h>\n#include <stdint.h>\n#include "fixel/fx_asset.h"\n#include "arm-model.h"\n'
+        "int main(void) {\n    fx_asset a;\n"
+        "    fx_asset_status st = fx_asset_open(fxa_arm_model, FXA_ARM_MODEL_SIZE, &a);\n"
+        "    printf(\"%d %u\\n\", (int)st, (unsigned)fx_asset_count(&a, FX_ASSET_SKINS));\n"
+        "    return st != FX_ASSET_OK;\n}\n")
+    exe = tmp_path / "main"
+    subprocess.run(["gcc", "-std=c99", "-Wall", "-Wextra", "-Werror", f"-I{ROOT}/firmware/core/include",
+                    f"-I{tmp_path}", str(tmp_path / "main.c"), str(libfixel), "-o", str(exe)],
+                   check=True, timeout=120)
+    out = subprocess.run([str(exe)], capture_output=True, text=True, timeout=30)
+    assert out.returncode == 0, out.stdout
+    assert out.stdout.split() == ["0", str(len(gltf.load("models/arm.glb").skins))]
