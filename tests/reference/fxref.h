@@ -106,6 +106,10 @@ public:
     // minor axis steps when the error reaches 1/2, ties step), the end pixel included or
     // not (half-open, as fixel draws lines), colour and depth linear along the major axis.
     void draw_line(const State &s, const Vertex &a, const Vertex &b, bool include_end = true);
+    // One fragment through depth test and blending (for the textured path, fxref_texture.h).
+    void write_fragment(const State &s, int x, int y, glm::dvec4 color, double depth) {
+        shade(s, x, y, color, depth);
+    }
 
 private:
     size_t idx(int x, int y) const { return (size_t)y * (size_t)w_ + (size_t)x; }
