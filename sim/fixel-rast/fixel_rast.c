@@ -16,6 +16,7 @@
 
 #include "fixel/fx_render.h"
 #include "../common/fx_png.h"
+#include "tex_load.h"
 #include "tri_file.h"
 
 #define MAX_SIZE 4096
@@ -40,6 +41,12 @@ static const char usage_text[] =
     "  --clear R,G,B           clear colour (default 0,0,0); the depth clears to 65535\n"
     "  --out FILE.png          the picture, the format's colours expanded to 8-bit RGB\n"
     "  --depth-out FILE.png    the depth buffer as a 16-bit grey PNG\n"
+    "  --texture FILE.png      texture the triangles (u, v per vertex); sides a power of\n"
+    "                          two <= 1024; RGB565, or ARGB4444 when the PNG has alpha\n"
+    "  --filter F              nearest (default) bilinear trilinear (builds the MIP chain)\n"
+    "  --wrap W                clamp repeat (default) mirror, both axes\n"
+    "  --mode M                modulate (default: texel x vertex colour) replace\n"
+    "  --persp-step N          0 affine, 1 exact, 8 (default) or 16 pixels per divide\n"
     "  --help                  this text\n"
     "\n"
     "Prints one summary line: triangles, covered pixels, rejected primitives, bands.\n";
@@ -65,6 +72,8 @@ typedef struct options {
     int blend, depth_func, depth_write, cull, shade, dither; /* depth_func -1: off */
     int clear[3];
     const char *in, *out, *depth_out;
+    const char *texture;
+    int filter, wrap, mode, persp_step; /* indices into the option names */
 } options;
 
 static int pick(const char *opt, const char *val, const char *const *names, int n) {
@@ -128,8 +137,14 @@ static void parse_args(int argc, char **argv, options *o) {
     static const char *const formats[] = {"rgb888", "rgb565", "rgb565be", "rgb332", "l8", "i8", "mono1"};
     static const fx_format format_enum[] = {FX_FMT_RGB888, FX_FMT_RGB565_LE, FX_FMT_RGB565_BE, FX_FMT_RGB332,
                                             FX_FMT_L8, FX_FMT_I8, FX_FMT_MONO1_PAGE};
+    static const char *const filters[] = {"nearest", "bilinear", "trilinear"};
+    static const char *const wraps[] = {"clamp", "repeat", "mirror"};
+    static const char *const modes[] = {"modulate", "replace"};
+    static const char *const steps[] = {"0", "1", "8", "16"};
     memset(o, 0, sizeof *o);
     o->width = o->height = 64;
+    o->wrap = 1;
+    o->persp_step = 2;
     o->format = FX_FMT_RGB888;
     o->depth_func = -1;
     o->depth_write = 1;
@@ -153,7 +168,8 @@ static void parse_args(int argc, char **argv, options *o) {
         name[nlen] = '\0';
         static const char *const known[] = {"--size", "--blend", "--depth", "--depth-write", "--cull",
                                             "--shade", "--band-height", "--bin", "--format", "--dither",
-                                            "--clear", "--out", "--depth-out"};
+                                            "--clear", "--out", "--depth-out", "--texture", "--filter",
+                                            "--wrap", "--mode", "--persp-step"};
         int k = -1;
         for (int j = 0; j < (int)(sizeof known / sizeof known[0]); ++j)
             if (strcmp(name, known[j]) == 0) k = j;
@@ -179,6 +195,11 @@ static void parse_args(int argc, char **argv, options *o) {
         case 10: parse_clear(val, o->clear); break;
         case 11: o->out = val; break;
         case 12: o->depth_out = val; break;
+        case 13: o->texture = val; break;
+        case 14: o->filter = pick(name, val, filters, 3); break;
+        case 15: o->wrap = pick(name, val, wraps, 3); break;
+        case 16: o->mode = pick(name, val, modes, 2); break;
+        case 17: o->persp_step = pick(name, val, steps, 4); break;
         }
     }
     if (!o->in) die(2, "no input file (try --help)");
@@ -286,8 +307,8 @@ static const char *status_name(fx_status st) {
 
 /* Renders the list once. coverage_pass: plain white, no depth or blend, RGB888 (to count
  * covered pixels with the same culling). Returns the bands flushed. */
-static int render(const options *o, const tri_list *list, int coverage_pass, uint8_t *rgb, uint16_t *depth,
-                  uint32_t *rejected, fx_status *frame_status) {
+static int render(const options *o, const tri_list *list, const tex_image *tex, int coverage_pass,
+                  uint8_t *rgb, uint16_t *depth, uint32_t *rejected, fx_status *frame_status) {
     options oo = *o;
     if (coverage_pass) {
         oo.format = FX_FMT_RGB888;
@@ -339,7 +360,17 @@ static int render(const options *o, const tri_list *list, int coverage_pass, uin
     for (size_t i = 0; i < list->count && !state.perspective; ++i)
         for (int k = 0; k < 3; ++k)
             if (list->tri[i][k].w != 1.0) state.perspective = 1;
+    static const uint8_t filter_enum[] = {FX_FILTER_NEAREST, FX_FILTER_BILINEAR, FX_FILTER_TRILINEAR};
+    static const uint8_t wrap_enum[] = {FX_WRAP_CLAMP, FX_WRAP_REPEAT, FX_WRAP_MIRROR};
+    static const uint8_t step_enum[] = {0, 1, 8, 16};
+    state.texenv = (uint8_t)(oo.mode ? FX_TEXENV_REPLACE : FX_TEXENV_MODULATE);
+    state.persp_step = step_enum[oo.persp_step];
     fx_set_state(&ctx, &state);
+    fx_sampler sampler = {wrap_enum[oo.wrap], wrap_enum[oo.wrap], filter_enum[oo.filter], 0};
+    if (tex && !coverage_pass) {
+        st = fx_bind_texture(&ctx, &tex->tex, &sampler);
+        if (st != FX_OK) die(2, "the renderer refused the texture binding: %s", status_name(st));
+    }
     fx_set_clear_color(&ctx, (uint8_t)oo.clear[0], (uint8_t)oo.clear[1], (uint8_t)oo.clear[2]);
     fx_set_clear_depth(&ctx, 65535);
 
@@ -373,6 +404,8 @@ int main(int argc, char **argv) {
     int rc = tri_file_read(f, name, &list, err, sizeof err);
     if (f != stdin) fclose(f);
     if (rc) die(1, "%s", err);
+    tex_image tex;
+    if (o.texture && tex_load_png(o.texture, o.filter == 2, &tex, err, sizeof err)) die(1, "%s", err);
 
     size_t npx = (size_t)o.width * o.height;
     uint8_t *rgb = malloc(npx * 3), *cover = malloc(npx * 3);
@@ -380,8 +413,9 @@ int main(int argc, char **argv) {
     if (!rgb || !cover || !depth) die(1, "out of memory");
     uint32_t rejected = 0;
     fx_status frame_status = FX_OK;
-    int bands = render(&o, &list, 0, rgb, depth, &rejected, &frame_status);
-    render(&o, &list, 1, cover, NULL, NULL, NULL);
+    const tex_image *texp = o.texture ? &tex : NULL;
+    int bands = render(&o, &list, texp, 0, rgb, depth, &rejected, &frame_status);
+    render(&o, &list, texp, 1, cover, NULL, NULL, NULL);
     long covered = 0;
     for (size_t i = 0; i < npx; ++i) covered += cover[3 * i] != 0;
 
@@ -394,5 +428,6 @@ int main(int argc, char **argv) {
     free(cover);
     free(depth);
     tri_list_free(&list);
+    if (o.texture) tex_image_free(&tex);
     return 0;
 }
