@@ -62,7 +62,7 @@ $(B)/%-Os/anchor_link.elf: firmware/apps/scenes/link_probe/anchor_link_main.c $(
 # The minimal configuration the page asks about (Gouraud + depth, RGB565 LE only).
 FX_MINIMAL_CONFIG := -DFX_CONFIG_SPAN_FLAT=0 -DFX_CONFIG_SPAN_BLEND=0 -DFX_CONFIG_SPAN_NODEPTH=0 \
   -DFX_CONFIG_SPAN_LESS=0 -DFX_CONFIG_RGB565_BE=0 -DFX_CONFIG_GENERIC=0 -DFX_CONFIG_PERSPECTIVE=0 \
-  -DFX_CONFIG_BIN=0 -DFX_CONFIG_LINES=0
+  -DFX_CONFIG_BIN=0 -DFX_CONFIG_LINES=0 -DFX_CONFIG_TEXTURE=0
 $(eval $(call core_profile,m0plus-min,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OS) $(FX_MINIMAL_CONFIG),$(ARM_PREFIX)ar))
 $(eval $(call apps_profile,m0plus-min,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OS) $(FX_MINIMAL_CONFIG),$(ARM_PREFIX)ar))
 $(B)/m0plus-min/anchor_link.elf: firmware/apps/scenes/link_probe/anchor_link_main.c $(B)/m0plus-min/libfxapps.a $(B)/m0plus-min/libfixel.a
