@@ -53,6 +53,32 @@ def save_png(raw, png, width, height):
     os.remove(raw)
 
 
+# The textured variant (BENCH-SCENE.md: 256x256 RGB565 checker, nearest, perspective-correct),
+# once with a divide every 8 pixels and once affine.
+TEXTURED_MODES = {
+    "persp_step_8": ["--textured", "--persp-step", "8"],
+    "affine": ["--textured", "--persp-step", "0"],
+}
+TEXTURE_VARIANTS = ("texture", "lit texture")
+
+
+def textured_runs(bench, function, outdir):
+    runs = {}
+    for name, extra in TEXTURED_MODES.items():
+        counts, pixels, crcs = [], [], []
+        for k in range(POSES):
+            stats = run_json([bench, "--pose", str(k), "--json", *extra])
+            pixels.append(stats["covered_pixels"])
+            crcs.append(stats["frame_crc32"])
+            counts.append(callgrind_count(bench, k, function,
+                                          os.path.join(outdir, f"callgrind.textured_{name}.pose{k}.out"), extra))
+        per_frame = sum(counts) / POSES
+        runs[name] = {"args": extra, "per_pose": counts, "instructions_per_frame": per_frame,
+                      "instructions_per_pixel": per_frame / (sum(pixels) / POSES),
+                      "frame_crc32": crcs}
+    return runs
+
+
 # Banded runs of the same frame (not on the page: what a board with little RAM pays).
 BAND_MODES = {
     "picture_loop_band40": ["--band-height", "40"],
@@ -227,6 +253,8 @@ def main():
                     for k in range(POSES)]
             band_modes[name]["bin_arena_used_max"] = max(used)
 
+    textured = textured_runs(bench, function, outdir)
+
     per_frame = sum(p["instructions"]["x86_64"] for p in poses) / POSES
     pixels = sum(p["covered_pixels"] for p in poses) / POSES
     refs = reference_table()
@@ -278,6 +306,12 @@ def main():
             "m0plus_Os_minimal": linked_size(os.path.join(args.build, "m0plus-min", "anchor_link.map")),
         },
         "ram": info["ram"],
+        # x86-64 instructions per frame of the textured variant, beside the page's textured
+        # renderers (docs/bench.md).
+        "textured": {
+            "modes": textured,
+            "reference": [r for r in refs if r["variant"] in TEXTURE_VARIANTS],
+        },
     }
     with open(out, "w") as fh:
         json.dump(results, fh, indent=2)
@@ -298,6 +332,12 @@ def main():
           f"{x86['ratio_to_best']:.3f}; target (half the best) {target / 1e6:.3f}M: "
           f"{'met' if x86['meets_target'] else 'NOT met'}")
     print(f"  repeatable (pose 0 counted twice): {'yes' if repeatable else 'NO'}")
+    print("  textured variant (256x256 RGB565 checker, nearest, texture x vertex colour):")
+    for name, m in textured.items():
+        print(f"    fixel {name:<22}{m['instructions_per_frame'] / 1e6:>9.3f}M"
+              f"  ({m['instructions_per_pixel']:.1f} per covered pixel)")
+    for r in results["textured"]["reference"]:
+        print(f"    {r['renderer'] + ' ' + r['variant']:<28}{r['x86_64'] / 1e6:>9.2f}M")
     for name, m in band_modes.items():
         extra = f", arena used up to {m['bin_arena_used_max']:,} B" if m["bin_arena_used_max"] else ""
         print(f"  {name}: {m['instructions_per_frame'] / 1e6:.3f}M per frame"

@@ -7,6 +7,8 @@
  *   fixel-bench --pose K [--json] [--frame-out FILE] [--band-height H] [--bin BYTES]
  *                                                       render pose K (0..7)
  *   fixel-bench --info                                  sizes, as JSON
+ *   --textured [--persp-step N]   the textured variant (256x256 RGB565 checker, nearest,
+ *                                 texture x vertex colour), N = 8 (default), 0 affine, 1, 16
  *
  * The page's figure is the full frame (band height 240, the default). --band-height H
  * draws the same frame in H-row bands (one band buffer, flushed into the frame buffer):
@@ -35,6 +37,10 @@ static uint16_t depth_buf[W * H] __attribute__((aligned(64)));
 static fx_pipeline_vertex cache[CACHE_SLOTS] __attribute__((aligned(64)));
 static uint16_t band_color[W * H] __attribute__((aligned(64)));
 static uint8_t bin_arena[256 * 1024] __attribute__((aligned(64)));
+static uint16_t tex_texels[ANCHOR_TEXTURE_SIDE * ANCHOR_TEXTURE_SIDE] __attribute__((aligned(64)));
+static fx_texture tex;
+static fx_sampler sampler;
+static int textured, persp_step = 8;
 static fx_context ctx;
 static fx_pipeline pipe;
 
@@ -49,7 +55,7 @@ static void flush_band(void *user, int x, int y, int w, int h, const void *pixel
 static int usage(void)
 {
     fprintf(stderr, "usage: fixel-bench --pose K [--json] [--frame-out FILE] [--band-height H] "
-                    "[--bin BYTES] | --info\n");
+                    "[--bin BYTES] [--textured [--persp-step 0|1|8|16]] | --info\n");
     return 2;
 }
 
@@ -70,7 +76,8 @@ static int setup(int band_h, size_t bin_bytes)
         cfg.bin_arena_bytes = bin_bytes;
     }
     if (fx_context_init(&ctx, &cfg) != FX_OK || fx_pipeline_init(&pipe, &ctx, cache, CACHE_SLOTS) != FX_OK ||
-        anchor_setup(&ctx, &pipe, ANCHOR_GOURAUD) != FX_OK) {
+        (textured ? anchor_setup_textured(&ctx, &tex, &sampler, tex_texels, persp_step)
+                  : anchor_setup(&ctx, &pipe, ANCHOR_GOURAUD)) != FX_OK) {
         fprintf(stderr, "fixel-bench: set-up failed\n");
         return -1;
     }
@@ -107,6 +114,10 @@ int main(int argc, char **argv)
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--pose") && i + 1 < argc)
             pose = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--textured"))
+            textured = 1;
+        else if (!strcmp(argv[i], "--persp-step") && i + 1 < argc)
+            persp_step = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--json"))
             json = 1;
         else if (!strcmp(argv[i], "--info"))
@@ -124,6 +135,8 @@ int main(int argc, char **argv)
         print_info();
         return 0;
     }
+    if (persp_step != 0 && persp_step != 1 && persp_step != 8 && persp_step != 16)
+        return usage();
     if (pose < 0 || pose >= ANCHOR_POSES || band_h < 1 || band_h > H || bin_bytes < 0 ||
         bin_bytes > (long)sizeof bin_arena)
         return usage();

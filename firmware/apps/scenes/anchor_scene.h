@@ -18,6 +18,7 @@
 #include "fixel/fx_mat.h"
 #include "fixel/fx_pipeline.h"
 #include "fixel/fx_render.h"
+#include "fixel/fx_texture.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -92,6 +93,15 @@ fx_status anchor_render_frame(fx_context *ctx, fx_pipeline *pipe, int pose);
 
 /* Texel (x, y) of the textured variant's 256x256 RGB565 texture. */
 uint16_t anchor_texel_rgb565(int x, int y);
+
+#define ANCHOR_TEXTURE_SIDE 256
+/* The textured variant (anchor_setup keeps refusing it, so Gouraud callers stay as they
+ * are): fills texels (256 x 256 RGB565, caller-owned RAM) with anchor_texel_rgb565, makes
+ * tex from it, binds it nearest + repeat with sampler s (both caller-owned, kept alive
+ * while drawing), and applies the Gouraud state with perspective on, texture x vertex
+ * colour (MODULATE) and persp_step (0 affine, 1, 8, 16). */
+fx_status anchor_setup_textured(fx_context *ctx, fx_texture *tex, fx_sampler *s, uint16_t *texels,
+                                int persp_step);
 
 #ifdef __cplusplus
 }
