@@ -3,7 +3,9 @@
 // a textured cube and a checkerboard floor to the horizon through the vertex stage
 // (fx_draw_clip_triangle) vs the oracle's perspective-correct textured triangles, PSNR
 // >= 40 dB at persp_step 1 (8, 16 and affine printed); MIP level choice vs the oracle's
-// analytic lambda on planes tilted at known angles; trilinear vs nearest-MIP seam.
+// analytic lambda on planes tilted at known angles; trilinear vs nearest-MIP seam; alpha
+// test and alpha blending under modulate / replace / decal. (Palette blend-table
+// translucency is covered by test_palette_texture.cpp against double mixing.)
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -180,8 +182,15 @@ struct SceneResult {
     std::vector<int> core_lit;
 };
 
+struct Fragments {  // texenv, alpha test and blending, the same on both sides
+    fx_texenv env = FX_TEXENV_MODULATE;
+    bool alpha_test = false, blend = false;
+    uint8_t alpha_ref = 128;
+};
+
 SceneResult render_both(const std::vector<ClipTri> &tris, const fx_texture &tex, const fx_sampler &fs,
-                        const Texture &otex, const Sampler &os, int persp_step, bool cull) {
+                        const Texture &otex, const Sampler &os, int persp_step, bool cull,
+                        const Fragments &fr = Fragments()) {
     SceneResult res;
     harness::Options o;
     o.width = kW;
@@ -198,7 +207,10 @@ SceneResult render_both(const std::vector<ClipTri> &tris, const fx_texture &tex,
     st.cull = cull ? FX_CULL_BACK : FX_CULL_NONE;
     st.perspective = 1;
     st.persp_step = (uint8_t)persp_step;
-    st.texenv = FX_TEXENV_MODULATE;
+    st.texenv = (uint8_t)fr.env;
+    st.alpha_test = fr.alpha_test;
+    st.alpha_ref = fr.alpha_ref;
+    st.blend = fr.blend ? FX_BLEND_ALPHA : FX_BLEND_OFF;
     EXPECT_EQ(fx_bind_texture(&tg.ctx, &tex, &fs), FX_OK);
     tg.render(st, [&](fx_context *) {
         for (const ClipTri &t : tris) fx_draw_clip_triangle(&pipe, t.fx);
@@ -215,7 +227,10 @@ SceneResult render_both(const std::vector<ClipTri> &tris, const fx_texture &tex,
     TexState ts;
     ts.tex = &otex;
     ts.sampler = os;
-    ts.env = TexEnv::Modulate;
+    ts.env = fr.env == FX_TEXENV_REPLACE ? TexEnv::Replace : fr.env == FX_TEXENV_DECAL ? TexEnv::Decal : TexEnv::Modulate;
+    ts.alpha_test = fr.alpha_test;
+    ts.alpha_ref = fr.alpha_ref;
+    rs.blend = fr.blend ? Blend::Alpha : Blend::Off;
     for (const ClipTri &t : tris) draw_textured_clip_triangle(ref, rs, ts, t.ref[0], t.ref[1], t.ref[2]);
 
     // Compare where both drew (coverage of clip-made or guard-band edges may differ by a
@@ -334,6 +349,49 @@ TEST(TextureConformance, CheckerboardFloorToTheHorizonAgainstTheOracle) {
     scene_psnr("floor trilinear", floor_scene(), true, FX_FILTER_TRILINEAR, Filter::Trilinear, false);
     scene_psnr("floor nearest (aliased, not asserted)", floor_scene(), false, FX_FILTER_NEAREST,
                Filter::Nearest, false, false);
+}
+
+// ARGB4444 texture with alpha rising along x: alpha test (MASK) and alpha blending
+// (texture x vertex alpha) over an opaque backdrop, for every texture environment.
+TEST(TextureConformance, AlphaTestAndBlendingAgainstTheOracle) {
+    std::vector<uint16_t> l0(64 * 64);
+    std::vector<uint8_t> rgba(64 * 64 * 4);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            unsigned a = (unsigned)x / 4, r = (unsigned)(y / 4), g = 15 - r, b = (unsigned)((x + y) / 8) & 15;
+            l0[(size_t)y * 64 + x] = (uint16_t)(a << 12 | r << 8 | g << 4 | b);
+            uint8_t *p = &rgba[((size_t)y * 64 + x) * 4];
+            p[0] = (uint8_t)(r * 17), p[1] = (uint8_t)(g * 17), p[2] = (uint8_t)(b * 17), p[3] = (uint8_t)(a * 17);
+        }
+    fx_texture tex;
+    ASSERT_EQ(fx_texture_init(&tex, FX_TEX_ARGB4444, 64, 64, l0.data(), nullptr), FX_OK);
+    Texture otex = Texture::from_rgba8(64, 64, rgba.data(), false);
+    std::vector<ClipTri> tris;
+    EyeVtx back[4] = {{{-3, -2, -5}, {0, 0}, {90, 160, 60, 255}}, {{3, -2, -5}, {0, 0}, {90, 160, 60, 255}},
+                      {{3, 2, -5}, {0, 0}, {90, 160, 60, 255}}, {{-3, 2, -5}, {0, 0}, {90, 160, 60, 255}}};
+    EyeVtx front[4] = {{{-1.5, -1.2, -3}, {0, 1}, {255, 230, 200, 200}}, {{1.5, -1.2, -3.4}, {1, 1}, {255, 230, 200, 200}},
+                       {{1.5, 1.2, -3.4}, {1, 0}, {255, 230, 200, 200}}, {{-1.5, 1.2, -3}, {0, 0}, {255, 230, 200, 200}}};
+    // The backdrop samples texel (0, 0), alpha 0: the alpha test drops it, blending leaves
+    // the (black) clear, decal keeps the vertex colour. Compared where both drew something.
+    quad(tris, back[0], back[1], back[2], back[3]);
+    quad(tris, front[0], front[1], front[2], front[3]);
+    const char *names[] = {"modulate", "replace", "decal"};
+    const fx_texenv envs[] = {FX_TEXENV_MODULATE, FX_TEXENV_REPLACE, FX_TEXENV_DECAL};
+    for (int e = 0; e < 3; ++e)
+        for (int mode = 0; mode < 2; ++mode) {
+            Fragments fr;
+            fr.env = envs[e];
+            fr.alpha_test = mode == 0;
+            fr.blend = mode == 1;
+            fr.alpha_ref = 100;
+            SceneResult r = render_both(tris, tex, fxs(FX_FILTER_NEAREST, FX_WRAP_CLAMP), otex,
+                                        oss(Filter::Nearest, Wrap::Clamp), 1, false, fr);
+            std::printf("%s, %s: PSNR %.2f dB, max channel error %d, %ld px (oracle %ld, core %ld lit)\n",
+                        names[e], mode == 0 ? "alpha test (ref 100)" : "alpha blend", r.diff.psnr,
+                        r.diff.max_error, r.diff.pixels, r.ref_px, r.core_px);
+            EXPECT_GT(r.both, 2000);
+            EXPECT_GE(r.diff.psnr, 40.0) << names[e] << " mode " << mode;
+        }
 }
 
 // ---- MIP selection and the level seam ----
