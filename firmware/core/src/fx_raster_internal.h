@@ -130,4 +130,28 @@ static inline int32_t fx__ceil16(int32_t n) /* ceil(n / 16) */
     return (int32_t)((n + 15) >> 4);
 }
 
+/* The set-up both triangle paths share: v[] gets a, b, c sorted by y (each swap flips
+ * the sign of *area, keeping it the signed area of v[]'s order); rows[] gets the first
+ * covered row, the middle vertex's row, the end row (exclusive), and the part of
+ * [first, end) inside the current band. Returns 0 when the band has no row to draw. */
+static inline int fx__tri_sort_rows(const fx_context *ctx, const fx_raster_vertex *a,
+                                    const fx_raster_vertex *b, const fx_raster_vertex *c,
+                                    const fx_raster_vertex *v[3], int64_t *area, int rows[5])
+{
+    const fx_raster_vertex *t;
+    v[0] = a, v[1] = b, v[2] = c;
+    if (v[1]->y < v[0]->y)
+        t = v[0], v[0] = v[1], v[1] = t, *area = -*area;
+    if (v[2]->y < v[1]->y)
+        t = v[1], v[1] = v[2], v[2] = t, *area = -*area;
+    if (v[1]->y < v[0]->y)
+        t = v[0], v[0] = v[1], v[1] = t, *area = -*area;
+    rows[0] = fx__ceil16(v[0]->y - 8);                       /* top */
+    rows[1] = fx__ceil16(v[1]->y - 8);                       /* middle */
+    rows[2] = fx__ceil16(v[2]->y - 8);                       /* bottom (exclusive) */
+    rows[3] = rows[0] > ctx->band_y0 ? rows[0] : ctx->band_y0; /* band part */
+    rows[4] = rows[2] < ctx->band_y1 ? rows[2] : ctx->band_y1;
+    return rows[3] < rows[4];
+}
+
 #endif

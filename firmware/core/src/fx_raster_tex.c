@@ -237,8 +237,8 @@ void fx__draw_triangle_tex(fx_context *ctx, const fx_state *st, const fx_raster_
                            const fx_raster_vertex *b, const fx_raster_vertex *c, int64_t area)
 {
     const fx_texture *tex = ctx->tex;
-    const fx_raster_vertex *v[3], *t;
-    int ytop, ymid, ybot, ya, yb, i, f;
+    const fx_raster_vertex *v[3];
+    int rows[5], ymid, ya, yb, i, f;
     int64_t uu[3], vv[3];
     fx_area_recip rc;
     fx_ttri T;
@@ -249,20 +249,9 @@ void fx__draw_triangle_tex(fx_context *ctx, const fx_state *st, const fx_raster_
 
     if (area == 0 || ctx->format == FX_FMT_MONO1_PAGE)
         return;
-    v[0] = a, v[1] = b, v[2] = c;
-    if (v[1]->y < v[0]->y)
-        t = v[0], v[0] = v[1], v[1] = t, area = -area;
-    if (v[2]->y < v[1]->y)
-        t = v[1], v[1] = v[2], v[2] = t, area = -area;
-    if (v[1]->y < v[0]->y)
-        t = v[0], v[0] = v[1], v[1] = t, area = -area;
-    ytop = fx__ceil16(v[0]->y - 8);
-    ybot = fx__ceil16(v[2]->y - 8);
-    ya = ytop > ctx->band_y0 ? ytop : ctx->band_y0;
-    yb = ybot < ctx->band_y1 ? ybot : ctx->band_y1;
-    if (ya >= yb)
+    if (!fx__tri_sort_rows(ctx, a, b, c, v, &area, rows))
         return;
-    ymid = fx__ceil16(v[1]->y - 8);
+    ymid = rows[1], ya = rows[3], yb = rows[4];
 
     fx__area_recip_init(&rc, area);
     T.x0 = v[0]->x;

@@ -317,10 +317,10 @@ static int64_t clamp_z(uint32_t z)
 void fx__draw_triangle(fx_context *ctx, const fx_state *st, const fx_raster_vertex *a,
                        const fx_raster_vertex *b, const fx_raster_vertex *c, int64_t area)
 {
-    const fx_raster_vertex *v[3], *t;
+    const fx_raster_vertex *v[3];
     const fx_raster_vertex *prov = c; /* GL: the last vertex provokes flat colour */
     const fx_span_entry *fn = fx_span_get(ctx->span_index);
-    int ytop, ymid, ybot, ya, yb;
+    int rows[5], ymid, ya, yb;
     int32_t xmin, xmax;
     fx_area_recip rc;
     fx_tri T;
@@ -337,28 +337,16 @@ void fx__draw_triangle(fx_context *ctx, const fx_state *st, const fx_raster_vert
         return;
     if (area == 0)
         return;
-    /* sort by y; each swap reverses the winding */
-    v[0] = a, v[1] = b, v[2] = c;
-    if (v[1]->y < v[0]->y)
-        t = v[0], v[0] = v[1], v[1] = t, area = -area;
-    if (v[2]->y < v[1]->y)
-        t = v[1], v[1] = v[2], v[2] = t, area = -area;
-    if (v[1]->y < v[0]->y)
-        t = v[0], v[0] = v[1], v[1] = t, area = -area;
-
-    ytop = fx__ceil16(v[0]->y - 8);
-    ybot = fx__ceil16(v[2]->y - 8);
-    ya = ytop > ctx->band_y0 ? ytop : ctx->band_y0;
-    yb = ybot < ctx->band_y1 ? ybot : ctx->band_y1;
-    if (ya >= yb)
+    /* sort by y (each swap reverses the winding) and find the band's rows */
+    if (!fx__tri_sort_rows(ctx, a, b, c, v, &area, rows))
         return;
+    ymid = rows[1], ya = rows[3], yb = rows[4];
     xmin = a->x < b->x ? a->x : b->x;
     xmin = c->x < xmin ? c->x : xmin;
     xmax = a->x > b->x ? a->x : b->x;
     xmax = c->x > xmax ? c->x : xmax;
     if (xmax <= 8 || xmin > 16 * ctx->width - 8)
         return;
-    ymid = fx__ceil16(v[1]->y - 8);
 
     fx__area_recip_init(&rc, area);
     T.x0 = v[0]->x;
