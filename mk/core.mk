@@ -1,14 +1,17 @@
 # The renderer core (firmware/core) built once per profile into $(B)/<profile>/libfixel.a.
 # A profile is: name, C compiler, flags, archiver.
 
-CORE_SRCS := $(wildcard firmware/core/src/*.c)
+# One folder per pipeline stage (math/, vertex/, raster/, span/, texture/, format/, frame/,
+# palette/, asset/); internal headers are included as "stage/file.h" from firmware/core/src.
+CORE_SRCS := $(sort $(shell find firmware/core/src -name '*.c'))
+CORE_SRC_INC := -Ifirmware/core/src
 
 # $(call core_profile,NAME,CC,FLAGS,AR)
 define core_profile
 CORE_OBJS_$(1) := $$(CORE_SRCS:firmware/core/src/%.c=$(B)/$(1)/core/%.o)
 $(B)/$(1)/core/%.o: firmware/core/src/%.c
 	@mkdir -p $$(@D)
-	$(2) $(3) $(C99_STRICT) $(CORE_INC) -MMD -MP -c $$< -o $$@
+	$(2) $(3) $(C99_STRICT) $(CORE_INC) $(CORE_SRC_INC) -MMD -MP -c $$< -o $$@
 $(B)/$(1)/libfixel.a: $$(CORE_OBJS_$(1))
 	@rm -f $$@
 	$(4) rcs $$@ $$^

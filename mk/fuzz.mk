@@ -10,7 +10,7 @@ FUZZ_CC ?= clang
 FUZZ_FLAGS := -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
               -fno-omit-frame-pointer
 FUZZ_TIME ?= 60
-CORE_HDRS := $(wildcard firmware/core/include/fixel/*.h firmware/core/src/*.h firmware/core/src/*.inc)
+CORE_HDRS := $(wildcard firmware/core/include/fixel/*.h) $(shell find firmware/core/src -name '*.h' -o -name '*.inc')
 
 $(B)/bin/fixel-asset-check: tests/tools/fixel_asset_check.c $(B)/host/libfixel.a $(CORE_HDRS)
 	@mkdir -p $(@D)
@@ -23,16 +23,16 @@ $(B)/bin/fixel-asset-seeds: tests/fuzz/asset_seeds.cpp tests/unit/test_asset_bui
 
 # The loader's part of the core (fx_asset*.c, fx_crc32.c: all it links against) is compiled
 # into the fuzzer by clang with the fuzzer's instrumentation.
-FUZZ_CORE_SRCS := $(wildcard firmware/core/src/fx_asset*.c) firmware/core/src/fx_crc32.c
+FUZZ_CORE_SRCS := $(wildcard firmware/core/src/asset/*.c)
 $(B)/fuzz/fuzz_asset: tests/fuzz/fuzz_asset.c $(FUZZ_CORE_SRCS) $(CORE_HDRS)
 	@mkdir -p $(@D)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -std=c99 -Wall -Wextra -Werror $(CORE_INC) -o $@ \
+	$(FUZZ_CC) $(FUZZ_FLAGS) -std=c99 -Wall -Wextra -Werror $(CORE_INC) -Ifirmware/core/src -o $@ \
 	  tests/fuzz/fuzz_asset.c $(FUZZ_CORE_SRCS)
 
 # The same with a planted out-of-bounds read: asset_fuzz.sh proves the fuzzer reports it.
 $(B)/fuzz/fuzz_asset_selftest: tests/fuzz/fuzz_asset.c $(FUZZ_CORE_SRCS) $(CORE_HDRS)
 	@mkdir -p $(@D)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -DFXA_FUZZ_SELFTEST -std=c99 -Wall -Wextra -Werror $(CORE_INC) -o $@ \
+	$(FUZZ_CC) $(FUZZ_FLAGS) -DFXA_FUZZ_SELFTEST -std=c99 -Wall -Wextra -Werror $(CORE_INC) -Ifirmware/core/src -o $@ \
 	  tests/fuzz/fuzz_asset.c $(FUZZ_CORE_SRCS)
 
 ALL_BUILDS += $(B)/bin/fixel-asset-check $(B)/bin/fixel-asset-seeds

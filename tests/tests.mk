@@ -4,7 +4,7 @@
 # A test that needs more libraries sets LDLIBS_<name> (e.g. LDLIBS_test_mesa := -lOSMesa);
 # one that cannot run under the sanitizers is listed in SAN_SKIP with the reason beside it.
 
-TEST_CXXFLAGS := -std=c++17 -Wall -Wextra -Werror $(CORE_INC) -Itests -I/usr/include/stb
+TEST_CXXFLAGS := -std=c++17 -Wall -Wextra -Werror $(CORE_INC) -Ifirmware/core/src -Itests -I/usr/include/stb
 UNIT_SRCS := $(wildcard tests/unit/test_*.cpp)
 UNIT_NAMES := $(UNIT_SRCS:tests/unit/%.cpp=%)
 REF_SRCS := $(wildcard tests/reference/*.cpp)

@@ -1,4 +1,4 @@
-"""The core's palette tables (firmware/core/src/fx_palette.c, compiled here into a shared
+"""The core's palette tables (firmware/core/src/palette/fx_palette.c, compiled here into a shared
 library and called through ctypes) and host_tools/fixel/palette.py give the same bytes for
 the same palette: colour maps, fog maps, blend tables, the RGB444 LUT, single searches."""
 
@@ -12,7 +12,7 @@ import pytest
 from fixel import palette as P
 
 ROOT = Path(__file__).resolve().parents[2]
-SRC = ROOT / "firmware" / "core" / "src" / "fx_palette.c"
+SRC = ROOT / "firmware" / "core" / "src" / "palette" / "fx_palette.c"
 
 
 @pytest.fixture(scope="module")

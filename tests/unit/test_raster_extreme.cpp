@@ -10,7 +10,7 @@
 
 // The portable (no __int128) high-multiply of the set-up, checked against the compiler's.
 #undef __SIZEOF_INT128__
-#include "../../firmware/core/src/fx_tri_setup.h"
+#include "raster/fx_tri_setup.h"
 
 using rt::Target;
 using rt::V;

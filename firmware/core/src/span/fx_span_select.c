@@ -3,7 +3,7 @@
  * Index 0..35: the RGB565 table; FX_SPAN_GEN_BASE + n: the generic table; FX_SPAN_NONE:
  * nothing can draw this state (a build without the generic path and a non-565 format).
  */
-#include "fx_raster_internal.h"
+#include "raster/fx_raster_internal.h"
 #include "fx_span_table.h"
 
 #define FX_SPAN_GEN_BASE 64

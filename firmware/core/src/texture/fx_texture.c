@@ -7,7 +7,7 @@
 
 #include <string.h>
 
-#include "fx_raster_internal.h"
+#include "raster/fx_raster_internal.h"
 #include "fx_texture_internal.h"
 
 #if FX_CONFIG_TEXTURE

@@ -8,9 +8,9 @@
  * else (other formats, trilinear, DECAL, alpha test, dither, other depth functions,
  * additive blending) goes through the generic loop.
  */
-#include "fx_pixel_pack.h"
-#include "fx_raster_internal.h"
-#include "fx_texture_internal.h"
+#include "format/fx_pixel_pack.h"
+#include "raster/fx_raster_internal.h"
+#include "texture/fx_texture_internal.h"
 
 #if FX_CONFIG_TEXTURE && FX_CONFIG_TEXTURE_SPANS
 

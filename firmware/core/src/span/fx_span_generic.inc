@@ -127,7 +127,7 @@ static void FX_T_PASTE(FX_G_NAME, _trap)(fx_trap *t)
 #define FX_TRAP_MONO 0
 #endif
 #define FX_TRAP_DEPTH (-1)
-#include "fx_trap_walk.inc"
+#include "raster/fx_trap_walk.inc"
 #undef FX_TRAP_RUN
 #undef FX_TRAP_BPP
 #undef FX_TRAP_MONO

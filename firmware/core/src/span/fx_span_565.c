@@ -4,8 +4,8 @@
  * and their table. FX_CONFIG_* switches (fixel/fx_context.h) leave groups out; the table
  * holds NULL for those and fx_span_select.c falls back.
  */
-#include "fx_pixel_pack.h"
-#include "fx_raster_internal.h"
+#include "format/fx_pixel_pack.h"
+#include "raster/fx_raster_internal.h"
 #include "fx_span_table.h"
 
 #define FX_S565_CAT(be, g, d, b) fx_s565_##be##g##d##b

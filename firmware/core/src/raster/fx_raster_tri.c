@@ -22,7 +22,7 @@
  * 2^-24 px across the attribute) makes that attribute constant (the provoking vertex's).
  */
 #include "fx_raster_internal.h"
-#include "fx_texture_internal.h"
+#include "texture/fx_texture_internal.h"
 #include "fx_tri_setup.h"
 
 enum { AZ = 0, AR, AG, AB, AA, AQ, FX_NATTR };

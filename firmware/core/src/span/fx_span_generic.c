@@ -2,8 +2,8 @@
  * fx_span_generic.c — the generic span loops, one per (format, blend), and their table.
  * Left out entirely (NULL table) with FX_CONFIG_GENERIC=0.
  */
-#include "fx_pixel_pack.h"
-#include "fx_raster_internal.h"
+#include "format/fx_pixel_pack.h"
+#include "raster/fx_raster_internal.h"
 #include "fx_span_table.h"
 
 #if FX_CONFIG_GENERIC

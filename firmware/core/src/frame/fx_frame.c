@@ -2,7 +2,7 @@
  * fx_frame.c — the frame loop: bands, ping-pong buffers, the picture loop and bin mode.
  * See the top of fixel/fx_render.h for the contract.
  */
-#include "fx_raster_internal.h"
+#include "raster/fx_raster_internal.h"
 
 void fx__band_start(fx_context *ctx, int band)
 {

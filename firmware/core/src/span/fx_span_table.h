@@ -4,7 +4,7 @@
 #ifndef FIXEL_FX_SPAN_TABLE_H
 #define FIXEL_FX_SPAN_TABLE_H
 
-#include "fx_raster_internal.h"
+#include "raster/fx_raster_internal.h"
 
 /* RGB565: index ((be * 2 + flat) * 3 + depth kind) * 3 + blend,
  * depth kind 0: none, 1: LEQUAL + write, 2: LESS + write. */

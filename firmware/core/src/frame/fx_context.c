@@ -3,7 +3,7 @@
  */
 #include <string.h>
 
-#include "fx_raster_internal.h"
+#include "raster/fx_raster_internal.h"
 
 /* Depth compare function -> pass bits (1: new < stored, 2: equal, 4: greater). */
 static const uint8_t depth_masks[8] = {0, 1, 2, 3, 4, 5, 6, 7};

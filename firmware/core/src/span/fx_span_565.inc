@@ -115,7 +115,7 @@ static void FX_T_PASTE(FX_T_NAME, _trap)(fx_trap *t)
 #define FX_TRAP_BPP 2
 #define FX_TRAP_MONO 0
 #define FX_TRAP_DEPTH (FX_T_DEPTH ? 1 : 0)
-#include "fx_trap_walk.inc"
+#include "raster/fx_trap_walk.inc"
 #undef FX_TRAP_RUN
 #undef FX_TRAP_BPP
 #undef FX_TRAP_MONO

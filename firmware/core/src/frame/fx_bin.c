@@ -10,7 +10,7 @@
  */
 #include <string.h>
 
-#include "fx_raster_internal.h"
+#include "raster/fx_raster_internal.h"
 
 #if FX_CONFIG_BIN
 

@@ -4,9 +4,9 @@
  * (MONO1 excepted). It calls the reference sampler per pixel (a direct call, no pointer),
  * so it is the definition the specialised loops (fx_span_tex.c) must equal.
  */
-#include "fx_pixel_pack.h"
-#include "fx_raster_internal.h"
-#include "fx_texture_internal.h"
+#include "format/fx_pixel_pack.h"
+#include "raster/fx_raster_internal.h"
+#include "texture/fx_texture_internal.h"
 
 #if FX_CONFIG_TEXTURE
 

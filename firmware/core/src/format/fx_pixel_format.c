@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "fx_pixel_pack.h"
-#include "fx_raster_internal.h"
+#include "raster/fx_raster_internal.h"
 
 const uint8_t fx_bayer4[4][4] = {
     {0, 8, 2, 10},

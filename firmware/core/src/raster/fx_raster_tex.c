@@ -15,7 +15,7 @@
  * every chunk from the exact derivatives dU/dx = 2^30 (P_x Q - P Q_x) / Q^2 (and y, V).
  */
 #include "fx_raster_internal.h"
-#include "fx_texture_internal.h"
+#include "texture/fx_texture_internal.h"
 #include "fx_tri_setup.h"
 
 #if FX_CONFIG_TEXTURE
