@@ -10,7 +10,7 @@
 
 // The portable (no __int128) high-multiply of the set-up, checked against the compiler's.
 #undef __SIZEOF_INT128__
-#include "raster/fx_tri_setup.h"
+#include "raster/fx_plane.h"
 
 using rt::Target;
 using rt::V;
@@ -184,19 +184,10 @@ TEST(RasterExtreme, DrawingOutsideAFrameIsIgnored) {
     EXPECT_EQ(t.color[0].data()[0], rt::kGuardByte);  // untouched: never even cleared
 }
 
-TEST(RasterSetup, PortableHighMultiplyMatchesInt128) {
-    std::mt19937_64 rng(5);
-    for (int i = 0; i < 200000; i++) {
-        int64_t n = (int64_t)(rng() >> (rng() % 63)) * ((rng() & 1) ? 1 : -1);
-        uint64_t m = rng() >> (1 + rng() % 62);
-        __int128 want = ((__int128)n * (__int128)m) >> 64;
-        ASSERT_EQ(fx__mulhi(n, m), (int64_t)want) << n << " " << m;
-    }
-}
-
 TEST(RasterSetup, GradientsAreAccurate) {
     std::mt19937_64 rng(6);
-    for (int i = 0; i < 100000; i++) {
+    long slivers = 0;
+    for (int i = 0; i < 200000; i++) {
         int64_t area = (int64_t)(rng() % ((uint64_t)1 << (1 + rng() % 38))) + 1;
         if (rng() & 1)
             area = -area;
@@ -204,10 +195,29 @@ TEST(RasterSetup, GradientsAreAccurate) {
         fx_area_recip r;
         fx__area_recip_init(&r, area);
         long double want = 16.0L * n / area;
-        long double got = (long double)fx__grad(&r, n);
-        if (std::fabs((double)want) < 1e15) {
-            ASSERT_LE(std::fabs((double)(got - want)), 1.0 + std::fabs((double)want) * 1e-8)
-                << n << " / " << area;
+        int64_t got = 12345;
+        if (!fx__grad(&r, n, &got)) {   // refused only at 2^40 and beyond
+            ASSERT_GE(std::fabs((double)want), std::ldexp(1.0, 40) * (1 - 1e-8)) << n << " / " << area;
+            ASSERT_EQ(got, 12345);
+            slivers++;
+            continue;
         }
+        ASSERT_LE(std::fabs((double)((long double)got - want)), 0.5 + std::fabs((double)want) * std::ldexp(1.0, -29))
+            << n << " / " << area;
     }
+    EXPECT_GT(slivers, 1000);   // the test reaches the sliver rule
+    // exact where the quotient is: power-of-two areas and numerators
+    for (int ka = 0; ka < 37; ka++)
+        for (int kn = 0; kn < 52; kn++) {
+            fx_area_recip r;
+            int64_t g = 0;
+            fx__area_recip_init(&r, (int64_t)1 << ka);
+            if (kn + 6 - ka >= 29 || kn + 4 < ka)
+                continue;
+            ASSERT_TRUE(fx__grad(&r, (int64_t)1 << kn, &g));
+            ASSERT_EQ(g, (int64_t)1 << (kn + 4 - ka)) << ka << " " << kn;
+            fx__area_recip_init(&r, -((int64_t)1 << ka));
+            ASSERT_TRUE(fx__grad(&r, (int64_t)3 << kn, &g));
+            ASSERT_EQ(g, -((int64_t)3 << (kn + 4 - ka))) << ka << " " << kn;
+        }
 }

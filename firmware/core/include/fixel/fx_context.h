@@ -1,32 +1,11 @@
 /*
- * fx_context.h — the definition of struct fx_context and the build-time switches of the
- * rasteriser. Included by fx_render.h; applications only need the size (declare an
+ * fx_context.h — the definition of struct fx_context. Included by fx_render.h; applications only need the size (declare an
  * fx_context as a static or on the stack) and must treat every field as private.
  *
  * The context holds no pointer to anything fixel allocates (fixel allocates nothing):
  * only the caller's buffers and callbacks, plus plain numbers. It has a fixed size.
  *
- * Build-time switches (define to 0 on the compiler command line to leave code out).
- * A state whose span loop was left out is drawn by the nearest loop that was kept
- * (blending and flat shading fall back to the plain Gouraud loop; depth compare
- * functions other than LEQUAL/LESS, and no depth test, fall back to LEQUAL with write;
- * other formats draw nothing without the generic path), so a minimal build still draws
- * every RGB565 primitive — only those states are approximated.
- *
- *   FX_CONFIG_SPAN_FLAT      specialised flat-shaded RGB565 loops (flat also works, slower,
- *                            through the Gouraud loop with zero gradients)       default 1
- *   FX_CONFIG_SPAN_BLEND     RGB565 loops with alpha and additive blending        default 1
- *   FX_CONFIG_SPAN_NODEPTH   RGB565 loops without a depth test                    default 1
- *                            (the Gouraud + LEQUAL little-endian loop is always built)
- *   FX_CONFIG_SPAN_LESS      RGB565 loops for FX_DEPTH_LESS                       default 1
- *   FX_CONFIG_RGB565_BE      big-endian RGB565 loops                              default 1
- *   FX_CONFIG_GENERIC        the generic path: every other format, every depth
- *                            function, depth write off, dithering                 default 1
- *   FX_CONFIG_PERSPECTIVE    perspective-correct colour and the w-buffer          default 1
- *   FX_CONFIG_BIN            bin mode (without it, a bin arena is ignored and the
- *                            picture loop is used)                               default 1
- *   FX_CONFIG_LINES          fx_raster_line / fx_raster_point (without: no-ops)   default 1
- *   FX_CONFIG_PERSP_STEP     pixels between perspective divides (power of two)    default 8
+ * The build-time switches are in fixel/fx_config.h.
  */
 #ifndef FIXEL_FX_CONTEXT_H
 #define FIXEL_FX_CONTEXT_H
@@ -34,38 +13,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "fixel/fx_config.h"
 #include "fixel/fx_render.h"
-
-#ifndef FX_CONFIG_SPAN_FLAT
-#define FX_CONFIG_SPAN_FLAT 1
-#endif
-#ifndef FX_CONFIG_SPAN_BLEND
-#define FX_CONFIG_SPAN_BLEND 1
-#endif
-#ifndef FX_CONFIG_SPAN_NODEPTH
-#define FX_CONFIG_SPAN_NODEPTH 1
-#endif
-#ifndef FX_CONFIG_SPAN_LESS
-#define FX_CONFIG_SPAN_LESS 1
-#endif
-#ifndef FX_CONFIG_RGB565_BE
-#define FX_CONFIG_RGB565_BE 1
-#endif
-#ifndef FX_CONFIG_GENERIC
-#define FX_CONFIG_GENERIC 1
-#endif
-#ifndef FX_CONFIG_PERSPECTIVE
-#define FX_CONFIG_PERSPECTIVE 1
-#endif
-#ifndef FX_CONFIG_BIN
-#define FX_CONFIG_BIN 1
-#endif
-#ifndef FX_CONFIG_LINES
-#define FX_CONFIG_LINES 1
-#endif
-#ifndef FX_CONFIG_PERSP_STEP
-#define FX_CONFIG_PERSP_STEP 8
-#endif
 
 #ifdef __cplusplus
 extern "C" {
@@ -83,6 +32,8 @@ extern "C" {
 /* The bin arena must be aligned to this many bytes. */
 #define FX_BIN_ALIGN 4
 
+struct fx_span; /* the span state (internal) */
+
 struct fx_context {
     /* target, from fx_target_config */
     int width, height, band_height;
@@ -98,17 +49,20 @@ struct fx_context {
     void *user;
     uint8_t *arena;
     size_t arena_bytes, arena_used;
-    /* draw state and what is derived from it once per state change */
+    /* draw state and what is derived from it once per state or binding change */
     fx_state state;
-    uint8_t span_index;         /* which specialised span loop the state selects */
-    uint8_t span_depth;         /* 1: that loop reads and writes the depth buffer */
-    uint8_t depth_mask;         /* pass bits: 1 less, 2 equal, 4 greater */
+    uint32_t key;               /* the state as span-key bits (span/fx_span.h) */
+    void (*loop)(struct fx_span *);       /* the span loop that draws it */
+    void (*point_loop)(struct fx_span *); /* the same state untextured: points */
+    int persp_shift;            /* log2 of the pixels between perspective divides */
     uint8_t clear_rgb[3];
     uint16_t clear_depth;
-    fx32 wnear, wfar;
-    int64_t wscale;             /* 65535 << 32 / (far - near), for the w-buffer */
+    fx32 wnear;                 /* w-buffer: depth = (w - wnear) / wrange of 65535 */
+    uint32_t wrange;
+    uint32_t wscale;            /* 65535 2^(15 + wscale_shift) / wrange, normalised */
+    int wscale_shift;
     /* the frame in progress */
-    int mode;                   /* FX_MODE_* in fx_raster_internal.h */
+    int mode;                   /* FX_MODE_* (frame/fx_frame_internal.h) */
     int band;                   /* index of the current band */
     int band_y0, band_y1;       /* rows of the current band, [y0, y1) */
     int cur_buf;                /* which colour buffer the current band uses */

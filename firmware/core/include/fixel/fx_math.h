@@ -15,6 +15,7 @@
 #define FIXEL_FX_MATH_H
 
 #include <stdint.h>
+#include "fixel/fx_config.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -51,7 +52,7 @@ static inline fx32 fx_sub(fx32 a, fx32 b) { return fx_sat64((int64_t)a - b); }
  * 32x32->32 multiply and the compiler would call the general 64x64 library multiply;
  * building the product from 16-bit halves inline is about twice as fast there.
  * Elsewhere the compiler's widening multiply (SMULL/UMULL, IMUL) is used. */
-#if defined(__ARM_ARCH_6M__) || defined(FX_MUL64_HALVES)   /* the latter: to test on a host */
+#if FX_MUL_HALVES   /* fixel/fx_config.h */
 static inline uint64_t fx_umul64(uint32_t a, uint32_t b)
 {
     uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
@@ -75,7 +76,7 @@ static inline int64_t fx_mul64(int32_t a, int32_t b) { return (int64_t)a * b; }
  * Error <= 0.5 LSB. Inlined for per-vertex code; fx_mul is the checked version. */
 static inline fx32 fx_mul_fast(fx32 a, fx32 b)
 {
-#if defined(__ARM_ARCH_6M__) || defined(FX_MUL64_HALVES)
+#if FX_MUL_HALVES
     /* 32-bit only: a*b/2^16 = ah*bh*2^16 + ah*bl + al*bh + al*bl/2^16, summed mod 2^32
      * (unsigned, so no overflow is undefined); the same bits as below when in range. */
     int32_t ah = a >> 16, bh = b >> 16;

@@ -69,13 +69,18 @@
 extern "C" {
 #endif
 
+/* The one status type of the API (the asset loader's codes are fx_asset.h's). */
 typedef enum fx_status {
     FX_OK = 0,
     FX_ERR_ARG = -1,        /* a NULL pointer, a zero or negative size, a bad enum */
-    FX_ERR_FORMAT = -2,     /* pixel format not usable with this configuration */
+    FX_ERR_FORMAT = -2,     /* a format or state this build cannot draw (fixel/fx_config.h) */
     FX_ERR_ARENA_FULL = -3, /* bin arena too small for the frame (fell back, see above) */
     FX_ERR_RANGE = -4,      /* a value outside what the renderer can represent */
-    FX_ERR_BUFFER = -5      /* a caller buffer too small for the configuration */
+    FX_ERR_BUFFER = -5,     /* a caller buffer too small for the configuration */
+    FX_ERR_TEX_SIZE = -40,  /* texture width or height not a power of two in 1..1024 */
+    FX_ERR_TEX_FORMAT = -41, /* unknown texture format */
+    FX_ERR_TEX_PALETTE = -42, /* I8 / I4 texture without a palette */
+    FX_ERR_TEX_LEVELS = -43 /* MIP level count 0, too many, or a NULL level */
 } fx_status;
 
 /* Output pixel formats, as the bytes land in the band buffer handed to flush(). */
@@ -155,7 +160,10 @@ typedef struct fx_context fx_context;
 size_t fx_band_color_bytes(fx_format format, int width, int band_height);
 
 fx_status fx_context_init(fx_context *ctx, const fx_target_config *config);
-void fx_set_state(fx_context *ctx, const fx_state *state);
+/* Copies the state (out-of-range values are clamped: see fx_state). FX_ERR_FORMAT when
+ * this build has no loop for it (fixel/fx_config.h: FX_CONFIG_GENERIC=0); such a state
+ * draws nothing. */
+fx_status fx_set_state(fx_context *ctx, const fx_state *state);
 void fx_state_default(fx_state *state);
 void fx_set_clear_color(fx_context *ctx, uint8_t r, uint8_t g, uint8_t b);
 void fx_set_clear_depth(fx_context *ctx, uint16_t depth);

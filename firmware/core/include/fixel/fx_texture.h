@@ -69,15 +69,10 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "fixel/fx_config.h"
 #include "fixel/fx_math.h"
 #include "fixel/fx_render.h"
 
-#ifndef FX_CONFIG_TEXTURE
-#define FX_CONFIG_TEXTURE 1
-#endif
-#ifndef FX_CONFIG_TEXTURE_SPANS
-#define FX_CONFIG_TEXTURE_SPANS 1
-#endif
 
 #ifdef __cplusplus
 extern "C" {
@@ -124,18 +119,12 @@ typedef struct fx_sampler {
                                 fx_texture_sample per pixel (tests, debugging) */
 } fx_sampler;
 
-/* Error codes beyond fx_status (all are also < 0). */
-#define FX_ERR_TEX_SIZE (-40)    /* width or height not a power of two in 1..1024 */
-#define FX_ERR_TEX_FORMAT (-41)  /* unknown format */
-#define FX_ERR_TEX_PALETTE (-42) /* I8 / I4 without a palette */
-#define FX_ERR_TEX_LEVELS (-43)  /* level count 0, too many, or a NULL level */
-
 /* Validates and fills tex with one level. Returns FX_OK, FX_ERR_ARG (NULL tex or texels),
  * FX_ERR_TEX_SIZE, FX_ERR_TEX_FORMAT or FX_ERR_TEX_PALETTE. */
-int fx_texture_init(fx_texture *tex, fx_tex_format format, int width, int height,
+fx_status fx_texture_init(fx_texture *tex, fx_tex_format format, int width, int height,
                     const void *texels, const uint8_t *palette);
 /* A MIP chain: levels[0..count-1] (levels[0] normally the init texels). */
-int fx_texture_set_levels(fx_texture *tex, int count, const void *const levels[]);
+fx_status fx_texture_set_levels(fx_texture *tex, int count, const void *const levels[]);
 /* Bytes of one level, and of all levels below level 0 of a full chain (1 .. 1x1), each
  * level 4-aligned as in the .fxa layout. 0 for a bad format or size. */
 size_t fx_texture_level_bytes(fx_tex_format format, int width, int height);
@@ -145,7 +134,7 @@ size_t fx_texture_mip_bytes(fx_tex_format format, int width, int height);
  * re-encoded by truncation to the format's bits (a 1-wide axis averages 2 texels:
  * (c0 + c1 + 1) >> 1). Formats RGB565, ARGB1555, ARGB4444, L8 (indexed formats need a
  * palette search: FX_ERR_TEX_FORMAT). Sets tex's levels. */
-int fx_texture_build_mips(fx_texture *tex, void *dst, size_t dst_bytes);
+fx_status fx_texture_build_mips(fx_texture *tex, void *dst, size_t dst_bytes);
 
 /* Decoded texel (x, y) of level l (no wrap; caller keeps it in range). rgba: 4 bytes. */
 void fx_texture_texel(const fx_texture *tex, int level, int x, int y, uint8_t rgba[4]);
@@ -163,7 +152,7 @@ int32_t fx_texture_log2_q8(uint64_t x_q16);
 
 /* Binds tex with sampler s for the following triangles (NULL tex unbinds: untextured).
  * Both are copied by pointer: keep them alive while bound. FX_ERR_ARG for a bad sampler. */
-int fx_bind_texture(fx_context *ctx, const fx_texture *tex, const fx_sampler *s);
+fx_status fx_bind_texture(fx_context *ctx, const fx_texture *tex, const fx_sampler *s);
 /* I8 targets: colour map (rows x 256, fx_colormap_build) and blend table (256 x 256), or
  * NULL. With a colour map, I8 / I4 textures are shaded through it (see above). */
 void fx_bind_colormap(fx_context *ctx, const uint8_t *colormap, int rows,

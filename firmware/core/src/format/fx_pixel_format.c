@@ -1,20 +1,19 @@
 /*
- * fx_pixel_format.c — format sizes, pixel packing, the band clear (the palette look-up
- * table of I8 targets is built in fx_palette.c).
+ * fx_pixel_format.c — format sizes, pixel packing and buffer fills (the palette look-up
+ * table of I8 targets is built in palette/fx_palette.c).
  */
 #include <string.h>
 
-#include "fx_pixel_pack.h"
-#include "raster/fx_raster_internal.h"
+#include "format/fx_pixel_pack.h"
 
-const uint8_t fx_bayer4[4][4] = {
+const uint8_t fx__bayer4[4][4] = {
     {0, 8, 2, 10},
     {12, 4, 14, 6},
     {3, 11, 1, 9},
     {15, 7, 13, 5},
 };
 
-int fx_format_bytes_pp(int format)
+int fx__format_bytes_pp(int format)
 {
     switch (format) {
     case FX_FMT_RGB565_LE:
@@ -33,10 +32,10 @@ int fx_format_bytes_pp(int format)
 
 /* The packed value of one pixel, as it is stored: 16-bit formats as the uint16 in memory
  * order (BE already swapped), RGB888 as 0xBBGGRR (bytes R, G, B), MONO1 as 0 or 1. */
-uint32_t fx_pack_pixel(const fx_context *ctx, int x, int y, unsigned r, unsigned g,
-                       unsigned b, int dither)
+uint32_t fx__pack_pixel(const fx_context *ctx, int x, int y, unsigned r, unsigned g,
+                        unsigned b, int dither)
 {
-    unsigned t = dither ? fx_bayer4[y & 3][x & 3] : 0;
+    unsigned t = dither ? fx__bayer4[y & 3][x & 3] : 0;
     switch (ctx->format) {
     case FX_FMT_RGB565_LE:
         return fx__pack565(r, g, b, t);
@@ -66,7 +65,7 @@ typedef uint32_t fx_fill_word;
 #endif
 
 /* Fill n uint16 at p (2-aligned) with v: word-wide stores, four per iteration. */
-static void fill16(uint16_t *p, size_t n, uint16_t v)
+void fx__fill16(uint16_t *p, size_t n, uint16_t v)
 {
     fx_fill_word w = (fx_fill_word)v * (fx_fill_word)0x0001000100010001ull;
     fx_fill_word *q;
@@ -92,7 +91,7 @@ static void fill16(uint16_t *p, size_t n, uint16_t v)
 }
 
 /* RGB888: one pixel, then doubling copies of what is already there. */
-static void fill24(uint8_t *p, size_t px, const uint8_t rgb[3])
+void fx__fill24(uint8_t *p, size_t px, const uint8_t rgb[3])
 {
     size_t done = 3, bytes = px * 3;
     p[0] = rgb[0], p[1] = rgb[1], p[2] = rgb[2];
@@ -101,27 +100,4 @@ static void fill24(uint8_t *p, size_t px, const uint8_t rgb[3])
         memcpy(p + done, p, n);
         done += n;
     }
-}
-
-void fx_band_clear(fx_context *ctx, void *buf, int rows)
-{
-    const uint8_t *c = ctx->clear_rgb;
-    size_t px = (size_t)ctx->width * (size_t)rows;
-    uint32_t v = fx_pack_pixel(ctx, 0, 0, c[0], c[1], c[2], 0);
-    switch (ctx->bytes_pp) {
-    case 2:
-        fill16((uint16_t *)buf, px, (uint16_t)v);
-        break;
-    case 3:
-        fill24((uint8_t *)buf, px, c);
-        break;
-    case 1:
-        memset(buf, (int)v, px);
-        break;
-    default:
-        memset(buf, v ? 0xFF : 0, fx_band_color_bytes((fx_format)ctx->format, ctx->width, rows));
-        break;
-    }
-    if (ctx->depth)
-        fill16(ctx->depth, px, ctx->clear_depth);
 }

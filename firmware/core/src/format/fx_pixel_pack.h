@@ -9,7 +9,10 @@
 #ifndef FIXEL_FX_PIXEL_PACK_H
 #define FIXEL_FX_PIXEL_PACK_H
 
+#include <stddef.h>
 #include <stdint.h>
+
+#include "fixel/fx_context.h"
 
 /* Channel c (0..255) reduced by k bits, dithered with threshold t (0 = no dither). */
 static inline unsigned fx__quant(unsigned c, unsigned k, unsigned t)
@@ -85,5 +88,18 @@ static inline unsigned fx__blend_add(unsigned s, unsigned d)
     unsigned v = s + d;
     return v > 255 ? 255 : v;
 }
+
+/* The ordered-dither thresholds, 4x4 Bayer, values 0..15, indexed [y & 3][x & 3]. */
+extern const uint8_t fx__bayer4[4][4];
+
+/* Bytes per pixel of a format; 0 for MONO1 (bits). */
+int fx__format_bytes_pp(int format);
+/* The packed value of one pixel, as it is stored: 16-bit formats as the uint16 in memory
+ * order (BE already swapped), RGB888 as 0xBBGGRR (bytes R, G, B), MONO1 as 0 or 1. */
+uint32_t fx__pack_pixel(const fx_context *ctx, int x, int y, unsigned r, unsigned g,
+                        unsigned b, int dither);
+/* n uint16 at p (2-aligned) set to v; px RGB888 pixels at p set to rgb. */
+void fx__fill16(uint16_t *p, size_t n, uint16_t v);
+void fx__fill24(uint8_t *p, size_t px, const uint8_t rgb[3]);
 
 #endif

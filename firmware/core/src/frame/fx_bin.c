@@ -10,6 +10,7 @@
  */
 #include <string.h>
 
+#include "frame/fx_frame_internal.h"
 #include "raster/fx_raster_internal.h"
 
 #if FX_CONFIG_BIN
@@ -148,6 +149,7 @@ void fx__bin_replay(fx_context *ctx)
     tex_save(ctx, &app_tex);
     memset(&none, 0, sizeof none);
     tex_restore(ctx, &none);
+    (void)fx__state_changed(ctx);
     while (at < ctx->arena_used) {
         rec_header h;
         const uint8_t *payload = ctx->arena + at + sizeof h;
@@ -155,26 +157,26 @@ void fx__bin_replay(fx_context *ctx)
         if (h.kind == REC_STATE) {
             fx_state st;
             memcpy(&st, payload, sizeof st);
-            fx_set_state(ctx, &st);
+            (void)fx_set_state(ctx, &st);
         } else if (h.kind == REC_TEX) {
             rec_tex t;
             memcpy(&t, payload, sizeof t);
             tex_restore(ctx, &t);
+            (void)fx__state_changed(ctx);
         } else if (h.row0 < ctx->band_y1 && h.row1 > ctx->band_y0) {
             fx_raster_vertex v[3];
             memcpy(v, payload, h.kind == REC_TRI ? sizeof v : h.kind == REC_LINE ? 2 * sizeof *v : sizeof *v);
             if (h.kind == REC_TRI)
-                fx__draw_triangle(ctx, &ctx->state, &v[0], &v[1], &v[2],
-                                  fx__area2(&v[0], &v[1], &v[2]));
+                fx__draw_triangle(ctx, &v[0], &v[1], &v[2], fx__area2(&v[0], &v[1], &v[2]));
             else if (h.kind == REC_LINE)
-                fx__draw_line(ctx, &ctx->state, &v[0], &v[1]);
+                fx__draw_line(ctx, &v[0], &v[1]);
             else
-                fx__draw_point(ctx, &ctx->state, &v[0], h.size);
+                fx__draw_point(ctx, &v[0], h.size);
         }
         at += h.bytes;
     }
-    fx_set_state(ctx, &app_state);
     tex_restore(ctx, &app_tex);
+    (void)fx_set_state(ctx, &app_state);
 }
 
 #endif

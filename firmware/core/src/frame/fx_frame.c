@@ -1,8 +1,35 @@
 /*
- * fx_frame.c — the frame loop: bands, ping-pong buffers, the picture loop and bin mode.
- * See the top of fixel/fx_render.h for the contract.
+ * fx_frame.c — the frame loop: bands (their clear and flush), ping-pong buffers, the
+ * picture loop and bin mode. See the top of fixel/fx_render.h for the contract.
  */
-#include "raster/fx_raster_internal.h"
+#include <string.h>
+
+#include "format/fx_pixel_pack.h"
+#include "frame/fx_frame_internal.h"
+
+/* The band's colour buffer to the clear colour, and the depth rows to the clear depth. */
+static void band_clear(fx_context *ctx, void *buf, int rows)
+{
+    const uint8_t *c = ctx->clear_rgb;
+    size_t px = (size_t)ctx->width * (size_t)rows;
+    uint32_t v = fx__pack_pixel(ctx, 0, 0, c[0], c[1], c[2], 0);
+    switch (ctx->bytes_pp) {
+    case 2:
+        fx__fill16((uint16_t *)buf, px, (uint16_t)v);
+        break;
+    case 3:
+        fx__fill24((uint8_t *)buf, px, c);
+        break;
+    case 1:
+        memset(buf, (int)v, px);
+        break;
+    default:
+        memset(buf, v ? 0xFF : 0, fx_band_color_bytes((fx_format)ctx->format, ctx->width, rows));
+        break;
+    }
+    if (ctx->depth)
+        fx__fill16(ctx->depth, px, ctx->clear_depth);
+}
 
 void fx__band_start(fx_context *ctx, int band)
 {
@@ -19,7 +46,7 @@ void fx__band_start(fx_context *ctx, int band)
         ctx->wait(ctx->user, ctx->color[buf]);
     ctx->pending[buf] = 0;
     rows = ctx->band_y1 - ctx->band_y0;
-    fx_band_clear(ctx, ctx->color[buf], rows);
+    band_clear(ctx, ctx->color[buf], rows);
 }
 
 void fx__band_finish(fx_context *ctx)

@@ -7,7 +7,6 @@
 
 #include <string.h>
 
-#include "raster/fx_raster_internal.h"
 #include "fx_texture_internal.h"
 
 #if FX_CONFIG_TEXTURE
@@ -27,7 +26,7 @@ static int log2_exact(int n)
     return k;
 }
 
-int fx_texture_init(fx_texture *tex, fx_tex_format format, int width, int height,
+fx_status fx_texture_init(fx_texture *tex, fx_tex_format format, int width, int height,
                     const void *texels, const uint8_t *palette)
 {
     int lw, lh;
@@ -41,6 +40,8 @@ int fx_texture_init(fx_texture *tex, fx_tex_format format, int width, int height
         return FX_ERR_TEX_SIZE;
     if ((format == FX_TEX_I8 || format == FX_TEX_I4) && !palette)
         return FX_ERR_TEX_PALETTE;
+    if (fx_texture_level_bytes(format, 1, 1) == 2 && ((uintptr_t)texels & 1u))
+        return FX_ERR_ARG; /* 16-bit texels are read as aligned uint16 */
     memset(tex, 0, sizeof *tex);
     tex->format = (uint8_t)format;
     tex->log2_w = (uint8_t)lw;
@@ -51,7 +52,7 @@ int fx_texture_init(fx_texture *tex, fx_tex_format format, int width, int height
     return FX_OK;
 }
 
-int fx_texture_set_levels(fx_texture *tex, int count, const void *const levels[])
+fx_status fx_texture_set_levels(fx_texture *tex, int count, const void *const levels[])
 {
     int i, maxl;
     if (!tex || !levels)
@@ -60,7 +61,8 @@ int fx_texture_set_levels(fx_texture *tex, int count, const void *const levels[]
     if (count < 1 || count > maxl)
         return FX_ERR_TEX_LEVELS;
     for (i = 0; i < count; i++)
-        if (!levels[i])
+        if (!levels[i] || (fx_texture_level_bytes((fx_tex_format)tex->format, 1, 1) == 2 &&
+                           ((uintptr_t)levels[i] & 1u)))
             return FX_ERR_TEX_LEVELS;
     for (i = 0; i < FX_TEX_MAX_LEVELS; i++)
         tex->level[i] = i < count ? levels[i] : NULL;
@@ -136,7 +138,7 @@ static void encode(int format, const unsigned c[4], uint8_t *p)
     p[1] = (uint8_t)(v >> 8);
 }
 
-int fx_texture_build_mips(fx_texture *tex, void *dst, size_t dst_bytes)
+fx_status fx_texture_build_mips(fx_texture *tex, void *dst, size_t dst_bytes)
 {
     uint8_t *out = (uint8_t *)dst;
     const void *levels[FX_TEX_MAX_LEVELS];
@@ -256,41 +258,8 @@ void fx_texture_sample(const fx_texture *tex, const fx_sampler *s, fx32 u, fx32 
                             rgba);
 }
 
-int fx_bind_texture(fx_context *ctx, const fx_texture *tex, const fx_sampler *s)
-{
-    if (!ctx)
-        return FX_ERR_ARG;
-    if (tex && (!s || s->wrap_u > FX_WRAP_MIRROR || s->wrap_v > FX_WRAP_MIRROR ||
-                s->filter > FX_FILTER_TRILINEAR || !tex->level[0] || tex->levels < 1))
-        return FX_ERR_ARG;
-    ctx->tex = tex;
-    ctx->sampler = tex ? s : NULL;
-    ctx->bin_state_dirty = 1;
-    return FX_OK;
-}
+#else
 
-void fx_bind_colormap(fx_context *ctx, const uint8_t *colormap, int rows,
-                      const uint8_t *blend_table)
-{
-    if (!ctx)
-        return;
-    ctx->colormap = rows >= 2 && rows <= 256 ? colormap : NULL;
-    ctx->colormap_rows = ctx->colormap ? rows : 0;
-    ctx->blend_table = blend_table;
-}
-
-#else /* !FX_CONFIG_TEXTURE */
-
-int fx_bind_texture(fx_context *ctx, const fx_texture *tex, const fx_sampler *s)
-{
-    (void)ctx, (void)tex, (void)s;
-    return FX_ERR_FORMAT;
-}
-
-void fx_bind_colormap(fx_context *ctx, const uint8_t *colormap, int rows,
-                      const uint8_t *blend_table)
-{
-    (void)ctx, (void)colormap, (void)rows, (void)blend_table;
-}
+typedef int fx_texture_left_out; /* FX_CONFIG_TEXTURE=0: an empty unit is not C99 */
 
 #endif

@@ -9,6 +9,7 @@
 #include <stdint.h>
 
 #include "fixel/fx_texture.h"
+#include "math/fx_arith.h"
 
 /* round(65536 log2(1 + i/32)), i = 0..32 (fx_texture.c). */
 extern const uint32_t fx__tex_log2_table[33];
@@ -33,9 +34,14 @@ static inline int fx__tex_wrap(int wrap, int i, int n)
     return i & (w - 1);
 }
 
+/* A 16-bit texel: little-endian, 2-aligned (fx_texture_init checks). */
 static inline unsigned fx__tex_u16(const uint8_t *p)
 {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    return *(const uint16_t *)(const void *)p;
+#else
     return (unsigned)p[0] | ((unsigned)p[1] << 8);
+#endif
 }
 
 static inline unsigned fx__tex_rep5(unsigned c5)
@@ -120,33 +126,39 @@ static inline int fx__tex_level_nearest(int32_t lod, int last)
     return l > last ? last : l;
 }
 
-static inline int fx__tex_bitlen64(uint64_t v)
+/* The log2 of a 13-bit mantissa m (bits 0..12 below the leading one) in Q8 from the
+ * table, with linear interpolation. */
+static inline int32_t fx__tex_log2_frac(uint32_t m)
 {
-    int n = 0;
-    if (v >> 32) { v >>= 32; n += 32; }
-    if (v >> 16) { v >>= 16; n += 16; }
-    if (v >> 8) { v >>= 8; n += 8; }
-    if (v >> 4) { v >>= 4; n += 4; }
-    if (v >> 2) { v >>= 2; n += 2; }
-    if (v >> 1) { v >>= 1; n += 1; }
-    return n + (int)v;
+    const int i = (int)(m >> 8);
+    const uint32_t f = m & 255u;
+    const uint32_t t = fx__tex_log2_table[i] + (((fx__tex_log2_table[i + 1] - fx__tex_log2_table[i]) * f) >> 8);
+    return (int32_t)(t >> 8);
 }
 
-/* log2(x / 65536) in Q8.8, x > 0 (x == 0 gives a very negative value): the integer part
- * from the bit length, the fraction from the table with linear interpolation on the next
- * 13 bits (error below 1/1000 of a level before the final rounding down to 1/256). */
-static inline int32_t fx__tex_log2_q8(uint64_t x)
+/* log2(x / 65536) in Q8.8 for 32-bit x > 0 (x == 0 gives a very negative value). */
+static inline int32_t fx__tex_log2_q8_32(uint32_t x)
 {
-    int bl, i;
-    uint32_t m, f, t;
+    int bl;
+    uint32_t m;
     if (!x)
         return -(64 << 8);
-    bl = fx__tex_bitlen64(x) - 1;
-    m = bl >= 13 ? (uint32_t)(x >> (bl - 13)) & 0x1FFFu : (uint32_t)(x << (13 - bl)) & 0x1FFFu;
-    i = (int)(m >> 8);
-    f = m & 255u;
-    t = fx__tex_log2_table[i] + (((fx__tex_log2_table[i + 1] - fx__tex_log2_table[i]) * f) >> 8);
-    return (int32_t)(bl - 16) * 256 + (int32_t)(t >> 8);
+    bl = 31 - fx__clz32(x);
+    m = (bl >= 13 ? x >> (bl - 13) : x << (13 - bl)) & 0x1FFFu;
+    return (int32_t)(bl - 16) * 256 + fx__tex_log2_frac(m);
+}
+
+/* log2(x / 65536) in Q8.8, x > 0: the integer part from the bit length, the fraction from
+ * the table with linear interpolation on the next 13 bits (error below 1/1000 of a level
+ * before the final rounding down to 1/256). */
+static inline int32_t fx__tex_log2_q8(uint64_t x)
+{
+    const uint32_t hi = (uint32_t)(x >> 32);
+    int bl;
+    if (!hi)
+        return fx__tex_log2_q8_32((uint32_t)x);
+    bl = 63 - fx__clz32(hi);
+    return (int32_t)(bl - 16) * 256 + fx__tex_log2_frac((uint32_t)(x >> (bl - 13)) & 0x1FFFu);
 }
 
 /* lambda (Q8.8) from the squared texel-space lengths of the derivative vectors d/dx and
@@ -169,32 +181,37 @@ static inline unsigned fx__tex_cmap_row(unsigned level, unsigned rows)
     return (x + (x >> 8)) >> 8;
 }
 
-/* A run of textured pixels (one span, or one perspective chunk of it): values at the
- * first pixel and per-pixel steps. Colour and depth as fx_span (Q8.16 / Q16.16 + 1/2);
- * u, v level-0 texel coordinates Q16.16 (modulo 2^32); lod lambda Q8.8; level the MIP
- * level the nearest-MIP and single-level loops use. */
-typedef struct fx_tex_run {
-    uint8_t *color;
-    uint16_t *depth; /* NULL: no depth test */
-    int n, x, y;
-    uint32_t z, r, g, b, a, dz, dr, dg, db, da;
-    uint32_t u, v, du, dv;
-    int32_t lod;
-    int level;
-    const fx_context *ctx;
-} fx_tex_run;
+/* The MIP level a nearest-MIP filter samples for lambda (Q8.8); 0 for the others (which
+ * pick their levels themselves, or have one). */
+static inline int fx__tex_level_for(const fx_texture *t, unsigned filter, int32_t lod)
+{
+    if (filter != FX_FILTER_NEAREST_MIPMAP_NEAREST && filter != FX_FILTER_BILINEAR_MIPMAP_NEAREST)
+        return 0;
+    return lod <= 0 ? 0 : fx__tex_level_nearest(lod, t->levels - 1);
+}
 
-typedef void (*fx_tex_run_fn)(const fx_tex_run *r);
-
-#if FX_CONFIG_TEXTURE
-/* The textured triangle (fx_raster_tex.c); fx__draw_triangle hands over when a texture
- * is bound. */
-void fx__draw_triangle_tex(fx_context *ctx, const fx_state *st, const fx_raster_vertex *v0,
-                           const fx_raster_vertex *v1, const fx_raster_vertex *v2, int64_t area);
-/* The specialised loop for the context's state and texture, or NULL (generic). */
-fx_tex_run_fn fx__tex_select(const fx_context *ctx, const fx_state *st, int filter_base);
-/* The generic loop: every format, state and filter (fx_span_tex_generic.c). */
-void fx__tex_run_generic(const fx_tex_run *r);
-#endif
+/* lambda (Q8.8) from the four screen derivatives of the level-0 texel coordinates (Q16.16
+ * per pixel): log2 of the longer of (du/dx, dv/dx) and (du/dy, dv/dy), in 32-bit
+ * arithmetic (the vectors are scaled below 2^15 first, losing at most 1/2^14 of each). */
+static inline int32_t fx__tex_lambda32(int32_t dux, int32_t dvx, int32_t duy, int32_t dvy)
+{
+    uint32_t a[4], m, lx, ly;
+    int shift = 0, i;
+    a[0] = dux < 0 ? 0u - (uint32_t)dux : (uint32_t)dux;
+    a[1] = dvx < 0 ? 0u - (uint32_t)dvx : (uint32_t)dvx;
+    a[2] = duy < 0 ? 0u - (uint32_t)duy : (uint32_t)duy;
+    a[3] = dvy < 0 ? 0u - (uint32_t)dvy : (uint32_t)dvy;
+    m = a[0] | a[1] | a[2] | a[3];
+    while ((m >> shift) >= 0x8000u)
+        shift++;
+    for (i = 0; i < 4; i++)
+        a[i] >>= shift;
+    lx = a[0] * a[0] + a[1] * a[1];
+    ly = a[2] * a[2] + a[3] * a[3];
+    {
+        const uint32_t m2 = lx > ly ? lx : ly;
+        return (fx__tex_log2_q8_32(m2) - 16 * 256 + 2 * shift * 256) >> 1;
+    }
+}
 
 #endif

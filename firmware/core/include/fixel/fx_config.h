@@ -1,0 +1,104 @@
+/*
+ * fx_config.h — every build-time switch of the core and every test of the target
+ * architecture, in one place. Define a switch to 0 on the compiler command line to leave
+ * that part out (`make bench` lists what each costs in code size).
+ *
+ *   FX_CONFIG_SPECIALISED  the span loops specialised for the bench scenes' states (RGB565,
+ *                          Gouraud, depth LEQUAL; textured: RGB565 texel, nearest, repeat,
+ *                          modulate, perspective-correct); without them every state is drawn
+ *                          by the generic loops, with the same pixels            default 1
+ *   FX_CONFIG_RGB565_BE    the big-endian RGB565 specialised loops (SPI panels take
+ *                          big-endian pixels)                                   default 1
+ *   FX_CONFIG_GENERIC      the generic loops: every state the specialised loops do not
+ *                          cover (other formats, depth functions, blending, dithering,
+ *                          perspective colour, w-buffer, other texture formats and filters).
+ *                          Without them such a state draws nothing and fx_set_state() (or
+ *                          fx_bind_texture()) returns FX_ERR_FORMAT: no state is ever drawn
+ *                          by a loop made for another one                        default 1
+ *   FX_CONFIG_PERSPECTIVE  perspective-correct colour and the w-buffer           default 1
+ *   FX_CONFIG_TEXTURE      texturing (fx_texture.h)                             default 1
+ *   FX_CONFIG_BIN          bin mode (without it a bin arena is ignored: picture loop)
+ *                                                                               default 1
+ *   FX_CONFIG_LINES        fx_raster_line / fx_raster_point (without: no-ops)   default 1
+ *
+ * Architecture tests (derived, not switches):
+ *   FX_ARCH_ARMV6M     ARMv6-M (Cortex-M0/M0+/M1): no 32x32->64 multiply, no divide, so
+ *                      the core's 64-bit products are composed of 16-bit pieces inline and
+ *                      reciprocals come from a table and Newton steps
+ *   FX_MUL_HALVES      64-bit products composed of 16-bit halves (ARMv6-M; a host test
+ *                      defines FX_MUL64_HALVES to run that code)
+ *   FX_HAVE_DIV64      a 64-by-32-bit divide instruction worth using (x86-64, AArch64)
+ *   FX_HAVE_DIV32      a 32-bit divide instruction (x86, AArch64, ARMv7-M and later)
+ *   FX_HAVE_INT128     the compiler has a 128-bit integer type
+ * Every core gives the same bits: an arithmetic primitive is defined as an exact function
+ * (for example floor(2^63 / d)) and only its implementation depends on the architecture.
+ */
+#ifndef FIXEL_FX_CONFIG_H
+#define FIXEL_FX_CONFIG_H
+
+#ifndef FX_CONFIG_SPECIALISED
+#define FX_CONFIG_SPECIALISED 1
+#endif
+#ifndef FX_CONFIG_RGB565_BE
+#define FX_CONFIG_RGB565_BE 1
+#endif
+#ifndef FX_CONFIG_GENERIC
+#define FX_CONFIG_GENERIC 1
+#endif
+#ifndef FX_CONFIG_PERSPECTIVE
+#define FX_CONFIG_PERSPECTIVE 1
+#endif
+#ifndef FX_CONFIG_TEXTURE
+#define FX_CONFIG_TEXTURE 1
+#endif
+#ifndef FX_CONFIG_BIN
+#define FX_CONFIG_BIN 1
+#endif
+#ifndef FX_CONFIG_LINES
+#define FX_CONFIG_LINES 1
+#endif
+
+#if defined(__ARM_ARCH_6M__) || (defined(__ARM_ARCH) && __ARM_ARCH == 6 && defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M')
+#define FX_ARCH_ARMV6M 1
+#else
+#define FX_ARCH_ARMV6M 0
+#endif
+
+/* 64-bit products from 16-bit halves: on ARMv6-M, or on a host to test that code. */
+#if FX_ARCH_ARMV6M || defined(FX_MUL64_HALVES)
+#define FX_MUL_HALVES 1
+#else
+#define FX_MUL_HALVES 0
+#endif
+
+#if !defined(FX_HAVE_DIV64) /* a host test may define it 0 to run the table path */
+#if defined(__x86_64__) || defined(__aarch64__)
+#define FX_HAVE_DIV64 1
+#else
+#define FX_HAVE_DIV64 0
+#endif
+#endif
+
+#if !defined(FX_HAVE_DIV32) /* likewise */
+#if defined(__x86_64__) || defined(__aarch64__) || defined(__i386__) || defined(__ARM_FEATURE_IDIV)
+#define FX_HAVE_DIV32 1
+#else
+#define FX_HAVE_DIV32 0
+#endif
+#endif
+
+#if defined(__SIZEOF_INT128__)
+#define FX_HAVE_INT128 1
+#else
+#define FX_HAVE_INT128 0
+#endif
+
+#if defined(__GNUC__)
+#define FX_INLINE __attribute__((__always_inline__)) inline
+#define FX_NOINLINE __attribute__((__noinline__))
+#else
+#define FX_INLINE inline
+#define FX_NOINLINE
+#endif
+
+#endif

@@ -1,0 +1,86 @@
+/*
+ * fx_raster_entry.c — the public screen-space entry points: the guard-band check, culling,
+ * and then either a record in the bin arena (bin mode's first pass) or drawing into the
+ * current band (raster/).
+ */
+#include "frame/fx_frame_internal.h"
+#include "raster/fx_raster_internal.h"
+
+/* The arena is full: this frame falls back to the picture loop (fx_render.h). */
+static void arena_full(fx_context *ctx)
+{
+    ctx->arena_full = 1;
+    ctx->status = FX_ERR_ARENA_FULL;
+}
+
+void fx_raster_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
+                        const fx_raster_vertex *v2)
+{
+    int64_t area;
+    uint8_t cull;
+    if (ctx->mode == FX_MODE_IDLE)
+        return;
+    if ((fx__guard_bits(v0) | fx__guard_bits(v1) | fx__guard_bits(v2)) >> 18) {
+        ctx->rejected++;
+        return;
+    }
+    /* Shoelace sign on screen, y down: negative is counter-clockwise = front. */
+    area = fx__area2(v0, v1, v2);
+    cull = ctx->state.cull;
+    if (area == 0 || (cull == FX_CULL_BACK && area > 0) || (cull == FX_CULL_FRONT && area < 0))
+        return;
+#if FX_CONFIG_BIN
+    if (ctx->mode == FX_MODE_RECORD) {
+        if (!ctx->arena_full && !fx__bin_triangle(ctx, v0, v1, v2))
+            arena_full(ctx);
+        return;
+    }
+#endif
+    fx__draw_triangle(ctx, v0, v1, v2, area);
+}
+
+void fx_raster_line(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1)
+{
+#if FX_CONFIG_LINES
+    if (ctx->mode == FX_MODE_IDLE)
+        return;
+    if (!fx__in_guard(v0) || !fx__in_guard(v1)) {
+        ctx->rejected++;
+        return;
+    }
+#if FX_CONFIG_BIN
+    if (ctx->mode == FX_MODE_RECORD) {
+        if (!ctx->arena_full && !fx__bin_line(ctx, v0, v1))
+            arena_full(ctx);
+        return;
+    }
+#endif
+    fx__draw_line(ctx, v0, v1);
+#else
+    (void)ctx, (void)v0, (void)v1;
+#endif
+}
+
+void fx_raster_point(fx_context *ctx, const fx_raster_vertex *v, int size)
+{
+#if FX_CONFIG_LINES
+    if (ctx->mode == FX_MODE_IDLE || size <= 0)
+        return;
+    if (size > 255)
+        size = 255;
+    if (!fx__in_guard(v)) {
+        ctx->rejected++;
+        return;
+    }
+#if FX_CONFIG_BIN
+    if (ctx->mode == FX_MODE_RECORD) {
+        if (!ctx->arena_full && !fx__bin_point(ctx, v, size))
+            arena_full(ctx);
+        return;
+    }
+#endif
+    fx__draw_point(ctx, v, size);
+#else
+    (void)ctx, (void)v, (void)size;
+#endif
+}

@@ -1,0 +1,146 @@
+/*
+ * fx_arith.h — the integer primitives the vertex stage, the triangle set-up and the span
+ * loops share (not public API).
+ *
+ * Each is an exact function of its inputs, so every core gives the same bits; only the
+ * implementation follows the architecture (fixel/fx_config.h). On ARMv6-M a 32 x 32 -> 64
+ * product is four 16 x 16 multiplies inline (gcc would call __aeabi_lmul), a 64-bit shift
+ * is composed of 32-bit ones (gcc would call __aeabi_llsr), and the
+ * reciprocal is a 256-entry table refined by Newton steps and corrected to the exact
+ * floor, where x86-64 uses one divide instruction.
+ */
+#ifndef FIXEL_FX_ARITH_H
+#define FIXEL_FX_ARITH_H
+
+#include <stdint.h>
+
+#include "fixel/fx_config.h"
+#include "fixel/fx_math.h"
+
+/* Leading zeros of x != 0. */
+static FX_INLINE int fx__clz32(uint32_t x)
+{
+#if defined(__GNUC__)
+    return __builtin_clz(x);
+#else
+    int n = 0;
+    while (!(x & 0x80000000u))
+        x <<= 1, n++;
+    return n;
+#endif
+}
+
+/* a * b, exact: fx_umul64 / fx_mul64 of fixel/fx_math.h (16-bit halves on ARMv6-M). */
+static FX_INLINE uint64_t fx__umul(uint32_t a, uint32_t b)
+{
+    return fx_umul64(a, b);
+}
+static FX_INLINE int64_t fx__smul(int32_t a, int32_t b)
+{
+    return fx_mul64(a, b);
+}
+
+/* The high word of a * b (unsigned). */
+static FX_INLINE uint32_t fx__umulhi(uint32_t a, uint32_t b)
+{
+    return (uint32_t)(fx__umul(a, b) >> 32);
+}
+
+/* v >> s for 0 <= s <= 63, v unsigned: composed of 32-bit shifts (no helper on ARMv6-M). */
+static FX_INLINE uint64_t fx__shr64(uint64_t v, int s)
+{
+#if FX_MUL_HALVES
+    uint32_t hi = (uint32_t)(v >> 32), lo = (uint32_t)v;
+    if (s >= 32)
+        return hi >> (s - 32);
+    if (s == 0)
+        return v;
+    return ((uint64_t)(hi >> s) << 32) | ((lo >> s) | (hi << (32 - s)));
+#else
+    return v >> s;
+#endif
+}
+
+/* The low 32 bits of v >> s, 0 <= s <= 63 (a narrowing shift, the common case). */
+static FX_INLINE uint32_t fx__shr64_lo(uint64_t v, int s)
+{
+#if FX_MUL_HALVES
+    uint32_t hi = (uint32_t)(v >> 32), lo = (uint32_t)v;
+    if (s >= 32)
+        return hi >> (s - 32);
+    if (s == 0)
+        return lo;
+    return (lo >> s) | (hi << (32 - s));
+#else
+    return (uint32_t)(v >> s);
+#endif
+}
+
+/* The reciprocal of a normalised d in [2^31, 2^32): min(floor(2^63 / d), 2^32 - 1), which
+ * lies in (2^31, 2^32). Exact on every core. */
+#if FX_HAVE_DIV64
+static FX_INLINE uint32_t fx__recip32(uint32_t d)
+{
+    uint64_t r = ((uint64_t)1 << 63) / d;
+    return r > 0xFFFFFFFFu ? 0xFFFFFFFFu : (uint32_t)r;
+}
+#else
+uint32_t fx__recip32(uint32_t d);
+#endif
+
+/* A reciprocal for 1 <= v < 2^32 in floating form: 1 / v = r * 2^(s - 63), with r =
+ * fx__recip32(v << s) and s = fx__clz32(v) (0..31). */
+static FX_INLINE uint32_t fx__recip_norm(uint32_t v, int *s)
+{
+    int n = fx__clz32(v);
+    *s = n;
+    return fx__recip32(v << n);
+}
+
+/* P 2^30 / v from the reciprocal of v in floating form (fx__recip_norm: 1/v =
+ * rn 2^(s - 63)), rounded to nearest, modulo 2^32 (the perspective divides, q = 2^30 wmin
+ * / w): within 1/2 + X 2^-31 of the exact quotient X, so exact when X is an integer below
+ * 2^30. */
+static FX_INLINE uint32_t fx__div_recip(uint32_t P, uint32_t rn, int s)
+{
+    const int sh = 33 - s; /* 2 .. 33 */
+    return fx__shr64_lo(fx__umul(P, rn) + ((uint64_t)1 << (sh - 1)), sh);
+}
+
+/* n / k truncated towards zero, for 1 <= k <= 16 and |n| < 2^31: a divide instruction,
+ * or a multiply by floor(2^(31 + l) / k) + 1 (l = ceil(log2 k)), which is exact for
+ * dividends below 2^31 (Granlund and Montgomery). */
+static FX_INLINE int32_t fx__div_small(int32_t n, int k)
+{
+#if FX_HAVE_DIV32
+    return n / k;
+#else
+    static const struct { uint32_t m; uint8_t s; } magic[17] = {
+        {0, 0}, {2147483649u, 31}, {2147483649u, 32}, {2863311531u, 33},
+        {2147483649u, 33}, {3435973837u, 34}, {2863311531u, 34}, {2454267027u, 34},
+        {2147483649u, 34}, {3817748708u, 35}, {3435973837u, 35}, {3123612579u, 35},
+        {2863311531u, 35}, {2643056798u, 35}, {2454267027u, 35}, {2290649225u, 35},
+        {2147483649u, 35}};
+    const uint32_t mag = n < 0 ? 0u - (uint32_t)n : (uint32_t)n;
+    const uint32_t q = fx__shr64_lo(fx__umul(mag, magic[k].m), magic[k].s);
+    return n < 0 ? -(int32_t)q : (int32_t)q;
+#endif
+}
+
+/* floor(n / d) and ceil(n / 16) for d > 0, any sign of n. */
+static FX_INLINE int32_t fx__floor_div32(int32_t n, int32_t d)
+{
+    int32_t q = n / d;
+    return (n % d != 0 && n < 0) ? q - 1 : q;
+}
+static FX_INLINE int64_t fx__floor_div64(int64_t n, int64_t d)
+{
+    int64_t q = n / d;
+    return (n % d != 0 && n < 0) ? q - 1 : q;
+}
+static FX_INLINE int32_t fx__ceil16(int32_t n)
+{
+    return (int32_t)((n + 15) >> 4);
+}
+
+#endif

@@ -1,0 +1,85 @@
+/*
+ * fx_plane.h — the gradient maths of the triangle set-up (not public API): one normalised
+ * reciprocal of the doubled area per triangle, then each gradient 16 n / area2 from one
+ * 32 x 32 -> 64 product, with relative precision 2^-30 and the same bits on every core
+ * (fx__recip32 is exact).
+ */
+#ifndef FIXEL_FX_PLANE_H
+#define FIXEL_FX_PLANE_H
+
+#include <stdint.h>
+
+#include "math/fx_arith.h"
+
+typedef struct fx_area_recip {
+    uint32_t ra;  /* 2^63 / an, an = |area2| normalised to [2^31, 2^32) */
+    int ea;       /* |area2| = an 2^ea (to 32 bits) */
+    int negative; /* area2 < 0 */
+} fx_area_recip;
+
+static inline int fx__bitlen64(uint64_t v)
+{
+    const uint32_t hi = (uint32_t)(v >> 32), lo = (uint32_t)v;
+    return hi ? 64 - fx__clz32(hi) : lo ? 32 - fx__clz32(lo) : 0;
+}
+
+/* The top 32 bits of m > 0 with the leading one at bit 31: m = result 2^(bitlen - 32). */
+static inline uint32_t fx__norm32(uint64_t m, int bl)
+{
+    return bl > 32 ? fx__shr64_lo(m, bl - 32) : (uint32_t)m << (32 - bl);
+}
+
+/* area2 != 0. */
+static inline void fx__area_recip_init(fx_area_recip *r, int64_t area2)
+{
+    const uint64_t m = area2 < 0 ? 0u - (uint64_t)area2 : (uint64_t)area2;
+    const int bl = fx__bitlen64(m);
+    const uint32_t an = fx__norm32(m, bl);
+    r->negative = area2 < 0;
+    /* 2^63 / 2^31 = 2^32 does not fit: 2^31 with the exponent one less (still exact) */
+    r->ea = an == 0x80000000u ? bl - 33 : bl - 32;
+    r->ra = an == 0x80000000u ? 0x80000000u : fx__recip32(an);
+}
+
+/* mant ra 2^-sh with the sign of neg into *g, rounded to nearest (so exact where the
+ * gradient is, power-of-two areas included); 0 when its magnitude is 2^40 or more. */
+static inline int fx__grad_finish(const fx_area_recip *r, uint32_t mant, int sh, int neg, int64_t *g)
+{
+    uint64_t mag;
+    if (sh < 2)
+        return 0;
+    mag = sh >= 65 ? 0 : fx__shr64((fx__umul(mant, r->ra) >> 1) + ((uint64_t)1 << (sh - 2)), sh - 1);
+    if (mag >= ((uint64_t)1 << 40))
+        return 0;
+    *g = neg != r->negative ? -(int64_t)mag : (int64_t)mag;
+    return 1;
+}
+
+/* 16 n / area2 (per pixel, n in 1/16 px units times the attribute) into *g, within
+ * 1/2 + 2^-29 |result|; returns 0 (and leaves *g) when |result| would be 2^40 or more
+ * (a sliver). n is normalised to 32 bits first. */
+static inline int fx__grad(const fx_area_recip *r, int64_t n, int64_t *g)
+{
+    uint64_t m;
+    int bl;
+    if (!n) {
+        *g = 0;
+        return 1;
+    }
+    m = n < 0 ? 0u - (uint64_t)n : (uint64_t)n;
+    bl = fx__bitlen64(m);
+    return fx__grad_finish(r, fx__norm32(m, bl), 59 + r->ea - (bl - 32), n < 0, g);
+}
+
+/* The same for n = m 2^scale with a 32-bit m (0 <= scale <= 31): no normalisation, one
+ * 32 x 32 -> 64 product (the planes of the 8-bit channels). */
+static inline int fx__grad_scaled(const fx_area_recip *r, int32_t m, int scale, int64_t *g)
+{
+    if (!m) {
+        *g = 0;
+        return 1;
+    }
+    return fx__grad_finish(r, m < 0 ? 0u - (uint32_t)m : (uint32_t)m, 59 + r->ea - scale, m < 0, g);
+}
+
+#endif

@@ -1,0 +1,397 @@
+/*
+ * fx_setup.c — the one triangle set-up (seed §2.2.4): sort by y, split at the middle
+ * vertex, the exact edge DDA, the attribute planes; then the span loop the state chose
+ * draws each trapezoid. Every path uses it: untextured and textured, affine and
+ * perspective, and the varyings of the stages to come (one slot each in fx_span).
+ *
+ * Coverage: pixel (i, j) has its centre at (16i + 8, 16j + 8) in 1/16 px. Row j is covered
+ * when Ytop <= 16j + 8 < Ybottom. On that row an edge from (X0, Y0) to (X1, Y1), Y1 > Y0,
+ * crosses at X = X0 + (16j + 8 - Y0)(X1 - X0)/(Y1 - Y0); a LEFT edge admits the pixels with
+ * 16i + 8 >= X, a RIGHT edge those with 16i + 8 < X, so both give the same
+ *     ceil(((X0 - 8)(Y1 - Y0) + (16j + 8 - Y0)(X1 - X0)) / (16 (Y1 - Y0)))
+ * as first pixel (left) or exclusive end (right). That is the top-left rule: a centre
+ * exactly on a left edge or a top horizontal edge is in, on a right or bottom edge out.
+ * The DDA keeps this quotient and its remainder exactly from row to row (Bresenham-style),
+ * so the spans equal an edge-function rasteriser's coverage and shared edges are drawn once.
+ *
+ * Planes: attribute A with vertex values a0 (the top vertex), a1, a2 has the per-pixel
+ * gradients gx = 16 (d1 dy2 - d2 dy1) / area2, gy = 16 (d2 dx1 - d1 dx2) / area2 (d = a - a0,
+ * coordinates in 1/16 px), from one normalised reciprocal of the area per triangle and one
+ * 32 x 32 -> 64 product per gradient: relative precision 2^-30, the same bits on every core.
+ * The value at the centre of pixel (x, y) is then defined as
+ *     a0 + bias + gx (x - x0p) + gy (y - y0p) + floor((gx ex + gy ey + 8) / 16)
+ * (x0p, y0p the pixel holding the top vertex, ex, ey the offsets of its centre from it in
+ * 1/16 px), which is C + gx x + gy y modulo 2^32 for a constant C: the values at the start
+ * of a row, at a band's first row and after any number of steps are the same bits, so a
+ * triangle gives the same pixels in every band height and in bin mode. Vertex values are
+ * kept within 31 bits (fx_span.h), so the differences fit 32 bits and the value at every
+ * drawn pixel, an interpolation of them, is in range. A gradient of 2^40 per pixel or more
+ * (a sliver thinner than 2^-24 px across the attribute) makes it the provoking vertex's
+ * constant.
+ *
+ * Ranges: vertices inside the guard band (|x|, |y| <= 2^17 in 1/16 px, checked by the
+ * callers) keep the DDA's values (denominator 16 dy <= 2^22, remainders, x) in int32.
+ */
+#include "raster/fx_plane.h"
+#include "raster/fx_raster_internal.h"
+#include "span/fx_span.h"
+#if FX_CONFIG_TEXTURE
+#include "texture/fx_texture_internal.h"
+#endif
+
+typedef struct fx_tri {
+    int32_t dx1, dy1, dx2, dy2;   /* v1 - v0, v2 - v0 (sorted), 1/16 px */
+    fx_area_recip rc;             /* the doubled area's reciprocal */
+    int32_t px0, py0, ex, ey;     /* the top vertex's pixel and its centre's offset */
+    uint32_t c[FX_NATTR];         /* plane constants: value = c + gx x + gy y */
+} fx_tri;
+
+static void constant(fx_span *S, fx_tri *T, int i, uint32_t value)
+{
+    S->gx[i] = S->gy[i] = 0;
+    T->c[i] = value;
+}
+
+/* The plane of slot i through the vertex values (sorted order) a_k 2^scale + bias; |a_k
+ * 2^scale| < 2^31, so the differences fit int32. prov: the provoking vertex's a, for
+ * slivers. Small differences (the 8-bit channels) take the one-product path. */
+static void plane(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t a2, int scale,
+                  uint32_t bias, int32_t prov)
+{
+    const int32_t d1 = (int32_t)((uint32_t)a1 - (uint32_t)a0), d2 = (int32_t)((uint32_t)a2 - (uint32_t)a0);
+    int64_t gx, gy;
+    uint32_t gxu, gyu, t;
+    int ok;
+    if ((uint32_t)(d1 + 4096) < 8192u && (uint32_t)(d2 + 4096) < 8192u) {
+        /* |d| < 2^12, |dx|, |dy| < 2^19: the cross products fit int32 */
+        ok = fx__grad_scaled(&T->rc, d1 * T->dy2 - d2 * T->dy1, scale, &gx) &&
+             fx__grad_scaled(&T->rc, d2 * T->dx1 - d1 * T->dx2, scale, &gy);
+    } else {
+        const int64_t nx = fx__smul(d1, T->dy2) - fx__smul(d2, T->dy1);
+        const int64_t ny = fx__smul(d2, T->dx1) - fx__smul(d1, T->dx2);
+        ok = fx__grad(&T->rc, nx * ((int64_t)1 << scale), &gx) &&
+             fx__grad(&T->rc, ny * ((int64_t)1 << scale), &gy);
+    }
+    if (!ok) {
+        constant(S, T, i, ((uint32_t)prov << scale) + bias);
+        return;
+    }
+    gxu = (uint32_t)gx;
+    gyu = (uint32_t)gy;
+    /* floor((gx ex + gy ey + 8) / 16) modulo 2^32, with gx = 16 (gx >> 4) + (gx & 15) */
+    t = (uint32_t)(gx >> 4) * (uint32_t)T->ex + (uint32_t)(gy >> 4) * (uint32_t)T->ey +
+        (uint32_t)(((int32_t)(gxu & 15u) * T->ex + (int32_t)(gyu & 15u) * T->ey + 8) >> 4);
+    S->gx[i] = gxu;
+    S->gy[i] = gyu;
+    T->c[i] = ((uint32_t)a0 << scale) + bias + t - gxu * (uint32_t)T->px0 - gyu * (uint32_t)T->py0;
+}
+
+
+/* The edge from a to b (a->y < b->y) on row `row`. */
+static void edge_init(fx_edge *E, const fx_raster_vertex *a, const fx_raster_vertex *b, int row)
+{
+    const int32_t dy = b->y - a->y, dx = b->x - a->x;
+    const int32_t d = 16 * dy, step = 16 * dx; /* |16 dx|, 16 dy <= 2^22 */
+    const int64_t m = fx__smul(a->x - 8, dy) + fx__smul(16 * row + 8 - a->y, dx);
+    const int32_t q = fx__floor_div32(step, d);
+    int32_t x;
+    /* a 32-bit divide where the numerator allows (cheaper where there is no 64-bit one) */
+    if (m > -((int64_t)1 << 30) && m < ((int64_t)1 << 30))
+        x = fx__floor_div32((int32_t)m + d - 1, d);
+    else
+        x = (int32_t)fx__floor_div64(m + d - 1, d);
+    E->x = x;
+    E->e = (int32_t)((int64_t)x * d - m);
+    E->d = d;
+    E->q = q;
+    E->r = step - q * d;
+}
+
+/* Points the span state at a new left edge starting on row y: the values of the slots the
+ * state uses (fx_span.h: FX__USE_*), from the planes. */
+static void left_edge(fx_span *S, const fx_tri *T, const fx_edge *L, int y)
+{
+    const uint32_t key = S->key;
+    const int first = FX__USE_Z(key) ? FX_AZ : FX_AR;
+    const int last = FX__USE_Q(key) ? FX_AQ : FX__USE_UV(key) ? FX_AV : FX_AA;
+    int i;
+    S->l = *L;
+    for (i = first; i <= last; i++)
+        S->at[i] = T->c[i] + S->gx[i] * (uint32_t)L->x + S->gy[i] * (uint32_t)y;
+}
+
+/* The planes of r, g, b and (when interpolated) a: Q8.23 from the 8-bit vertex values, or
+ * with FX_K_PCOL premultiplied by q / 2^30. */
+static void channel_planes(fx_span *S, fx_tri *T, uint32_t key, const fx_raster_vertex *const v[3],
+                           const int32_t q[3], const fx_raster_vertex *prov)
+{
+    const int nch = FX__USE_A(key) ? 4 : 3;
+    int ch, k;
+    for (ch = 0; ch < nch; ch++) {
+        int32_t c[3];
+        const int32_t pc = (&prov->r)[ch];
+        for (k = 0; k < 3; k++)
+            c[k] = (&v[k]->r)[ch]; /* r, g, b, a are consecutive bytes */
+        if (key & FX_K_PCOL) {
+            for (k = 0; k < 3; k++)
+                c[k] = (int32_t)fx__shr64_lo(fx__umul((uint32_t)c[k] << 23, (uint32_t)q[k]), 30);
+            plane(S, T, FX_AR + ch, c[0], c[1], c[2], 0, 0, pc << 23);
+        } else {
+            plane(S, T, FX_AR + ch, c[0], c[1], c[2], 23, 1u << 22, pc);
+        }
+    }
+    if (nch == 3)
+        constant(S, T, FX_AA, ((uint32_t)prov->a << 23) + (1u << 22));
+}
+
+#if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
+/* q = 2^30 wmin / w rounded, 0 < wmin <= w: via the reciprocal of w (2^30 for w = wmin). */
+static uint32_t qof(fx32 wmin, fx32 w)
+{
+    int s;
+    const uint32_t rn = fx__recip_norm((uint32_t)w, &s);
+    return fx__div_recip((uint32_t)wmin, rn, s);
+}
+#endif
+
+#if FX_CONFIG_TEXTURE
+/* Level-0 texel coordinates of the three vertices on one axis (Q16.16, int64), brought
+ * into the int32 range: for repeat and mirror a whole number of periods is subtracted
+ * (the texels are the same), then each is clamped to +-2^30 (16384 texels), which only a
+ * triangle spanning more than that many texels meets (clamp-to-edge beyond the texture is
+ * unchanged by it unless the triangle also reaches back inside). */
+static void texel_coords(const fx32 c[3], int log2n, int wrap, int32_t out[3])
+{
+    int64_t t[3], mn;
+    int i;
+    for (i = 0; i < 3; i++)
+        t[i] = (int64_t)c[i] * ((int64_t)1 << log2n);
+    if (wrap != FX_WRAP_CLAMP) {
+        const int pshift = 16 + log2n + (wrap == FX_WRAP_MIRROR);
+        mn = t[0] < t[1] ? t[0] : t[1];
+        mn = t[2] < mn ? t[2] : mn;
+        mn = (mn >> pshift) * ((int64_t)1 << pshift); /* floor to a whole period */
+        for (i = 0; i < 3; i++)
+            t[i] -= mn;
+    }
+    for (i = 0; i < 3; i++)
+        out[i] = t[i] > ((int64_t)1 << 30) ? (1 << 30) : t[i] < -((int64_t)1 << 30) ? -(1 << 30) : (int32_t)t[i];
+}
+
+
+#endif
+
+void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_vertex *b,
+                       const fx_raster_vertex *c, int64_t area)
+{
+    const fx_span_loop loop = ctx->loop;
+    const uint32_t key = ctx->key;
+    const fx_raster_vertex *v[3], *t;
+    const fx_raster_vertex *prov = c; /* GL: the last vertex provokes flat colour */
+    const int flat = ctx->state.shade == FX_SHADE_FLAT;
+    int top, ymid, bottom, ya, yb, ry;
+    int32_t xmin, xmax;
+    fx_tri T;
+    fx_span S;
+    fx_edge L, E;
+
+    if (!loop || area == 0)
+        return;
+    /* sort by y (each swap reverses the winding) */
+    v[0] = a, v[1] = b, v[2] = c;
+    if (v[1]->y < v[0]->y)
+        t = v[0], v[0] = v[1], v[1] = t, area = -area;
+    if (v[2]->y < v[1]->y)
+        t = v[1], v[1] = v[2], v[2] = t, area = -area;
+    if (v[1]->y < v[0]->y)
+        t = v[0], v[0] = v[1], v[1] = t, area = -area;
+    top = fx__ceil16(v[0]->y - 8);
+    ymid = fx__ceil16(v[1]->y - 8);
+    bottom = fx__ceil16(v[2]->y - 8);
+    ya = top > ctx->band_y0 ? top : ctx->band_y0;
+    yb = bottom < ctx->band_y1 ? bottom : ctx->band_y1;
+    if (ya >= yb)
+        return;
+    xmin = a->x < b->x ? a->x : b->x;
+    xmin = c->x < xmin ? c->x : xmin;
+    xmax = a->x > b->x ? a->x : b->x;
+    xmax = c->x > xmax ? c->x : xmax;
+    if (xmax <= 8 || xmin > 16 * ctx->width - 8)
+        return;
+
+    fx__area_recip_init(&T.rc, area);
+    T.dx1 = v[1]->x - v[0]->x;
+    T.dy1 = v[1]->y - v[0]->y;
+    T.dx2 = v[2]->x - v[0]->x;
+    T.dy2 = v[2]->y - v[0]->y;
+    T.px0 = v[0]->x >> 4;
+    T.py0 = v[0]->y >> 4;
+    T.ex = 8 - (v[0]->x & 15);
+    T.ey = 8 - (v[0]->y & 15);
+
+    S.key = key;
+    S.ctx = ctx;
+    S.lod = 0;
+    S.wmin = 0;
+    S.persp_shift = ctx->persp_shift;
+
+    /* q = 2^30 wmin / w: perspective attributes and the w-buffer */
+    {
+        int32_t q[3] = {1 << 30, 1 << 30, 1 << 30};
+#if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
+        if (key & FX_K_CHUNK) {
+            int i;
+            fx32 wmin = v[0]->w;
+            wmin = v[1]->w < wmin ? v[1]->w : wmin;
+            wmin = v[2]->w < wmin ? v[2]->w : wmin;
+            if (wmin < 1)
+                wmin = 1;
+            S.wmin = wmin;
+            for (i = 0; i < 3; i++)
+                q[i] = (int32_t)qof(wmin, v[i]->w < wmin ? wmin : v[i]->w);
+            plane(&S, &T, FX_AQ, q[0], q[1], q[2], 0, 0, q[2]);
+        } else
+#endif
+            constant(&S, &T, FX_AQ, 0);
+
+        /* depth: Q16.15 */
+        if (FX__USE_Z(key) && !(key & FX_K_WBUF)) {
+            int32_t z[3];
+            int i;
+            for (i = 0; i < 3; i++)
+                z[i] = (int32_t)((v[i]->z > 0xFFFF0000u ? 0xFFFF0000u : v[i]->z) >> 1);
+            plane(&S, &T, FX_AZ, z[0], z[1], z[2], 0, 1u << 14,
+                  (int32_t)((prov->z > 0xFFFF0000u ? 0xFFFF0000u : prov->z) >> 1));
+        } else {
+            constant(&S, &T, FX_AZ, 1u << 14);
+        }
+
+        /* colour: Q8.23, or times q / 2^30 when perspective-correct */
+        if (flat || !FX__USE_RGB(key)) {
+            constant(&S, &T, FX_AR, ((uint32_t)prov->r << 23) + (1u << 22));
+            constant(&S, &T, FX_AG, ((uint32_t)prov->g << 23) + (1u << 22));
+            constant(&S, &T, FX_AB, ((uint32_t)prov->b << 23) + (1u << 22));
+            constant(&S, &T, FX_AA, ((uint32_t)prov->a << 23) + (1u << 22));
+        } else {
+            channel_planes(&S, &T, key, v, q, prov);
+        }
+
+        /* texel coordinates: level-0 texels Q16.16, or times q / 2^30 */
+#if FX_CONFIG_TEXTURE
+        if (key & FX_K_TEX) {
+            const fx_texture *tex = ctx->tex;
+            fx32 uc[3], vc[3];
+            int32_t tu[3], tv[3];
+            int i;
+            for (i = 0; i < 3; i++)
+                uc[i] = v[i]->u, vc[i] = v[i]->v;
+            texel_coords(uc, tex->log2_w, ctx->sampler->wrap_u, tu);
+            texel_coords(vc, tex->log2_h, ctx->sampler->wrap_v, tv);
+            if (key & FX_K_PUV) {
+                for (i = 0; i < 3; i++) {
+                    tu[i] = (int32_t)(fx__smul(tu[i], q[i]) >> 30);
+                    tv[i] = (int32_t)(fx__smul(tv[i], q[i]) >> 30);
+                }
+            }
+            plane(&S, &T, FX_AU, tu[0], tu[1], tu[2], 0, 0, tu[2]);
+            plane(&S, &T, FX_AV, tv[0], tv[1], tv[2], 0, 0, tv[2]);
+            if (!(key & FX_K_PUV) && FX_K_GET(key, FX_K_FILTER_SHIFT, 3) >= FX_FILTER_NEAREST_MIPMAP_NEAREST)
+                S.lod = fx__tex_lambda32((int32_t)S.gx[FX_AU], (int32_t)S.gx[FX_AV], (int32_t)S.gy[FX_AU],
+                                         (int32_t)S.gy[FX_AV]);
+        } else
+#endif
+        {
+            constant(&S, &T, FX_AU, 0);
+            constant(&S, &T, FX_AV, 0);
+        }
+    }
+
+    /* the walk: the long edge v0 -> v2 runs through both halves; area > 0: on the left */
+    ry = ya - ctx->band_y0;
+    S.width = ctx->width;
+    S.stride = ctx->stride;
+    S.band_y0 = ctx->band_y0;
+    S.row = (uint8_t *)ctx->color[ctx->cur_buf] +
+            (size_t)(ctx->format == FX_FMT_MONO1_PAGE ? ry >> 3 : ry) * (size_t)ctx->stride;
+    S.drow = ctx->depth ? ctx->depth + (size_t)ry * (size_t)ctx->width : NULL;
+    S.y = ya;
+    edge_init(&L, v[0], v[2], ya);
+    if (area > 0) {
+        left_edge(&S, &T, &L, ya);
+        if (ya < ymid) {
+            edge_init(&S.r, v[0], v[1], ya);
+            S.yend = ymid < yb ? ymid : yb;
+            loop(&S);
+        }
+        if (S.y < yb) {
+            edge_init(&S.r, v[1], v[2], S.y);
+            S.yend = yb;
+            loop(&S);
+        }
+    } else {
+        S.r = L;
+        if (ya < ymid) {
+            edge_init(&E, v[0], v[1], ya);
+            left_edge(&S, &T, &E, ya);
+            S.yend = ymid < yb ? ymid : yb;
+            loop(&S);
+        }
+        if (S.y < yb) {
+            edge_init(&E, v[1], v[2], S.y);
+            left_edge(&S, &T, &E, S.y);
+            S.yend = yb;
+            loop(&S);
+        }
+    }
+}
+
+#if FX_CONFIG_LINES
+/* A point: the pixels whose centres lie in the size x size square centred on the
+ * vertex, in its colour and depth — a rectangle of rows drawn by the span loop with
+ * edges that do not move and constant attributes. */
+void fx__draw_point(fx_context *ctx, const fx_raster_vertex *v, int size)
+{
+    const int half = size * 8;
+    int x0 = fx__ceil16(v->x - half - 8), x1 = fx__ceil16(v->x + half - 8);
+    int y0 = fx__ceil16(v->y - half - 8), y1 = fx__ceil16(v->y + half - 8), ry, i;
+    fx_span S;
+    if (!ctx->point_loop)
+        return;
+    if (x0 < 0)
+        x0 = 0;
+    if (x1 > ctx->width)
+        x1 = ctx->width;
+    if (y0 < ctx->band_y0)
+        y0 = ctx->band_y0;
+    if (y1 > ctx->band_y1)
+        y1 = ctx->band_y1;
+    if (x0 >= x1 || y0 >= y1)
+        return;
+    S.key = ctx->key & ~(uint32_t)FX_K_POINT_DROPS; /* drawn affinely and untextured */
+    S.ctx = ctx;
+    S.lod = 0;
+    S.wmin = v->w > 0 ? v->w : 1;
+    S.persp_shift = ctx->persp_shift;
+    for (i = 0; i < FX_NATTR; i++)
+        S.gx[i] = S.gy[i] = 0;
+    S.at[FX_AZ] = ((v->z > 0xFFFF0000u ? 0xFFFF0000u : v->z) >> 1) + (1u << 14);
+    S.at[FX_AR] = ((uint32_t)v->r << 23) + (1u << 22);
+    S.at[FX_AG] = ((uint32_t)v->g << 23) + (1u << 22);
+    S.at[FX_AB] = ((uint32_t)v->b << 23) + (1u << 22);
+    S.at[FX_AA] = ((uint32_t)v->a << 23) + (1u << 22);
+    S.at[FX_AU] = S.at[FX_AV] = 0;
+    S.at[FX_AQ] = 1u << 30;
+    S.l.x = x0, S.l.e = 0, S.l.q = 0, S.l.r = 0, S.l.d = 1;
+    S.r.x = x1, S.r.e = 0, S.r.q = 0, S.r.r = 0, S.r.d = 1;
+    ry = y0 - ctx->band_y0;
+    S.width = ctx->width;
+    S.stride = ctx->stride;
+    S.band_y0 = ctx->band_y0;
+    S.row = (uint8_t *)ctx->color[ctx->cur_buf] +
+            (size_t)(ctx->format == FX_FMT_MONO1_PAGE ? ry >> 3 : ry) * (size_t)ctx->stride;
+    S.drow = ctx->depth ? ctx->depth + (size_t)ry * (size_t)ctx->width : NULL;
+    S.y = y0;
+    S.yend = y1;
+    ctx->point_loop(&S);
+}
+#endif

@@ -1,0 +1,553 @@
+/*
+ * fx_span_body.h — the one span template (not public API): the trapezoid walk, the
+ * perspective chunks and the pixel loop for every draw state, written once as inline
+ * functions of the key (span/fx_span.h). Compiled with a constant key it is a specialised
+ * loop (every test of the key folds away); with the key read from the span state it is
+ * the family's compact generic loop. TinyGL's ztriangle.h and tgx's shader template are
+ * the models.
+ *
+ * Pixel rules (the definitions every loop, specialised or generic, implements):
+ *   depth   zz = z >> 15 against the stored value with the state's function; a passing
+ *           fragment stores zz when depth write is on (after the alpha test)
+ *   colour  c = v >> 23 per channel (rounded: the values carry a bias of 1/2)
+ *   texture MODULATE t * c / 255 rounded (fx__div255), REPLACE t, DECAL (fx_texture.h);
+ *           the alpha test keeps a >= alpha_ref
+ *   blend   alpha: round((s a + d (255 - a)) / 255), additive: min(255, s + d), with the
+ *           destination read back in the target format
+ *   store   packed per format (format/fx_pixel_pack.h), dithered with the 4x4 Bayer
+ *           matrix keyed to frame coordinates when the state asks
+ * Perspective (FX_K_CHUNK): along each span the perspective attributes are exact (one
+ * reciprocal of q) at the span's first pixel, every 2^persp_shift pixels after it and at
+ * its last pixel, and linear between; the w-buffer also shortens a chunk while 1/w changes
+ * by more than 1/32 along it.
+ */
+#ifndef FIXEL_FX_SPAN_BODY_H
+#define FIXEL_FX_SPAN_BODY_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "format/fx_pixel_pack.h"
+#include "math/fx_arith.h"
+#include "span/fx_span.h"
+#if FX_CONFIG_TEXTURE
+#include "texture/fx_texture_internal.h"
+#endif
+
+/* The values of one pixel: see fx_span.h for the representation. */
+typedef struct fx_px {
+    uint32_t z, r, g, b, a, u, v;
+} fx_px;
+
+#define FX__FMT(key) ((key) & FX_K_FMT_MASK)
+#define FX__BLEND(key) FX_K_GET(key, FX_K_BLEND_SHIFT, 2)
+#define FX__FILTER(key) FX_K_GET(key, FX_K_FILTER_SHIFT, 3)
+#define FX__TFMT(key) FX_K_GET(key, FX_K_TFMT_SHIFT, 3)
+static FX_INLINE int fx__bpp(uint32_t key)
+{
+    const uint32_t f = FX__FMT(key);
+    return f == FX_FMT_RGB888 ? 3 : (f == FX_FMT_RGB565_LE || f == FX_FMT_RGB565_BE) ? 2 : 1;
+}
+
+/* The depth test: 1 when the fragment passes. */
+static FX_INLINE int fx__depth_pass(uint32_t key, unsigned zz, unsigned dv)
+{
+    const unsigned mask = FX_K_GET(key, FX_K_DFUNC_SHIFT, 3); /* 1 less, 2 equal, 4 greater */
+    const unsigned code = zz < dv ? 1u : (zz == dv ? 2u : 4u);
+    return (code & mask) != 0;
+}
+
+/* The destination pixel as RGB (blending reads it back). */
+static FX_INLINE void fx__read_dst(const fx_context *ctx, uint32_t key, const uint8_t *p, int y,
+                                   unsigned *r, unsigned *g, unsigned *b)
+{
+    switch (FX__FMT(key)) {
+    case FX_FMT_RGB565_LE:
+        fx__unpack565(*(const uint16_t *)(const void *)p, r, g, b);
+        return;
+    case FX_FMT_RGB565_BE:
+        fx__unpack565(fx__bswap16(*(const uint16_t *)(const void *)p), r, g, b);
+        return;
+    case FX_FMT_RGB888:
+        *r = p[0], *g = p[1], *b = p[2];
+        return;
+    case FX_FMT_RGB332:
+        fx__unpack332(*p, r, g, b);
+        return;
+    case FX_FMT_L8:
+        *r = *g = *b = *p;
+        return;
+    case FX_FMT_I8:
+        *r = ctx->palette[3 * *p], *g = ctx->palette[3 * *p + 1], *b = ctx->palette[3 * *p + 2];
+        return;
+    default: /* MONO1 */
+        *r = *g = *b = (*p >> ((y - ctx->band_y0) & 7) & 1u) ? 255u : 0u;
+        return;
+    }
+}
+
+/* Stores the 8-bit colour (r, g, b) at p in the target format. */
+static FX_INLINE void fx__store(const fx_context *ctx, uint32_t key, uint8_t *p, int x, int y,
+                                unsigned r, unsigned g, unsigned b)
+{
+    const unsigned t = (key & FX_K_DITHER) ? fx__bayer4[y & 3][x & 3] : 0u;
+    switch (FX__FMT(key)) {
+    case FX_FMT_RGB565_LE:
+        *(uint16_t *)(void *)p = (uint16_t)fx__pack565(r, g, b, t);
+        return;
+    case FX_FMT_RGB565_BE:
+        *(uint16_t *)(void *)p = fx__bswap16(fx__pack565(r, g, b, t));
+        return;
+    case FX_FMT_RGB888:
+        p[0] = (uint8_t)r, p[1] = (uint8_t)g, p[2] = (uint8_t)b;
+        return;
+    case FX_FMT_RGB332:
+        *p = (uint8_t)fx__pack332(r, g, b, t);
+        return;
+    case FX_FMT_L8:
+        *p = (uint8_t)fx__lum(r, g, b);
+        return;
+    case FX_FMT_I8:
+        *p = ctx->palette_lut[fx__rgb444(r, g, b, t)];
+        return;
+    default: {
+        const unsigned bit = 1u << ((y - ctx->band_y0) & 7);
+        if (fx__mono(r, g, b, (key & FX_K_DITHER) != 0, t))
+            *p = (uint8_t)(*p | bit);
+        else
+            *p = (uint8_t)(*p & ~bit);
+        return;
+    }
+    }
+}
+
+/* Blends (r, g, b) with alpha a over the destination at p, per the key's blend mode. */
+static FX_INLINE void fx__blend(const fx_context *ctx, uint32_t key, const uint8_t *p, int y,
+                                unsigned *r, unsigned *g, unsigned *b, unsigned a)
+{
+    unsigned dr, dg, db;
+    fx__read_dst(ctx, key, p, y, &dr, &dg, &db);
+    if (FX__BLEND(key) == FX_BLEND_ALPHA) {
+        *r = fx__blend_alpha(*r, dr, a);
+        *g = fx__blend_alpha(*g, dg, a);
+        *b = fx__blend_alpha(*b, db, a);
+    } else {
+        *r = fx__blend_add(*r, dr);
+        *g = fx__blend_add(*g, dg);
+        *b = fx__blend_add(*b, db);
+    }
+}
+
+/* One untextured fragment that passed the depth test. */
+static FX_INLINE void fx__frag_plain(const fx_context *ctx, uint32_t key, uint8_t *p, int x, int y,
+                                     uint32_t r, uint32_t g, uint32_t b, uint32_t a)
+{
+    const uint32_t fmt = FX__FMT(key);
+    if (!FX__BLEND(key) && !(key & FX_K_DITHER) && (fmt == FX_FMT_RGB565_LE || fmt == FX_FMT_RGB565_BE)) {
+        /* the top 5/6/5 bits of the rounded channels, straight from Q8.23 */
+        const unsigned c = ((r >> 26) << 11) | ((g >> 25) << 5) | (b >> 26);
+        *(uint16_t *)(void *)p = (uint16_t)(fmt == FX_FMT_RGB565_BE ? fx__bswap16(c) : c);
+        return;
+    }
+    {
+        unsigned sr = r >> 23, sg = g >> 23, sb = b >> 23;
+        if (FX__BLEND(key))
+            fx__blend(ctx, key, p, y, &sr, &sg, &sb, a >> 23);
+        fx__store(ctx, key, p, x, y, sr, sg, sb);
+    }
+}
+
+#if FX_CONFIG_TEXTURE
+/* One textured fragment that passed the depth test; returns 0 when the alpha test drops
+ * it (no depth write then). */
+static FX_INLINE int fx__frag_tex(const fx_span *S, uint32_t key, uint8_t *p, int x, int y,
+                                  const fx_px *v, int32_t lod)
+{
+    const fx_context *ctx = S->ctx;
+    const fx_texture *tex = ctx->tex;
+    const unsigned env = FX__ENV(key);
+    unsigned c[4];
+    if (key & FX_K_INDEXED) {
+        /* palette-aware shading: the texel index through the colour map and blend table */
+        const int l = fx__tex_level_for(tex, FX__FILTER(key), lod);
+        const int lw = fx__tex_lw(tex, l), lh = fx__tex_lh(tex, l);
+        const int tx = fx__tex_wrap(ctx->sampler->wrap_u, (int32_t)v->u >> (16 + l), lw);
+        const int ty = fx__tex_wrap(ctx->sampler->wrap_v, (int32_t)v->v >> (16 + l), lh);
+        const unsigned idx = fx__tex_index(tex, l, tx, ty);
+        unsigned o = idx;
+        if ((key & FX_K_ATEST) && tex->palette_alpha && tex->palette_alpha[idx] < ctx->state.alpha_ref)
+            return 0;
+        if (env == FX_TEXENV_MODULATE) {
+            const unsigned lum = fx__lum(v->r >> 23, v->g >> 23, v->b >> 23);
+            o = ctx->colormap[fx__tex_cmap_row(lum, (unsigned)ctx->colormap_rows) * 256u + idx];
+        }
+        if (FX__BLEND(key) == FX_BLEND_ALPHA && ctx->blend_table)
+            o = ctx->blend_table[o * 256u + *p];
+        *p = (uint8_t)o;
+        return 1;
+    }
+    if (!(key & FX_K_REF) && FX__TFMT(key) == FX_TEX_RGB565 && FX__FILTER(key) == FX_FILTER_NEAREST) {
+        /* the specialised texel: RGB565, nearest on level 0 */
+        const fx_sampler *sm = ctx->sampler;
+        const int lw = tex->log2_w, lh = tex->log2_h;
+        int tx = (int32_t)v->u >> 16, ty = (int32_t)v->v >> 16;
+        unsigned t;
+        if (key & FX_K_REPEAT) {
+            tx &= (1 << lw) - 1;
+            ty &= (1 << lh) - 1;
+        } else {
+            tx = fx__tex_wrap(sm->wrap_u, tx, lw);
+            ty = fx__tex_wrap(sm->wrap_v, ty, lh);
+        }
+        t = fx__tex_u16((const uint8_t *)tex->level[0] + 2 * (((size_t)ty << lw) + (size_t)tx));
+        c[0] = fx__tex_rep5(t >> 11);
+        c[1] = (((t >> 5) & 63u) << 2) | ((t >> 9) & 3u);
+        c[2] = fx__tex_rep5(t & 31u);
+        c[3] = 255;
+    } else {
+        uint8_t t[4];
+        fx_texture_sample_texel(tex, ctx->sampler, v->u, v->v, lod, t);
+        c[0] = t[0], c[1] = t[1], c[2] = t[2], c[3] = t[3];
+    }
+    if (env == FX_TEXENV_MODULATE) {
+        const uint32_t fmt = FX__FMT(key);
+        if (!FX__BLEND(key) && !(key & (FX_K_DITHER | FX_K_ATEST)) &&
+            (fmt == FX_FMT_RGB565_LE || fmt == FX_FMT_RGB565_BE)) {
+            /* round(t c / 255) = ((t c + 128) 257) >> 16 exactly; then its top bits */
+            const unsigned o = ((((c[0] * (v->r >> 23) + 128u) * 257u) >> 19) << 11) |
+                               ((((c[1] * (v->g >> 23) + 128u) * 257u) >> 18) << 5) |
+                               (((c[2] * (v->b >> 23) + 128u) * 257u) >> 19);
+            *(uint16_t *)(void *)p = (uint16_t)(fmt == FX_FMT_RGB565_BE ? fx__bswap16(o) : o);
+            return 1;
+        }
+        c[0] = fx__div255(c[0] * (v->r >> 23));
+        c[1] = fx__div255(c[1] * (v->g >> 23));
+        c[2] = fx__div255(c[2] * (v->b >> 23));
+        c[3] = fx__div255(c[3] * (v->a >> 23));
+    } else if (env == FX_TEXENV_DECAL) {
+        const unsigned ta = c[3];
+        c[0] = fx__div255(c[0] * ta + (v->r >> 23) * (255u - ta));
+        c[1] = fx__div255(c[1] * ta + (v->g >> 23) * (255u - ta));
+        c[2] = fx__div255(c[2] * ta + (v->b >> 23) * (255u - ta));
+        c[3] = v->a >> 23;
+    }
+    if ((key & FX_K_ATEST) && c[3] < ctx->state.alpha_ref)
+        return 0;
+    if (FX__BLEND(key))
+        fx__blend(ctx, key, p, y, &c[0], &c[1], &c[2], c[3]);
+    fx__store(ctx, key, p, x, y, c[0], c[1], c[2]);
+    return 1;
+}
+#endif
+
+/* n pixels from (x, y) rightwards: p, d their colour and depth addresses, v the values at
+ * the first, s the per-pixel steps. */
+static FX_INLINE void fx__run(const fx_span *S, uint32_t key, uint8_t *p, uint16_t *d, int n, int x,
+                              int y, fx_px v, const fx_px s, int32_t lod)
+{
+    const int bpp = fx__bpp(key);
+    int i;
+    (void)lod, (void)S;
+    for (i = 0; i < n; i++) {
+        if (key & FX_K_DEPTH) {
+            const unsigned zz = v.z >> 15;
+            if (!fx__depth_pass(key, zz, d[i]))
+                goto next;
+#if FX_CONFIG_TEXTURE
+            if ((key & FX_K_TEX) && !fx__frag_tex(S, key, p, x + i, y, &v, lod))
+                goto next;
+#endif
+            if (!(key & FX_K_TEX))
+                fx__frag_plain(S->ctx, key, p, x + i, y, v.r, v.g, v.b, v.a);
+            if (key & FX_K_DWRITE)
+                d[i] = (uint16_t)zz;
+        } else {
+#if FX_CONFIG_TEXTURE
+            if (key & FX_K_TEX)
+                (void)fx__frag_tex(S, key, p, x + i, y, &v, lod);
+            else
+#endif
+                fx__frag_plain(S->ctx, key, p, x + i, y, v.r, v.g, v.b, v.a);
+        }
+    next:
+        p += bpp;
+        if (FX__USE_Z(key))
+            v.z += s.z;
+        if (FX__USE_RGB(key)) {
+            v.r += s.r;
+            v.g += s.g;
+            v.b += s.b;
+        }
+        if (FX__USE_A(key))
+            v.a += s.a;
+        if (FX__USE_UV(key)) {
+            v.u += s.u;
+            v.v += s.v;
+        }
+    }
+}
+
+#if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
+/* P 2^30 / q for the premultiplied value P (unsigned, or signed: _s) and a reciprocal of
+ * q in floating form (fx__recip_norm: 1/q = rn 2^(s - 63)), rounded. */
+static FX_INLINE uint32_t fx__unpersp(uint32_t P, uint32_t rn, int s)
+{
+    return fx__div_recip(P, rn, s);
+}
+static FX_INLINE uint32_t fx__unpersp_s(uint32_t P, uint32_t rn, int s)
+{
+    const int neg = (int32_t)P < 0;
+    const uint32_t m = fx__unpersp(neg ? 0u - P : P, rn, s);
+    return neg ? 0u - m : m;
+}
+
+/* Colour from its premultiplied value (below 2^31; rounding may take it just under 0),
+ * clamped to the channel range, bias included. */
+static FX_INLINE uint32_t fx__uncol(uint32_t P, uint32_t rn, int s)
+{
+    const uint32_t c = (int32_t)P < 0 ? 0u : fx__unpersp(P, rn, s);
+    return (c > (255u << 23) ? (255u << 23) : c) + (1u << 22);
+}
+
+/* The w-buffer depth (Q16.15 plus 1/2) for q. */
+static FX_INLINE uint32_t fx__wdepth(const fx_span *S, uint32_t rn, int s)
+{
+    const fx_context *ctx = S->ctx;
+    /* w = wmin 2^30 / q, then (w - near) / (far - near) of 65535, clamped */
+    uint32_t w = fx__unpersp((uint32_t)S->wmin, rn, s), wd, z;
+    if ((int32_t)w < 0)
+        w = 0x7FFFFFFFu;
+    wd = (int32_t)w <= ctx->wnear ? 0u : w - (uint32_t)ctx->wnear;
+    if (wd > ctx->wrange)
+        wd = ctx->wrange;
+    z = fx__shr64_lo(fx__umul(wd, ctx->wscale), ctx->wscale_shift);
+    return (z > (65535u << 15) ? (65535u << 15) : z) + (1u << 14);
+}
+
+/* (b - a) / k, the linear step between two exact samples k pixels apart (k <= 16): a shift
+ * when k is the chunk length, else an exact division by the small k. */
+static FX_INLINE uint32_t fx__chunk_step(uint32_t a, uint32_t b, int k, int shift)
+{
+    const int32_t diff = (int32_t)(b - a);
+    if (k == (1 << shift))
+        return (uint32_t)(diff >> shift);
+    return (uint32_t)fx__div_small(diff == INT32_MIN ? INT32_MIN + 1 : diff, k);
+}
+
+/* lambda (Q8.8) at the start of a chunk of a perspective triangle, from the exact
+ * derivatives dU/dx = (Pu_x - U q_x / 2^30) 2^30 / q (and y, V), 32-bit products. */
+static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, uint32_t U, uint32_t V, uint32_t rn, int s)
+{
+    int32_t d[4];
+    int i;
+    for (i = 0; i < 4; i++) {
+        const uint32_t gp = i & 1 ? (i & 2 ? S->gy[FX_AV] : S->gx[FX_AV]) : (i & 2 ? S->gy[FX_AU] : S->gx[FX_AU]);
+        const uint32_t gq = i & 2 ? S->gy[FX_AQ] : S->gx[FX_AQ];
+        const int32_t t = (int32_t)gp - (int32_t)(fx__smul((int32_t)(i & 1 ? V : U), (int32_t)gq) >> 30);
+        d[i] = (int32_t)fx__unpersp_s((uint32_t)t, rn, s);
+    }
+    return fx__tex_lambda32(d[0], d[1], d[2], d[3]);
+}
+#endif
+
+/* One row's span [x, x + n) with the values v at its first pixel: straight to the pixel
+ * loop, or in perspective chunks. */
+static FX_INLINE void fx__row(const fx_span *S, uint32_t key, uint8_t *p, uint16_t *d, int n, int x,
+                              int y, fx_px v, uint32_t q, const fx_px g)
+{
+#if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
+    if (key & FX_K_CHUNK) {
+        const int shift = S->persp_shift, bpp = FX__FMT(key) == FX_FMT_MONO1_PAGE ? 1 : fx__bpp(key);
+        const uint32_t gq = S->gx[FX_AQ];
+        fx_px P = v, c = v, s = g;
+        int32_t lod = S->lod;
+        int sh;
+        uint32_t rn = fx__recip_norm(q ? q : 1u, &sh);
+        /* the exact values at the first pixel */
+        if (key & FX_K_PCOL) {
+            c.r = fx__uncol(P.r, rn, sh);
+            c.g = fx__uncol(P.g, rn, sh);
+            c.b = fx__uncol(P.b, rn, sh);
+            if (FX__USE_A(key))
+                c.a = fx__uncol(P.a, rn, sh);
+        }
+        if (key & FX_K_PUV) {
+            c.u = fx__unpersp_s(P.u, rn, sh);
+            c.v = fx__unpersp_s(P.v, rn, sh);
+        }
+        if (key & FX_K_WBUF)
+            c.z = fx__wdepth(S, rn, sh);
+        while (n > 0) {
+            int len = n > (1 << shift) ? 1 << shift : n, k;
+            uint32_t q1, rn1;
+            int sh1;
+            fx_px c1 = c;
+            if (key & FX_K_WBUF) {
+                /* shorter runs while 1/w changes fast: bounds the linear depth's error */
+                while (len > 1) {
+                    const int32_t dq = (int32_t)((uint32_t)len * gq), lim = (int32_t)(q >> 5);
+                    if (dq <= lim && dq >= -lim)
+                        break;
+                    len >>= 1;
+                }
+            }
+            k = len < n ? len : len - 1; /* the last sample stays inside the span */
+            if ((key & FX_K_PUV) && FX__FILTER(key) >= FX_FILTER_NEAREST_MIPMAP_NEAREST)
+                lod = fx__chunk_lod(S, c.u, c.v, rn, sh);
+            if (k) {
+                q1 = q + (uint32_t)k * gq;
+                rn1 = fx__recip_norm(q1 ? q1 : 1u, &sh1);
+                if (key & FX_K_PCOL) {
+                    c1.r = fx__uncol(P.r + (uint32_t)k * g.r, rn1, sh1);
+                    c1.g = fx__uncol(P.g + (uint32_t)k * g.g, rn1, sh1);
+                    c1.b = fx__uncol(P.b + (uint32_t)k * g.b, rn1, sh1);
+                    s.r = fx__chunk_step(c.r, c1.r, k, shift);
+                    s.g = fx__chunk_step(c.g, c1.g, k, shift);
+                    s.b = fx__chunk_step(c.b, c1.b, k, shift);
+                    if (FX__USE_A(key)) {
+                        c1.a = fx__uncol(P.a + (uint32_t)k * g.a, rn1, sh1);
+                        s.a = fx__chunk_step(c.a, c1.a, k, shift);
+                    }
+                }
+                if (key & FX_K_PUV) {
+                    c1.u = fx__unpersp_s(P.u + (uint32_t)k * g.u, rn1, sh1);
+                    c1.v = fx__unpersp_s(P.v + (uint32_t)k * g.v, rn1, sh1);
+                    s.u = fx__chunk_step(c.u, c1.u, k, shift);
+                    s.v = fx__chunk_step(c.v, c1.v, k, shift);
+                }
+                if (key & FX_K_WBUF) {
+                    c1.z = fx__wdepth(S, rn1, sh1);
+                    s.z = fx__chunk_step(c.z, c1.z, k, shift);
+                }
+            } else {
+                q1 = q, rn1 = rn, sh1 = sh;
+            }
+            fx__run(S, key, p, d, len, x, y, c, s, lod);
+            if (len == n)
+                return;
+            /* the next chunk starts at this one's end sample (k == len here) */
+            p += len * bpp;
+            if (FX__USE_Z(key))
+                d += len;
+            x += len;
+            n -= len;
+            q = q1, rn = rn1, sh = sh1;
+            P.r += (uint32_t)len * g.r, P.g += (uint32_t)len * g.g, P.b += (uint32_t)len * g.b;
+            P.a += (uint32_t)len * g.a, P.u += (uint32_t)len * g.u, P.v += (uint32_t)len * g.v;
+            /* affine attributes step on; perspective ones take the end sample */
+            c.z = (key & FX_K_WBUF) ? c1.z : c.z + (uint32_t)len * g.z;
+            if (key & FX_K_PCOL) {
+                c.r = c1.r, c.g = c1.g, c.b = c1.b;
+                c.a = FX__USE_A(key) ? c1.a : c.a + (uint32_t)len * g.a;
+            } else {
+                c.r += (uint32_t)len * g.r, c.g += (uint32_t)len * g.g, c.b += (uint32_t)len * g.b;
+                c.a += (uint32_t)len * g.a;
+            }
+            if (key & FX_K_PUV) {
+                c.u = c1.u, c.v = c1.v;
+            } else {
+                c.u += (uint32_t)len * g.u, c.v += (uint32_t)len * g.v;
+            }
+            s = g;
+        }
+        return;
+    }
+#endif
+    (void)q;
+    fx__run(S, key, p, d, n, x, y, v, g, S->lod);
+}
+
+/* The trapezoid: rows [S->y, S->yend) between S->l and S->r. */
+static FX_INLINE void fx__walk(fx_span *S, uint32_t key)
+{
+    fx_edge l = S->l, r = S->r;
+    const int w = S->width, mono = FX__FMT(key) == FX_FMT_MONO1_PAGE;
+    const size_t stride = (size_t)S->stride;
+    const int bpp = mono ? 1 : fx__bpp(key);
+    uint8_t *row = S->row;
+    uint16_t *drow = S->drow;
+    fx_px v, g, sr; /* left-edge values, per-pixel gradients, per-row steps */
+    uint32_t q = S->at[FX_AQ], gq = S->gx[FX_AQ], sq = S->gy[FX_AQ] + (uint32_t)l.q * gq;
+    int y = S->y;
+    const int yend = S->yend;
+    v.z = S->at[FX_AZ], v.r = S->at[FX_AR], v.g = S->at[FX_AG], v.b = S->at[FX_AB];
+    v.a = S->at[FX_AA], v.u = S->at[FX_AU], v.v = S->at[FX_AV];
+    g.z = S->gx[FX_AZ], g.r = S->gx[FX_AR], g.g = S->gx[FX_AG], g.b = S->gx[FX_AB];
+    g.a = S->gx[FX_AA], g.u = S->gx[FX_AU], g.v = S->gx[FX_AV];
+    sr.z = S->gy[FX_AZ] + (uint32_t)l.q * g.z;
+    sr.r = S->gy[FX_AR] + (uint32_t)l.q * g.r;
+    sr.g = S->gy[FX_AG] + (uint32_t)l.q * g.g;
+    sr.b = S->gy[FX_AB] + (uint32_t)l.q * g.b;
+    sr.a = S->gy[FX_AA] + (uint32_t)l.q * g.a;
+    sr.u = S->gy[FX_AU] + (uint32_t)l.q * g.u;
+    sr.v = S->gy[FX_AV] + (uint32_t)l.q * g.v;
+    for (; y < yend; y++) {
+        const int xl = l.x, x0 = xl < 0 ? 0 : xl, x1 = r.x > w ? w : r.x;
+        if (x0 < x1) {
+            fx_px pv = v;
+            uint32_t pq = q;
+            if (xl < 0) { /* clipped at the frame's left edge */
+                const uint32_t off = (uint32_t)-xl;
+                pv.z += off * g.z, pv.r += off * g.r, pv.g += off * g.g, pv.b += off * g.b;
+                pv.a += off * g.a, pv.u += off * g.u, pv.v += off * g.v;
+                pq += off * gq;
+            }
+            fx__row(S, key, row + (size_t)x0 * (size_t)bpp, FX__USE_Z(key) ? drow + x0 : NULL,
+                    x1 - x0, x0, y, pv, pq, g);
+        }
+        /* one row down: both edges, and the left edge's values */
+        l.x += l.q;
+        l.e -= l.r;
+        if (FX__USE_Z(key))
+            v.z += sr.z;
+        if (FX__USE_RGB(key))
+            v.r += sr.r, v.g += sr.g, v.b += sr.b;
+        if (FX__USE_A(key))
+            v.a += sr.a;
+        if (FX__USE_UV(key))
+            v.u += sr.u, v.v += sr.v;
+        if (FX__USE_Q(key))
+            q += sq;
+        if (l.e < 0) {
+            l.e += l.d;
+            l.x++;
+            if (FX__USE_Z(key))
+                v.z += g.z;
+            if (FX__USE_RGB(key))
+                v.r += g.r, v.g += g.g, v.b += g.b;
+            if (FX__USE_A(key))
+                v.a += g.a;
+            if (FX__USE_UV(key))
+                v.u += g.u, v.v += g.v;
+            if (FX__USE_Q(key))
+                q += gq;
+        }
+        r.x += r.q;
+        r.e -= r.r;
+        if (r.e < 0) {
+            r.e += r.d;
+            r.x++;
+        }
+        if (!mono || ((y + 1 - S->band_y0) & 7) == 0)
+            row += stride;
+        if (FX__USE_Z(key))
+            drow += w;
+    }
+    S->l = l;
+    S->r = r;
+    S->y = y;
+    if (FX__USE_Z(key))
+        S->at[FX_AZ] = v.z;
+    if (FX__USE_RGB(key))
+        S->at[FX_AR] = v.r, S->at[FX_AG] = v.g, S->at[FX_AB] = v.b;
+    if (FX__USE_A(key))
+        S->at[FX_AA] = v.a;
+    if (FX__USE_UV(key))
+        S->at[FX_AU] = v.u, S->at[FX_AV] = v.v;
+    if (FX__USE_Q(key))
+        S->at[FX_AQ] = q;
+    S->row = row;
+    S->drow = drow;
+}
+
+#endif

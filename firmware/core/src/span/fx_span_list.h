@@ -1,0 +1,77 @@
+/*
+ * fx_span_list.h — the specialised span loops, one list per family (not public API). Each
+ * entry is X(name, key): the list makes both the loops (the template of fx_span_body.h
+ * compiled with that constant key) and the family's table that fx__span_select searches.
+ * A state whose key is not listed is drawn by the family's generic loop, with the same
+ * pixels. The entries are the states of the bench scenes (shared/BENCH-SCENE.md), in both
+ * RGB565 byte orders (SPI panels take big-endian pixels).
+ */
+#ifndef FIXEL_FX_SPAN_LIST_H
+#define FIXEL_FX_SPAN_LIST_H
+
+#include "fixel/fx_config.h"
+#include "span/fx_span.h"
+
+#if FX_CONFIG_RGB565_BE
+#define FX__IF_BE(x) x
+#else
+#define FX__IF_BE(x)
+#endif
+
+/* depth test LEQUAL with writes: the anchor scene's depth state */
+#define FX_K_LEQUAL_WRITE (FX_K_DEPTH | FX_K_DFUNC(FX_DEPTH_LEQUAL) | FX_K_DWRITE)
+/* the anchor scene's texture: RGB565 texels, nearest, repeat on both axes, modulate */
+#define FX_K_TEX_565_NEAREST \
+    (FX_K_TEX | FX_K_TFMT(FX_TEX_RGB565) | FX_K_FILTER(FX_FILTER_NEAREST) | FX_K_ENV(FX_TEXENV_MODULATE) | FX_K_REPEAT)
+
+#if FX_CONFIG_SPECIALISED
+/* Untextured: Gouraud (flat is Gouraud with zero gradients), depth LEQUAL + write. */
+#define FX_SPAN_PLAIN_LIST(X) \
+    X(fx__span_565le_gouraud, FX_FMT_RGB565_LE | FX_K_LEQUAL_WRITE) \
+    FX__IF_BE(X(fx__span_565be_gouraud, FX_FMT_RGB565_BE | FX_K_LEQUAL_WRITE))
+/* Textured: the anchor texture x vertex colour, u, v perspective-correct or affine. */
+#define FX_SPAN_TEX_LIST(X) \
+    X(fx__span_565le_tex_persp, FX_FMT_RGB565_LE | FX_K_LEQUAL_WRITE | FX_K_TEX_565_NEAREST | FX_K_PUV) \
+    X(fx__span_565le_tex_affine, FX_FMT_RGB565_LE | FX_K_LEQUAL_WRITE | FX_K_TEX_565_NEAREST) \
+    FX__IF_BE(X(fx__span_565be_tex_persp, FX_FMT_RGB565_BE | FX_K_LEQUAL_WRITE | FX_K_TEX_565_NEAREST | FX_K_PUV))
+#else
+#define FX_SPAN_PLAIN_LIST(X)
+#define FX_SPAN_TEX_LIST(X)
+#endif
+
+/* The instantiations of a family: its loops, its generic loop and its table, and its
+ * select function fx__span_select_<family>. */
+typedef struct fx_span_entry {
+    uint32_t key;
+    fx_span_loop loop;
+} fx_span_entry;
+
+#define FX__SPAN_DEFINE(name, key) \
+    static void name(fx_span *s) { fx__walk(s, (key)); }
+#define FX__SPAN_ENTRY(name, key) {(key), name},
+
+#if FX_CONFIG_GENERIC
+#define FX__SPAN_GENERIC(family) \
+    static void fx__span_generic_##family(fx_span *s) { fx__walk(s, s->key); }
+#define FX__SPAN_GENERIC_LOOP(family) fx__span_generic_##family
+#else
+#define FX__SPAN_GENERIC(family)
+#define FX__SPAN_GENERIC_LOOP(family) NULL
+#endif
+
+#define FX__SPAN_FAMILY(family, LIST) \
+    LIST(FX__SPAN_DEFINE) \
+    FX__SPAN_GENERIC(family) \
+    static const fx_span_entry fx__span_table_##family[] = { \
+        LIST(FX__SPAN_ENTRY){0xFFFFFFFFu, NULL} /* end */ \
+    }; \
+    fx_span_loop fx__span_select_##family(uint32_t key) \
+    { \
+        const fx_span_entry *e; \
+        for (e = fx__span_table_##family; e->loop; e++) \
+            if (e->key == key) \
+                return e->loop; \
+        return FX__SPAN_GENERIC_LOOP(family); \
+    }
+
+#endif

@@ -1,0 +1,103 @@
+// test_arith.cpp — the integer primitives of math/fx_arith.h in the form ARMv6-M compiles
+// them (64-bit products from 16-bit halves, 64-bit shifts from 32-bit ones, the reciprocal
+// from a table, Newton steps and a correction) run here against exact host arithmetic, so
+// every core is known to give the same bits.
+#define FX_MUL64_HALVES 1
+#define FX_HAVE_DIV64 0
+#define FX_HAVE_DIV32 0
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <random>
+
+#include "math/fx_arith.h"
+#include "math/fx_arith.c"   // the table reciprocal, compiled here (the host library divides)
+
+namespace {
+
+uint32_t exact_recip(uint32_t d)
+{
+    uint64_t r = ((uint64_t)1 << 63) / d;
+    return r > 0xFFFFFFFFu ? 0xFFFFFFFFu : (uint32_t)r;
+}
+
+TEST(Arith, ReciprocalIsTheExactFloor)
+{
+    static_assert(!FX_HAVE_DIV64 && FX_MUL_HALVES, "the ARMv6-M forms");
+    for (uint32_t d = 0x80000000u; d < 0x80000000u + 200000u; d++)
+        ASSERT_EQ(fx__recip32(d), exact_recip(d)) << d;
+    for (uint32_t d = 0xFFFFFFFFu; d > 0xFFFFFFFFu - 200000u; d--)
+        ASSERT_EQ(fx__recip32(d), exact_recip(d)) << d;
+    for (uint32_t i = 0; i < 256; i++)   // every table cell at its edges
+        for (uint32_t off : {0u, 1u, 0x7FFFFFu, 0x800000u - 1u, 0x400000u})
+            ASSERT_EQ(fx__recip32(0x80000000u + (i << 23) + (off & 0x7FFFFFu)),
+                      exact_recip(0x80000000u + (i << 23) + (off & 0x7FFFFFu)));
+    std::mt19937 rng(7);
+    for (int i = 0; i < 3000000; i++) {
+        uint32_t d = rng() | 0x80000000u;
+        ASSERT_EQ(fx__recip32(d), exact_recip(d)) << d;
+    }
+}
+
+TEST(Arith, ReciprocalOfAnyValue)
+{
+    std::mt19937 rng(8);
+    for (int i = 0; i < 200000; i++) {
+        uint32_t v = rng() >> (rng() % 32);
+        if (!v)
+            continue;
+        int s;
+        uint32_t r = fx__recip_norm(v, &s);
+        ASSERT_EQ(v << s >> 31, 1u);
+        // 1/v = r 2^(s - 63): within one unit of r
+        long double want = std::ldexp(1.0L, 63 - s) / v;
+        ASSERT_LE(std::fabs((double)(want - r)), 1.0) << v;
+    }
+}
+
+TEST(Arith, ProductsAndShiftsFromHalves)
+{
+    std::mt19937_64 rng(9);
+    for (int i = 0; i < 2000000; i++) {
+        uint64_t x = rng();
+        uint32_t a = (uint32_t)x >> ((x >> 40) % 32), b = (uint32_t)(x >> 32);
+        ASSERT_EQ(fx__umul(a, b), (uint64_t)a * b);
+        ASSERT_EQ(fx__smul((int32_t)a, (int32_t)b), (int64_t)(int32_t)a * (int32_t)b);
+        ASSERT_EQ(fx__umulhi(a, b), (uint32_t)(((uint64_t)a * b) >> 32));
+        uint64_t v = rng();
+        int s = (int)(rng() % 64);
+        ASSERT_EQ(fx__shr64(v, s), v >> s) << s;
+        ASSERT_EQ(fx__shr64_lo(v, s), (uint32_t)(v >> s)) << s;
+    }
+}
+
+TEST(Arith, SmallDivisorsByMultiplication)
+{
+    static_assert(!FX_HAVE_DIV32, "the multiply form");
+    std::mt19937 rng(11);
+    for (int k = 1; k <= 16; k++) {
+        for (int32_t n = -70000; n <= 70000; n++)
+            ASSERT_EQ(fx__div_small(n, k), n / k) << n << " / " << k;
+        for (int i = 0; i < 300000; i++) {
+            int32_t n = (int32_t)rng();
+            if (n == INT32_MIN)
+                continue;
+            ASSERT_EQ(fx__div_small(n, k), n / k) << n << " / " << k;
+        }
+        ASSERT_EQ(fx__div_small(INT32_MAX, k), INT32_MAX / k);
+        ASSERT_EQ(fx__div_small(-INT32_MAX, k), -INT32_MAX / k);
+    }
+}
+
+TEST(Arith, FloorDivisions)
+{
+    std::mt19937 rng(10);
+    for (int i = 0; i < 200000; i++) {
+        int32_t n = (int32_t)rng() >> (rng() % 31), d = (int32_t)(rng() >> (1 + rng() % 31)) + 1;
+        ASSERT_EQ(fx__floor_div32(n, d), (int32_t)std::floor((double)n / d)) << n << " " << d;
+        ASSERT_EQ(fx__floor_div64(n, d), (int64_t)std::floor((double)n / d));
+        ASSERT_EQ(fx__ceil16(n >> 4), (int32_t)std::ceil((double)(n >> 4) / 16));
+    }
+}
+
+}  // namespace
