@@ -34,9 +34,10 @@ void anchor_state(fx_state *state, anchor_variant variant)
     state->cull = FX_CULL_BACK;
     state->shade = FX_SHADE_GOURAUD;
     state->dither = 0;
-    /* Gouraud colour is interpolated in screen space, as the page's renderers do; the
-     * textured variant needs perspective-correct u, v. */
-    state->perspective = variant == ANCHOR_TEXTURED;
+    /* Vertex colour is interpolated in screen space, as the page's renderers do; the
+     * textured variant's u, v are perspective-correct through persp_step (anchor_textured.c). */
+    state->perspective = 0;
+    (void)variant;
 }
 
 fx_status anchor_setup(fx_context *ctx, fx_pipeline *pipe, anchor_variant variant)

@@ -39,6 +39,14 @@ typedef struct fx_px {
     uint32_t z, r, g, b, a, u, v;
 } fx_px;
 
+/* What the pixel loop reads of the bound texture, loaded once per trapezoid (the loop's
+ * stores could otherwise make the compiler read them again per pixel). */
+typedef struct fx_tview {
+    const uint8_t *texels;   /* level 0 */
+    int lw, lh;              /* log2 of its size */
+    int wrap_u, wrap_v;
+} fx_tview;
+
 #define FX__FMT(key) ((key) & FX_K_FMT_MASK)
 #define FX__BLEND(key) FX_K_GET(key, FX_K_BLEND_SHIFT, 2)
 #define FX__FILTER(key) FX_K_GET(key, FX_K_FILTER_SHIFT, 3)
@@ -160,8 +168,8 @@ static FX_INLINE void fx__frag_plain(const fx_context *ctx, uint32_t key, uint8_
 #if FX_CONFIG_TEXTURE
 /* One textured fragment that passed the depth test; returns 0 when the alpha test drops
  * it (no depth write then). */
-static FX_INLINE int fx__frag_tex(const fx_span *S, uint32_t key, uint8_t *p, int x, int y,
-                                  const fx_px *v, int32_t lod)
+static FX_INLINE int fx__frag_tex(const fx_span *S, const fx_tview *tv, uint32_t key, uint8_t *p,
+                                  int x, int y, const fx_px *v, int32_t lod)
 {
     const fx_context *ctx = S->ctx;
     const fx_texture *tex = ctx->tex;
@@ -188,18 +196,17 @@ static FX_INLINE int fx__frag_tex(const fx_span *S, uint32_t key, uint8_t *p, in
     }
     if (!(key & FX_K_REF) && FX__TFMT(key) == FX_TEX_RGB565 && FX__FILTER(key) == FX_FILTER_NEAREST) {
         /* the specialised texel: RGB565, nearest on level 0 */
-        const fx_sampler *sm = ctx->sampler;
-        const int lw = tex->log2_w, lh = tex->log2_h;
+        const int lw = tv->lw, lh = tv->lh;
         int tx = (int32_t)v->u >> 16, ty = (int32_t)v->v >> 16;
         unsigned t;
         if (key & FX_K_REPEAT) {
             tx &= (1 << lw) - 1;
             ty &= (1 << lh) - 1;
         } else {
-            tx = fx__tex_wrap(sm->wrap_u, tx, lw);
-            ty = fx__tex_wrap(sm->wrap_v, ty, lh);
+            tx = fx__tex_wrap(tv->wrap_u, tx, lw);
+            ty = fx__tex_wrap(tv->wrap_v, ty, lh);
         }
-        t = fx__tex_u16((const uint8_t *)tex->level[0] + 2 * (((size_t)ty << lw) + (size_t)tx));
+        t = fx__tex_u16(tv->texels + 2 * (((size_t)ty << lw) + (size_t)tx));
         c[0] = fx__tex_rep5(t >> 11);
         c[1] = (((t >> 5) & 63u) << 2) | ((t >> 9) & 3u);
         c[2] = fx__tex_rep5(t & 31u);
@@ -242,19 +249,19 @@ static FX_INLINE int fx__frag_tex(const fx_span *S, uint32_t key, uint8_t *p, in
 
 /* n pixels from (x, y) rightwards: p, d their colour and depth addresses, v the values at
  * the first, s the per-pixel steps. */
-static FX_INLINE void fx__run(const fx_span *S, uint32_t key, uint8_t *p, uint16_t *d, int n, int x,
-                              int y, fx_px v, const fx_px s, int32_t lod)
+static FX_INLINE void fx__run(const fx_span *S, const fx_tview *tv, uint32_t key, uint8_t *p,
+                              uint16_t *d, int n, int x, int y, fx_px v, const fx_px s, int32_t lod)
 {
     const int bpp = fx__bpp(key);
     int i;
-    (void)lod, (void)S;
+    (void)lod, (void)S, (void)tv;
     for (i = 0; i < n; i++) {
         if (key & FX_K_DEPTH) {
             const unsigned zz = v.z >> 15;
             if (!fx__depth_pass(key, zz, d[i]))
                 goto next;
 #if FX_CONFIG_TEXTURE
-            if ((key & FX_K_TEX) && !fx__frag_tex(S, key, p, x + i, y, &v, lod))
+            if ((key & FX_K_TEX) && !fx__frag_tex(S, tv, key, p, x + i, y, &v, lod))
                 goto next;
 #endif
             if (!(key & FX_K_TEX))
@@ -264,7 +271,7 @@ static FX_INLINE void fx__run(const fx_span *S, uint32_t key, uint8_t *p, uint16
         } else {
 #if FX_CONFIG_TEXTURE
             if (key & FX_K_TEX)
-                (void)fx__frag_tex(S, key, p, x + i, y, &v, lod);
+                (void)fx__frag_tex(S, tv, key, p, x + i, y, &v, lod);
             else
 #endif
                 fx__frag_plain(S->ctx, key, p, x + i, y, v.r, v.g, v.b, v.a);
@@ -352,8 +359,8 @@ static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, uint32_t U, uint32_t V,
 
 /* One row's span [x, x + n) with the values v at its first pixel: straight to the pixel
  * loop, or in perspective chunks. */
-static FX_INLINE void fx__row(const fx_span *S, uint32_t key, uint8_t *p, uint16_t *d, int n, int x,
-                              int y, fx_px v, uint32_t q, const fx_px g)
+static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key, uint8_t *p,
+                              uint16_t *d, int n, int x, int y, fx_px v, uint32_t q, const fx_px g)
 {
 #if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
     if (key & FX_K_CHUNK) {
@@ -422,7 +429,7 @@ static FX_INLINE void fx__row(const fx_span *S, uint32_t key, uint8_t *p, uint16
             } else {
                 q1 = q, rn1 = rn, sh1 = sh;
             }
-            fx__run(S, key, p, d, len, x, y, c, s, lod);
+            fx__run(S, tv, key, p, d, len, x, y, c, s, lod);
             if (len == n)
                 return;
             /* the next chunk starts at this one's end sample (k == len here) */
@@ -454,7 +461,7 @@ static FX_INLINE void fx__row(const fx_span *S, uint32_t key, uint8_t *p, uint16
     }
 #endif
     (void)q;
-    fx__run(S, key, p, d, n, x, y, v, g, S->lod);
+    fx__run(S, tv, key, p, d, n, x, y, v, g, S->lod);
 }
 
 /* The trapezoid: rows [S->y, S->yend) between S->l and S->r. */
@@ -470,6 +477,19 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key)
     uint32_t q = S->at[FX_AQ], gq = S->gx[FX_AQ], sq = S->gy[FX_AQ] + (uint32_t)l.q * gq;
     int y = S->y;
     const int yend = S->yend;
+    fx_tview tv;
+#if FX_CONFIG_TEXTURE
+    if (key & FX_K_TEX) {
+        const fx_texture *tex = S->ctx->tex;
+        tv.texels = (const uint8_t *)tex->level[0];
+        tv.lw = tex->log2_w, tv.lh = tex->log2_h;
+        tv.wrap_u = S->ctx->sampler->wrap_u, tv.wrap_v = S->ctx->sampler->wrap_v;
+    } else
+#endif
+    {
+        tv.texels = NULL;
+        tv.lw = tv.lh = tv.wrap_u = tv.wrap_v = 0;
+    }
     v.z = S->at[FX_AZ], v.r = S->at[FX_AR], v.g = S->at[FX_AG], v.b = S->at[FX_AB];
     v.a = S->at[FX_AA], v.u = S->at[FX_AU], v.v = S->at[FX_AV];
     g.z = S->gx[FX_AZ], g.r = S->gx[FX_AR], g.g = S->gx[FX_AG], g.b = S->gx[FX_AB];
@@ -492,7 +512,7 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key)
                 pv.a += off * g.a, pv.u += off * g.u, pv.v += off * g.v;
                 pq += off * gq;
             }
-            fx__row(S, key, row + (size_t)x0 * (size_t)bpp, FX__USE_Z(key) ? drow + x0 : NULL,
+            fx__row(S, &tv, key, row + (size_t)x0 * (size_t)bpp, FX__USE_Z(key) ? drow + x0 : NULL,
                     x1 - x0, x0, y, pv, pq, g);
         }
         /* one row down: both edges, and the left edge's values */
