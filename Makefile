@@ -33,6 +33,7 @@ include mk/core.mk
 include tests/tests.mk
 -include sim/sim.mk
 -include mk/apps.mk
+-include mk/bench_qemu.mk
 include mk/fuzz.mk
 -include mk/importer.mk
 

@@ -38,7 +38,7 @@ $(B)/host/runners/%.o: sim/%.c
 $(B)/bin/fixel-bench: $(B)/host/runners/headless/fixel_bench.o $(B)/host/runners/headless/tri_count.o \
                       $(B)/host/libfxapps.a $(B)/host/libfixel.a
 	@mkdir -p $(@D)
-	$(HOST_CC) $(HOST_OPT) -o $@ $^
+	$(HOST_CC) $(HOST_OPT) -o $@ $^ -pthread
 
 $(B)/bin/fixel-demo: $(B)/host/runners/headless/fixel_demo.o $(B)/host/runners/headless/tri_count.o \
                      $(FX_PNG_SRC:sim/%.c=$(B)/host/runners/%.o) \
@@ -92,7 +92,7 @@ run: ## render the demo headless: $(B)/out/demo.png (+ a few frames) and frame s
 
 bench: ## count instructions per frame of the anchor scene (callgrind): $(B)/bench/results.json
 	@bash scripts/bootstrap.sh
-	@$(MAKE) --no-print-directory -j$(JOBS) $(B)/bin/fixel-bench $(BENCH_SIZE_BUILDS)
+	@$(MAKE) --no-print-directory -j$(JOBS) $(B)/bin/fixel-bench $(BENCH_SIZE_BUILDS) $(BENCH_QEMU_BUILDS)
 	@mkdir -p $(B) && rm -f $(B)/m0plus-min/anchor_link.map
 	@$(MAKE) --no-print-directory -j$(JOBS) $(B)/m0plus-min/anchor_link.elf >$(B)/bench-minimal.log 2>&1 || \
 	  echo "bench: the minimal configuration does not build (see $(B)/bench-minimal.log); its size is left out"
