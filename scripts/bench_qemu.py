@@ -84,7 +84,7 @@ def group_of(owner):
 class Image:
     """An image's functions: address ranges, names, and where each came from."""
 
-    def __init__(self, elf):
+    def __init__(self, elf, required=(*MARKERS, FRAME_FUNCTION)):
         if not os.path.exists(elf):
             raise Error(f"{elf} missing (make {elf})")
         self.elf = elf
@@ -129,7 +129,7 @@ class Image:
         for f in self.funcs:
             for n in (f[2], *f[3]):
                 self.by_name[n] = f
-        for m in (*MARKERS, FRAME_FUNCTION):
+        for m in required:
             if m not in self.by_name:
                 raise Error(f"{elf} has no function {m}")
         self.harness = set(MARKERS) | self.marker_callers()
@@ -164,9 +164,9 @@ def qemu_arg(value):
     return value.replace(",", ",,")
 
 
-def run(image, core, variant, config, poses, workdir, plugin, tag, timeout=600):
-    """Runs the image once for these poses; returns the frames (plugin) and the program's
-    statistics, raises Error on any failure."""
+def qemu_count(image, machine, semihosting_args, workdir, plugin, tag, timeout=600):
+    """Runs an image under QEMU with the plugin (markers: MARKERS; helpers: the image's libgcc
+    and libc functions). Returns (QEMU's stderr, exit status, the frames the plugin counted)."""
     qemu = shutil.which("qemu-system-arm")
     if not qemu:
         raise Error("qemu-system-arm not found (scripts/apt-packages.txt: qemu-system-arm)")
@@ -182,27 +182,34 @@ def run(image, core, variant, config, poses, workdir, plugin, tag, timeout=600):
     plugin_arg = ",".join([os.path.abspath(plugin), "out=" + counts,
                            f"begin={image.address(MARKERS[0]):#x}", f"end={image.address(MARKERS[1]):#x}",
                            "calls=" + calls])
-    semi = ",".join(["enable=on", "target=native"] +
-                    ["arg=" + qemu_arg(a) for a in (variant, config, ",".join(map(str, poses)), tag)])
-    cmd = [qemu, "-M", CORES[core], "-display", "none", "-monitor", "none", "-serial", "none",
+    semi = ",".join(["enable=on", "target=native"] + ["arg=" + qemu_arg(a) for a in semihosting_args])
+    cmd = [qemu, "-M", machine, "-display", "none", "-monitor", "none", "-serial", "none",
            "-semihosting-config", semi, "-plugin", plugin_arg, "-kernel", os.path.abspath(image.elf)]
     try:
         proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                               text=True, timeout=timeout)
     except subprocess.TimeoutExpired:
         raise Error(f"QEMU timed out after {timeout} s: {' '.join(cmd)}")
+    path = os.path.join(workdir, counts)
+    frames = parse_counts(path) if os.path.exists(path) else []
+    return proc.stderr, proc.returncode, frames
+
+
+def run(image, core, variant, config, poses, workdir, plugin, tag, timeout=600):
+    """Runs the benchmark image once for these poses; returns the frames (plugin) with the
+    program's statistics; raises Error on any failure."""
+    stderr, status, frames = qemu_count(image, CORES[core], (variant, config, ",".join(map(str, poses)), tag),
+                                        workdir, plugin, tag, timeout)
     stats = []
-    for line in proc.stderr.splitlines():
+    for line in stderr.splitlines():
         if line.startswith("fxbench pose="):
             stats.append({k: (int(v) if re.fullmatch(r"-?\d+", v) else v)
                           for k, v in (kv.split("=", 1) for kv in line.split()[1:])})
-    if proc.returncode != 0 or "fxbench: done" not in proc.stderr:
-        raise Error(f"the image failed (QEMU status {proc.returncode}): "
-                    f"{proc.stderr.strip().splitlines()[-1:] or ''} ({' '.join(cmd)})")
-    frames = parse_counts(os.path.join(workdir, counts))
+    if status != 0 or "fxbench: done" not in stderr:
+        raise Error(f"{image.elf} failed under QEMU (status {status}): {' / '.join(stderr.strip().splitlines()[-2:])}")
     if len(frames) != len(poses) or len(stats) != len(poses):
         raise Error(f"expected {len(poses)} frames, the plugin counted {len(frames)}")
-    for k, (pose, frame, st) in enumerate(zip(poses, frames, stats)):
+    for pose, frame, st in zip(poses, frames, stats):
         frame["pose"] = pose
         frame["stats"] = st
         frame["frame_file"] = os.path.join(workdir, f"{tag}.pose{pose}.rgb565")

@@ -1,13 +1,17 @@
 #!/usr/bin/env python3
-"""`make bench`: instruction counts of the anchor scene (shared/BENCH-SCENE.md), Gouraud variant.
+"""`make bench`: instruction counts of the anchor scene (shared/BENCH-SCENE.md) on x86-64,
+Cortex-M4F and Cortex-M0+, Gouraud and textured, beside the page's other renderers.
 
-For each of the eight poses it runs the host benchmark program twice: natively for the frame
-statistics (covered pixels, triangles) and under `valgrind --tool=callgrind
---toggle-collect=<frame function>` for the instructions the frame function executes (the
-whole frame, clear of colour and depth included). It adds code sizes (arm-none-eabi-size of
-the Cortex-M libraries, size of a host -Os build) and the RAM the frame needs, prints a table
-beside the other renderers' figures and writes everything to BUILD/bench/results.json
-(keys documented in docs/bench.md).
+x86-64: for each of the eight poses the host benchmark program runs natively (frame
+statistics, the frame) and under `valgrind --tool=callgrind --toggle-collect=<frame function>`
+(the instructions the frame function executes, clear of colour and depth included).
+Cortex-M0+ and M4F: the bare-metal images BUILD/<profile>/anchor-bench.elf run under QEMU with
+fixel's TCG plugin (scripts/bench_qemu.py), which counts the Thumb instructions of each frame
+exactly and profiles them per function, libgcc helpers and their callers included. Every
+figure is counted at -O2 (the headline) and -Os; the Cortex-M frames must be byte-identical to
+the host's. It adds the provisional 32 KB banded configuration (RAM included), code sizes and
+the RAM of a frame, prints a table beside the page's figures and writes everything to
+BUILD/bench/results.json (keys documented in docs/bench.md).
 """
 
 import argparse
@@ -17,20 +21,25 @@ import re
 import subprocess
 import sys
 
-# shared/BENCH-SCENE.md, instructions per frame (millions). None: not measured there.
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bench_qemu  # noqa: E402
+
+# shared/BENCH-SCENE.md's table (re-measured 2026-12-17): instructions per frame in millions on
+# x86-64, Cortex-M4F, Cortex-M0+, and covered pixels. The page withdrew its earlier figures
+# (about twice these) and the rows it did not re-measure (raylib rlsw, PortableGL): they are gone.
 REFERENCE = [
-    # name, variant, x86_64, cortex-m4f, cortex-m0plus
-    ("small3dlib (integer)", "gouraud", 5.67, 2.86, 5.98),
-    ("small3dlib", "texture", 6.33, 3.02, 6.88),
-    ("TinyGL", "gouraud", 4.85, 3.10, 32.4),
-    ("TinyGL", "texture", 6.32, 3.91, 42.2),
-    ("raylib rlsw", "gouraud", 5.97, 4.56, 82.0),
-    ("PortableGL", "gouraud", 18.9, 9.73, 237.0),
-    ("tgx (float)", "lit gouraud", 3.27, 1.48, 30.7),
-    ("tgx", "lit texture", 4.98, 2.19, 53.3),
+    # renderer, the page's variant, fixel's variant it stands beside, x86_64, m4f, m0plus, covered px
+    ("small3dlib", "Gouraud", "gouraud", 2.91, 3.17, 6.23, 18145),
+    ("small3dlib", "texture, perspective every 8 px", "textured", 4.15, 4.08, 8.78, 18145),
+    ("TinyGL", "Gouraud", "gouraud", 2.52, 3.11, 27.7, 18607),
+    ("TinyGL", "texture, perspective every 8 px", "textured", 3.04, 3.67, 39.8, 18607),
+    ("tgx", "Gouraud, vertex colours", "gouraud", 1.73, 1.55, 30.4, 18601),
+    ("tgx", "lit Gouraud (one light)", "gouraud", 1.63, 1.47, 30.5, 18601),
+    ("tgx", "lit texture, perspective every pixel", "textured", 2.46, 2.15, 50.9, 18601),
 ]
-GOURAUD_VARIANTS = ("gouraud", "lit gouraud")
-TARGETS = ("x86_64", "cortex-m4f", "cortex-m0plus")
+CORES = ("x86_64", "cortex_m4f", "cortex_m0plus")
+CORE_TITLES = {"x86_64": "x86-64", "cortex_m4f": "Cortex-M4F", "cortex_m0plus": "Cortex-M0+"}
+VARIANTS = ("gouraud", "textured")
 POSES = 8
 
 
@@ -50,7 +59,6 @@ def save_png(raw, png, width, height):
     r, g, b = p >> 11, (p >> 5) & 63, p & 31
     rgb = np.stack([(r << 3) | (r >> 2), (g << 2) | (g >> 4), (b << 3) | (b >> 2)], axis=2)
     Image.fromarray(rgb.astype(np.uint8), "RGB").save(png)
-    os.remove(raw)
 
 
 # The textured variant (BENCH-SCENE.md: 256x256 RGB565 checker, nearest, perspective-correct),
@@ -62,12 +70,14 @@ TEXTURED_MODES = {
 TEXTURE_VARIANTS = ("texture", "lit texture")
 
 
-def textured_runs(bench, function, outdir):
+def textured_runs(bench, function, outdir, framedir):
     runs = {}
     for name, extra in TEXTURED_MODES.items():
         counts, pixels, crcs = [], [], []
         for k in range(POSES):
-            stats = run_json([bench, "--pose", str(k), "--json", *extra])
+            frame = ["--frame-out", os.path.join(framedir, f"x86_64.textured.pose{k}.rgb565")] \
+                if name == "persp_step_8" else []
+            stats = run_json([bench, "--pose", str(k), "--json", *extra, *frame])
             pixels.append(stats["covered_pixels"])
             crcs.append(stats["frame_crc32"])
             counts.append(callgrind_count(bench, k, function,
@@ -75,7 +85,7 @@ def textured_runs(bench, function, outdir):
         per_frame = sum(counts) / POSES
         runs[name] = {"args": extra, "per_pose": counts, "instructions_per_frame": per_frame,
                       "instructions_per_pixel": per_frame / (sum(pixels) / POSES),
-                      "frame_crc32": crcs}
+                      "frame_crc32": crcs, "covered_pixels": pixels}
     return runs
 
 
@@ -203,10 +213,246 @@ def helper_calls(elf):
 
 def reference_table():
     rows = []
-    for name, variant, *figures in REFERENCE:
-        rows.append({"renderer": name, "variant": variant,
-                     **{t: f * 1e6 for t, f in zip(TARGETS, figures)}})
+    for name, variant, fixel_variant, *figures, covered in REFERENCE:
+        rows.append({"renderer": name, "variant": variant, "fixel_variant": fixel_variant,
+                     **{c: f * 1e6 for c, f in zip(CORES, figures)}, "covered_pixels": covered})
     return rows
+
+
+def best_of(refs, variant, core):
+    rows = [r for r in refs if r["fixel_variant"] == variant]
+    return min(rows, key=lambda r: r[core])
+
+
+def mean(values):
+    return sum(values) / len(values)
+
+
+def figures(per_pose, covered):
+    """The common keys of one (variant, core) figure."""
+    per_frame = mean(per_pose)
+    return {"instructions_per_frame": per_frame, "per_pose": per_pose,
+            "covered_pixels": mean(covered), "covered_pixels_per_pose": covered,
+            "instructions_per_pixel": per_frame / mean(covered)}
+
+
+def compare_to_page(entry, refs, variant, core):
+    best = best_of(refs, variant, core)
+    entry["best_reference"] = {"renderer": best["renderer"], "variant": best["variant"],
+                               "instructions_per_frame": best[core]}
+    entry["ratio_to_best"] = entry["instructions_per_frame"] / best[core]
+    entry["target_instructions_per_frame"] = best[core] / 2
+    entry["meets_target"] = entry["instructions_per_frame"] <= best[core] / 2
+
+
+def x86_variant(bench, function, outdir, variant, extra, tag, framedir=None):
+    """Callgrind counts of 8 poses (+ the native statistics)."""
+    counts, covered, crcs = [], [], []
+    for k in range(POSES):
+        frame = ["--frame-out", os.path.join(framedir, f"x86_64.{tag}.pose{k}.rgb565")] if framedir else []
+        stats = run_json([bench, "--pose", str(k), "--json", *extra, *frame])
+        covered.append(stats["covered_pixels"])
+        crcs.append(stats["frame_crc32"])
+        counts.append(callgrind_count(bench, k, function, os.path.join(outdir, f"callgrind.{tag}.pose{k}.out"), extra))
+    return counts, covered, crcs
+
+
+def same_bytes(a, b):
+    try:
+        with open(a, "rb") as fa, open(b, "rb") as fb:
+            return fa.read() == fb.read()
+    except OSError:
+        return False
+
+
+def profile_summary(prof, top=10):
+    keep = ("function", "group", "instructions", "share")
+    return {
+        "top_functions": [{k: r[k] for k in keep} for r in prof["functions"][:top]],
+        "by_group": prof["by_group"],
+        "helpers": [{k: r[k] for k in keep} for r in prof["helpers"]],
+        "helper_instructions": prof["helper_instructions"],
+        "helper_share": prof["helper_share"],
+        "helper_calls": prof["helper_calls"][:20],
+        "helper_attribution_exact": prof["helper_attribution_exact"],
+    }
+
+
+def cortex_runs(build, outdir, framedir, refs, configs, log):
+    """Every Cortex-M figure: {variant: {core: entry}} and {core: banded_32k entry}."""
+    qdir = os.path.join(outdir, "qemu")
+    plugin = os.path.join(qdir, "libfxcount.so")
+    poses = list(range(POSES))
+    scene = {v: {} for v in VARIANTS}
+    banded = {}
+    for core in ("cortex_m4f", "cortex_m0plus"):
+        images = {opt: bench_qemu.Image(os.path.join(build, bench_qemu.PROFILES[(core, opt)], "anchor-bench.elf"))
+                  for opt in ("O2", "Os")}
+        for variant in VARIANTS:
+            entry = None
+            for opt, image in images.items():
+                tag = f"{core}.{opt}.{variant}"
+                frames = bench_qemu.run(image, core, variant, "full", poses, qdir, plugin, tag)
+                prof = bench_qemu.analyse(image, frames)
+                prof_file = os.path.join(qdir, tag + ".profile.txt")
+                bench_qemu.write_profile(prof_file, f"{image.elf}: anchor scene, {variant}, {core} -{opt}", prof, frames)
+                same = []
+                for f in frames:
+                    ok = same_bytes(f["frame_file"], os.path.join(framedir, f"x86_64.{variant}.pose{f['pose']}.rgb565"))
+                    same.append(ok)
+                    if ok:
+                        os.remove(f["frame_file"])  # identical: the host's copy is kept
+                fig = figures([f["instructions"] for f in frames], [f["stats"]["covered"] for f in frames])
+                fig.update({
+                    "compiler": f"arm-none-eabi-gcc -{opt} " + ("-mcpu=cortex-m0plus -mthumb -mfloat-abi=soft"
+                                                              if core == "cortex_m0plus" else
+                                                              "-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16"),
+                    "elf": image.elf,
+                    "same_frames_as_x86_64": all(same),
+                    "stack_bytes": max(f["stats"]["stack"] for f in frames),
+                    "harness_instructions_per_frame": mean([f["harness"] for f in frames]),
+                    "profile": {"file": prof_file, "fxcount_file": os.path.join(qdir, tag + ".fxcount"),
+                                **profile_summary(prof)},
+                })
+                if opt == "O2":
+                    entry = fig
+                    entry["tool"] = (f"qemu-system-arm -M {bench_qemu.CORES[core]} + {plugin} "
+                                     f"(between {bench_qemu.MARKERS[0]} and {bench_qemu.MARKERS[1]})")
+                    again = bench_qemu.run(image, core, variant, "full", [0], qdir, plugin, tag + ".repeat")
+                    entry["repeatable"] = (again[0]["region"] == frames[0]["region"] and
+                                           again[0]["pcs"] == frames[0]["pcs"])
+                    os.remove(again[0]["frame_file"])
+                    if core == "cortex_m0plus":
+                        entry["armv6m_only"] = not bench_qemu.armv6m_violations(image.elf)
+                        entry["Os_armv6m_only"] = not bench_qemu.armv6m_violations(images["Os"].elf)
+                    compare_to_page(entry, refs, variant, core)
+                else:
+                    entry["Os"] = fig
+                log(f"{core} {variant} -{opt}: {fig['instructions_per_frame'] / 1e6:.3f}M per frame, "
+                    f"frames {'identical to x86-64' if all(same) else 'DIFFER from x86-64'}")
+            scene[variant][core] = entry
+        banded[core] = cortex_banded(images, core, qdir, plugin, framedir, configs["banded_32k"], log)
+    return scene, banded
+
+
+def cortex_banded(images, core, qdir, plugin, framedir, config, log):
+    out = None
+    for opt, image in images.items():
+        tag = f"{core}.{opt}.gouraud.banded_32k"
+        frames = bench_qemu.run(image, core, "gouraud", "banded_32k", list(range(POSES)), qdir, plugin, tag)
+        prof = bench_qemu.analyse(image, frames)
+        prof_file = os.path.join(qdir, tag + ".profile.txt")
+        bench_qemu.write_profile(prof_file, f"{image.elf}: anchor scene, gouraud, banded_32k, {core} -{opt}",
+                                 prof, frames)
+        same = []
+        for f in frames:
+            ok = same_bytes(f["frame_file"], os.path.join(framedir, f"x86_64.gouraud.pose{f['pose']}.rgb565"))
+            same.append(ok)
+            if ok:
+                os.remove(f["frame_file"])
+        st = frames[0]["stats"]
+        stack = max(f["stats"]["stack"] for f in frames)
+        ram = {"color_bytes": config["color_bytes"], "depth_bytes": config["depth_bytes"],
+               "bin_arena_bytes": config["bin_arena_bytes"], "vertex_cache_bytes": config["vertex_cache_bytes"],
+               "context_bytes": st["context"], "pipeline_bytes": st["pipeline"], "stack_bytes": stack}
+        per_pose = [f["instructions"] for f in frames]
+        fig = {"instructions_per_frame": mean(per_pose), "per_pose": per_pose,
+               "ram_bytes": sum(ram.values()), "ram": ram,
+               "fits_budget": sum(ram.values()) <= config["ram_budget_bytes"],
+               "frame_status": [f["stats"]["frame_status"] for f in frames],
+               "bin_arena_used_max": max(f["stats"]["arena_used"] for f in frames),
+               "same_frames_as_full": all(same),
+               "profile": {"file": prof_file, **profile_summary(prof, top=8)}}
+        if opt == "O2":
+            out = {"config": config, **fig}
+        else:
+            out["Os"] = fig
+        log(f"{core} gouraud banded_32k -{opt}: {fig['instructions_per_frame'] / 1e6:.3f}M per frame, "
+            f"RAM {fig['ram_bytes']:,} B")
+    return out
+
+
+def x86_banded(bench, function, outdir, info, config):
+    counts, status, used, stack, same = [], [], [], [], []
+    for k in range(POSES):
+        stats = run_json([bench, "--pose", str(k), "--json", "--config", "banded_32k", "--stack"])
+        ref = run_json([bench, "--pose", str(k), "--json"])
+        same.append(stats["frame_crc32"] == ref["frame_crc32"])
+        status.append(stats["frame_status"])
+        used.append(stats["bin_arena_used"])
+        stack.append(stats["stack_bytes"])
+        counts.append(callgrind_count(bench, k, function, os.path.join(outdir, f"callgrind.banded_32k.pose{k}.out"),
+                                      ["--config", "banded_32k"]))
+    ram = {"color_bytes": config["color_bytes"], "depth_bytes": config["depth_bytes"],
+           "bin_arena_bytes": config["bin_arena_bytes"], "vertex_cache_bytes": config["vertex_cache_bytes"],
+           "context_bytes": info["ram"]["context_bytes"], "pipeline_bytes": info["ram"]["pipeline_bytes"],
+           "stack_bytes": max(stack)}
+    return {"config": config, "instructions_per_frame": mean(counts), "per_pose": counts,
+            "ram_bytes": sum(ram.values()), "ram": ram, "fits_budget": sum(ram.values()) <= config["ram_budget_bytes"],
+            "frame_status": status, "bin_arena_used_max": max(used), "same_frames_as_full": all(same),
+            "profile": {"file": os.path.join(outdir, "callgrind.banded_32k.pose0.out"),
+                        "top": profile(os.path.join(outdir, "callgrind.banded_32k.pose0.out"), top=8)}}
+
+
+def m(v):
+    return f"{v / 1e6:.3f}M" if v is not None else "-"
+
+
+def print_report(results, log):
+    scene = results["anchor_scene"]
+    refs = results["reference"]
+    print()
+    print("anchor scene, 320x240 RGB565 + 16-bit depth: instructions per frame (mean of 8 poses)")
+    print(f"  {'':<44}" + "".join(f"{CORE_TITLES[c]:>14}" for c in CORES))
+    for variant in VARIANTS:
+        title = "Gouraud" if variant == "gouraud" else "textured (256x256 checker, nearest, perspective every 8 px)"
+        print(f"  {title}")
+        rows = scene[variant]
+        print(f"    {'fixel -O2':<42}" + "".join(f"{m(rows[c]['instructions_per_frame']) if rows.get(c) else '-':>14}"
+                                             for c in CORES))
+        print(f"    {'fixel -Os':<42}" + "".join(
+            f"{m(rows[c]['Os']['instructions_per_frame']) if rows.get(c) and rows[c].get('Os') else '-':>14}"
+            for c in CORES))
+        for r in refs:
+            if r["fixel_variant"] == variant:
+                print(f"    {r['renderer'] + ' ' + r['variant']:<42}" + "".join(f"{m(r[c]):>14}" for c in CORES))
+        print(f"    {'fixel / best other (-O2)':<42}" + "".join(
+            f"{rows[c]['ratio_to_best']:>13.2f}x" if rows.get(c) else f"{'-':>14}" for c in CORES))
+        print(f"    {'  best other':<42}" + "".join(
+            f"{rows[c]['best_reference']['renderer']:>14}" if rows.get(c) else f"{'-':>14}" for c in CORES))
+        print(f"    {'per covered pixel (-O2)':<42}" + "".join(
+            f"{rows[c]['instructions_per_pixel']:>14.1f}" if rows.get(c) else f"{'-':>14}" for c in CORES))
+        print(f"    {'repeatable / frames identical to x86-64':<42}" + "".join(
+            f"{('yes' if rows[c]['repeatable'] else 'NO') + ' / ' + ('yes' if rows[c].get('same_frames_as_x86_64', True) else 'NO'):>14}"
+            if rows.get(c) else f"{'-':>14}" for c in CORES))
+    m0 = scene["gouraud"].get("cortex_m0plus")
+    if m0:
+        print(f"  Cortex-M0+ images hold only ARMv6-M instructions: -O2 {'yes' if m0['armv6m_only'] else 'NO'}, "
+              f"-Os {'yes' if m0['Os_armv6m_only'] else 'NO'}")
+    for variant in VARIANTS:
+        for core in ("cortex_m4f", "cortex_m0plus"):
+            e = scene[variant].get(core)
+            if not e:
+                continue
+            p = e["profile"]
+            print(f"  {CORE_TITLES[core]} {variant} -O2 profile ({p['file']}):")
+            print("    self: " + ", ".join(f"{r['function']} {100 * r['share']:.1f}%" for r in p["top_functions"][:6]))
+            print(f"    libgcc/libc helpers {100 * p['helper_share']:.1f}% of the frame: " + ", ".join(
+                f"{r['function']} {100 * r['share']:.1f}%" for r in p["helpers"][:5]))
+            if p["helper_calls"]:
+                print("    called from: " + ", ".join(
+                    f"{r['caller']}->{r['helper']} {100 * r['share']:.1f}% ({r['calls']:,.0f} calls)"
+                    for r in p["helper_calls"][:5]))
+    print("  gouraud banded_32k (PROVISIONAL configuration: " + ", ".join(
+        f"{k} {v}" for k, v in results["anchor_scene"]["banded_32k_config"].items()
+        if k in ("band_height", "color_buffers", "bin_arena_bytes", "vertex_cache_slots")) + "):")
+    for c in CORES:
+        b = scene["gouraud"].get(c, {}) and scene["gouraud"][c].get("banded_32k")
+        if b:
+            os_fig = f", -Os {m(b['Os']['instructions_per_frame'])}" if b.get("Os") else ""
+            print(f"    {CORE_TITLES[c]:<11} {m(b['instructions_per_frame'])} per frame{os_fig}; RAM {b['ram_bytes']:,} B "
+                  f"({'fits' if b['fits_budget'] else 'does NOT fit'} 32 KB; stack {b['ram']['stack_bytes']:,} B); "
+                  f"same frames: {'yes' if b['same_frames_as_full'] else 'NO'}")
 
 
 def main():
@@ -215,23 +461,43 @@ def main():
     ap.add_argument("--bench", help="the benchmark program (default BUILD/bin/fixel-bench)")
     ap.add_argument("--out", help="results file (default BUILD/bench/results.json)")
     args = ap.parse_args()
+    try:
+        return report(args)
+    except (bench_qemu.Error, OSError, subprocess.CalledProcessError, ValueError, KeyError) as e:
+        print(f"bench_report: error: {e}", file=sys.stderr)
+        return 1
+
+
+def report(args):
     bench = args.bench or os.path.join(args.build, "bin", "fixel-bench")
+    bench_os = os.path.join(args.build, "bin", "fixel-bench-Os")
     outdir = os.path.join(args.build, "bench")
-    os.makedirs(outdir, exist_ok=True)
+    framedir = os.path.join(outdir, "frames")
+    os.makedirs(framedir, exist_ok=True)
     out = args.out or os.path.join(outdir, "results.json")
+    for prog in (bench, bench_os):
+        if not os.access(prog, os.X_OK):
+            raise bench_qemu.Error(f"{prog} missing (make bench builds it)")
+
+    def log(text):
+        print(text, flush=True)
 
     info = run_json([bench, "--info"])
+    configs = {c["name"]: c for c in info["configs"]}
     function = info["frame_function"]
+    refs = reference_table()
+
+    # x86-64, Gouraud: the frames, the counts, pose 0 once more.
     poses = []
     for k in range(POSES):
-        raw = os.path.join(outdir, f"pose{k}.rgb565")
+        raw = os.path.join(framedir, f"x86_64.gouraud.pose{k}.rgb565")
         stats = run_json([bench, "--pose", str(k), "--json", "--frame-out", raw])
         save_png(raw, os.path.join(outdir, f"pose{k}.png"), info["width"], info["height"])
         stats["instructions"] = {"x86_64": callgrind_count(
             bench, k, function, os.path.join(outdir, f"callgrind.pose{k}.out"))}
         poses.append(stats)
-        print(f"pose {k}: {stats['instructions']['x86_64']:>10,} instructions, "
-              f"{stats['covered_pixels']:>6,} pixels", flush=True)
+        log(f"x86-64 gouraud pose {k}: {stats['instructions']['x86_64']:>10,} instructions, "
+            f"{stats['covered_pixels']:>6,} pixels")
     again = callgrind_count(bench, 0, function, os.path.join(outdir, "callgrind.repeat.out"))
     repeatable = again == poses[0]["instructions"]["x86_64"]
 
@@ -252,40 +518,68 @@ def main():
             used = [run_json([bench, "--pose", str(k), "--json", *extra])["bin_arena_used"]
                     for k in range(POSES)]
             band_modes[name]["bin_arena_used_max"] = max(used)
+    log("x86-64 band modes counted")
 
-    textured = textured_runs(bench, function, outdir)
+    textured = textured_runs(bench, function, outdir, framedir)
+    log(f"x86-64 textured: {textured['persp_step_8']['instructions_per_frame'] / 1e6:.3f}M per frame")
 
-    per_frame = sum(p["instructions"]["x86_64"] for p in poses) / POSES
-    pixels = sum(p["covered_pixels"] for p in poses) / POSES
-    refs = reference_table()
-    gouraud = [r for r in refs if r["variant"] in GOURAUD_VARIANTS]
-    best = min(gouraud, key=lambda r: r["x86_64"])
-    target = best["x86_64"] / 2
+    # x86-64 entries of anchor_scene.
+    x86 = {}
+    x86["gouraud"] = figures([p["instructions"]["x86_64"] for p in poses], [p["covered_pixels"] for p in poses])
+    x86["gouraud"].update({"repeatable": repeatable, "frame_crc32": [p["frame_crc32"] for p in poses],
+                           "profile": {"file": os.path.join(outdir, "callgrind.pose0.out"),
+                                       "top": profile(os.path.join(outdir, "callgrind.pose0.out"))}})
+    t8 = textured["persp_step_8"]
+    x86["textured"] = figures(t8["per_pose"], t8["covered_pixels"])
+    t_again = callgrind_count(bench, 0, function, os.path.join(outdir, "callgrind.textured.repeat.out"),
+                              TEXTURED_MODES["persp_step_8"])
+    x86["textured"].update({"repeatable": t_again == t8["per_pose"][0], "frame_crc32": t8["frame_crc32"],
+                            "profile": {"file": os.path.join(outdir, "callgrind.textured_persp_step_8.pose0.out"),
+                                        "top": profile(os.path.join(outdir, "callgrind.textured_persp_step_8.pose0.out"))}})
+    for variant, extra in (("gouraud", []), ("textured", TEXTURED_MODES["persp_step_8"])):
+        counts, covered, crcs = x86_variant(bench_os, function, outdir, variant, extra, f"Os.{variant}")
+        x86[variant]["Os"] = {**figures(counts, covered), "compiler": "gcc -Os (core and scene)",
+                              "same_frames": crcs == x86[variant]["frame_crc32"],
+                              "profile": {"file": os.path.join(outdir, f"callgrind.Os.{variant}.pose0.out"),
+                                          "top": profile(os.path.join(outdir, f"callgrind.Os.{variant}.pose0.out"))}}
+        x86[variant].update({"tool": "valgrind --tool=callgrind --toggle-collect=" + function,
+                             "compiler": info.get("compiler", "gcc -O2")})
+        compare_to_page(x86[variant], refs, variant, "x86_64")
+        log(f"x86-64 {variant} -Os: {x86[variant]['Os']['instructions_per_frame'] / 1e6:.3f}M per frame")
+    x86["gouraud"]["banded_32k"] = x86_banded(bench, function, outdir, info, configs["banded_32k"])
+    os_counts = [callgrind_count(bench_os, k, function, os.path.join(outdir, f"callgrind.Os.banded_32k.pose{k}.out"),
+                                 ["--config", "banded_32k"]) for k in range(POSES)]
+    x86["gouraud"]["banded_32k"]["Os"] = {"instructions_per_frame": mean(os_counts), "per_pose": os_counts}
+    log(f"x86-64 gouraud banded_32k: {x86['gouraud']['banded_32k']['instructions_per_frame'] / 1e6:.3f}M per frame")
+
+    # Cortex-M0+ and M4F under QEMU.
+    cortex, banded = cortex_runs(args.build, outdir, framedir, refs, configs, log)
+    anchor_scene = {v: {"x86_64": x86[v], **cortex[v]} for v in VARIANTS}
+    for core, b in banded.items():
+        anchor_scene["gouraud"][core]["banded_32k"] = b
+    anchor_scene["banded_32k_config"] = configs["banded_32k"]
+
+    per_frame = x86["gouraud"]["instructions_per_frame"]
+    pixels = x86["gouraud"]["covered_pixels"]
+
+    def alias(e):
+        keys = ("instructions_per_frame", "instructions_per_pixel", "per_pose", "repeatable", "best_reference",
+                "ratio_to_best", "target_instructions_per_frame", "meets_target", "tool", "compiler")
+        return {k: e[k] for k in keys if k in e}
 
     results = {
         "scene": "anchor",
         "variant": "gouraud",
         "frame_function": function,
         "width": info["width"], "height": info["height"], "format": info["format"],
+        "anchor_scene": anchor_scene,
         "poses": poses,
         "covered_pixels_mean": pixels,
+        # Aliases of anchor_scene.gouraud.* kept for older readers (docs/bench.md).
         "targets": {
-            "x86_64": {
-                "tool": "valgrind --tool=callgrind --toggle-collect=" + function,
-                "compiler": info.get("compiler", "gcc -O2"),
-                "instructions_per_frame": per_frame,
-                "instructions_per_pixel": per_frame / pixels,
-                "per_pose": [p["instructions"]["x86_64"] for p in poses],
-                "repeatable": repeatable,
-                "best_reference": {"renderer": best["renderer"], "instructions_per_frame": best["x86_64"]},
-                "ratio_to_best": per_frame / best["x86_64"],
-                "target_instructions_per_frame": target,
-                "meets_target": per_frame <= target,
-                "band_modes": band_modes,
-            },
-            # Counted under QEMU by a later issue; left empty rather than guessed.
-            "cortex-m4f": None,
-            "cortex-m0plus": None,
+            "x86_64": {**alias(x86["gouraud"]), "band_modes": band_modes},
+            "cortex-m4f": alias(anchor_scene["gouraud"]["cortex_m4f"]),
+            "cortex-m0plus": alias(anchor_scene["gouraud"]["cortex_m0plus"]),
         },
         "profile_pose0": profile(os.path.join(outdir, "callgrind.pose0.out")),
         "stages_pose0": stages(os.path.join(outdir, "callgrind.pose0.out")),
@@ -306,52 +600,29 @@ def main():
             "m0plus_Os_minimal": linked_size(os.path.join(args.build, "m0plus-min", "anchor_link.map")),
         },
         "ram": info["ram"],
-        # x86-64 instructions per frame of the textured variant, beside the page's textured
-        # renderers (docs/bench.md).
+        # x86-64 textured modes (persp_step_8 is anchor_scene.textured.x86_64; affine only here).
         "textured": {
             "modes": textured,
-            "reference": [r for r in refs if r["variant"] in TEXTURE_VARIANTS],
+            "reference": [r for r in refs if r["fixel_variant"] == "textured"],
         },
     }
     with open(out, "w") as fh:
         json.dump(results, fh, indent=2)
         fh.write("\n")
 
-    x86 = results["targets"]["x86_64"]
-    print()
-    print("anchor scene, Gouraud, 320x240 RGB565 + 16-bit depth: instructions per frame (x86-64)")
-    print(f"  {'renderer':<24}{'variant':<14}{'x86-64':>10}{'vs fixel':>10}")
-    print(f"  {'fixel':<24}{'gouraud':<14}{per_frame / 1e6:>9.3f}M{1.0:>9.2f}x")
-    for r in refs:
-        if r["variant"] in GOURAUD_VARIANTS:
-            print(f"  {r['renderer']:<24}{r['variant']:<14}{r['x86_64'] / 1e6:>9.2f}M"
-                  f"{r['x86_64'] / per_frame:>9.2f}x")
-    print(f"  per covered pixel: {x86['instructions_per_pixel']:.1f} instructions "
-          f"({pixels:,.0f} pixels on average)")
-    print(f"  best other: {best['renderer']} {best['x86_64'] / 1e6:.2f}M; fixel / best = "
-          f"{x86['ratio_to_best']:.3f}; target (half the best) {target / 1e6:.3f}M: "
-          f"{'met' if x86['meets_target'] else 'NOT met'}")
-    print(f"  repeatable (pose 0 counted twice): {'yes' if repeatable else 'NO'}")
-    print("  textured variant (256x256 RGB565 checker, nearest, texture x vertex colour):")
-    for name, m in textured.items():
-        print(f"    fixel {name:<22}{m['instructions_per_frame'] / 1e6:>9.3f}M"
-              f"  ({m['instructions_per_pixel']:.1f} per covered pixel)")
-    for r in results["textured"]["reference"]:
-        print(f"    {r['renderer'] + ' ' + r['variant']:<28}{r['x86_64'] / 1e6:>9.2f}M")
-    for name, m in band_modes.items():
-        extra = f", arena used up to {m['bin_arena_used_max']:,} B" if m["bin_arena_used_max"] else ""
-        print(f"  {name}: {m['instructions_per_frame'] / 1e6:.3f}M per frame"
-              f" ({m['instructions_per_frame'] / per_frame:.2f}x the full frame), same frame: "
-              f"{'yes' if m['same_frame_as_full'] else 'NO'}{extra}")
+    print_report(results, log)
+    print("  x86-64 textured, affine (no perspective divide): "
+          f"{textured['affine']['instructions_per_frame'] / 1e6:.3f}M per frame")
+    for name, mode in band_modes.items():
+        extra = f", arena used up to {mode['bin_arena_used_max']:,} B" if mode["bin_arena_used_max"] else ""
+        print(f"  x86-64 {name}: {mode['instructions_per_frame'] / 1e6:.3f}M per frame"
+              f" ({mode['instructions_per_frame'] / per_frame:.2f}x the full frame), same frame: "
+              f"{'yes' if mode['same_frame_as_full'] else 'NO'}{extra}")
     if results["stages_pose0"]:
         total0 = poses[0]["instructions"]["x86_64"]
-        print("  pose 0 by stage:")
+        print("  x86-64 pose 0 by stage:")
         for name, n in sorted(results["stages_pose0"].items(), key=lambda kv: -kv[1]):
             print(f"    {n:>9,}  {100.0 * n / total0:5.1f}%  {name}")
-    if results["profile_pose0"]:
-        print("  where pose 0's instructions go (self, callgrind_annotate):")
-        for row in results["profile_pose0"][:8]:
-            print(f"    {row['instructions']:>9,}  {row['function']}  ({row['file']})")
     for key, s in results["code_size"].items():
         if s:
             print(f"  core code {key}: text {s['text']:,} B, data {s['data']:,} B, bss {s['bss']:,} B")
@@ -359,15 +630,16 @@ def main():
         if s:
             print(f"  anchor scene link {key} (--gc-sections): core {s['core']:,} B, "
                   f"app {s['app']:,} B (meshes), libc/libgcc {s['libc_libgcc']:,} B")
-            divides = {f: [h for h in hs if "div" in h] for f, hs in (s.get("helper_calls") or {}).items()}
-            divides = {f: hs for f, hs in divides.items() if hs}
-            if key == "m0plus_Os" and divides:
-                print("    software divides called (M0+ has no divide instruction): " + "; ".join(
-                    f"{f} ({', '.join(h)})" for f, h in divides.items()))
     ram = info["ram"]
-    print("  RAM for the frame: " + ", ".join(f"{k[:-6]} {v:,} B" for k, v in ram.items()
-                                            if k.endswith("_bytes")))
+    print("  RAM for the full frame (x86-64 sizes): " + ", ".join(
+        f"{k[:-6]} {v:,} B" for k, v in ram.items() if k.endswith("_bytes")))
     print(f"  results: {out}")
+    bad = [f"{v}/{c}" for v in VARIANTS for c in ("cortex_m4f", "cortex_m0plus")
+           if not (anchor_scene[v][c]["repeatable"] and anchor_scene[v][c]["same_frames_as_x86_64"])]
+    if bad or not (anchor_scene["gouraud"]["cortex_m0plus"]["armv6m_only"]):
+        print("bench_report: error: Cortex-M counts not repeatable, frames differing from x86-64, or v7-M "
+              f"instructions in the M0+ image: {', '.join(bad) or 'cortex_m0plus'}", file=sys.stderr)
+        return 1
     return 0
 
 

@@ -78,3 +78,36 @@ def test_banded_runs_draw_the_same_frame(tmp_path, mode):
         assert banded["bin_arena_used"] <= arena
         # A too small arena is reported (FX_ERR_ARENA_FULL) and the frame still completes.
         assert banded["frame_status"] == (-3 if arena < 30000 else 0)
+
+
+def test_banded_32k_config_draws_the_same_frame_and_measures_its_stack(tmp_path):
+    full, raw_full = render(2, tmp_path)
+    frame = tmp_path / "banded.raw"
+    out = subprocess.run([BENCH, "--pose", "2", "--json", "--config", "banded_32k", "--stack",
+                          "--frame-out", str(frame)], check=True, capture_output=True, text=True, timeout=60).stdout
+    banded = json.loads(out)
+    info = json.loads(subprocess.run([BENCH, "--info"], check=True, capture_output=True, text=True,
+                                     timeout=30).stdout)
+    cfg = {c["name"]: c for c in info["configs"]}["banded_32k"]
+    assert frame.read_bytes() == raw_full
+    assert banded["config"] == "banded_32k" and banded["band_height"] == cfg["band_height"] < H
+    assert banded["bin_arena_bytes"] == cfg["bin_arena_bytes"] and banded["bin_arena_used"] <= cfg["bin_arena_bytes"]
+    assert 200 < banded["stack_bytes"] < 64 * 1024
+    assert full["stack_bytes"] == -1  # only measured with --stack
+
+
+def test_info_lists_the_memory_configurations():
+    info = json.loads(subprocess.run([BENCH, "--info"], check=True, capture_output=True, text=True,
+                                     timeout=30).stdout)
+    cfgs = {c["name"]: c for c in info["configs"]}
+    assert set(cfgs) == {"full", "banded_32k"}
+    for c in cfgs.values():
+        assert c["buffer_bytes"] == c["color_bytes"] + c["depth_bytes"] + c["bin_arena_bytes"] + c["vertex_cache_bytes"]
+        assert c["color_bytes"] == c["color_buffers"] * W * c["band_height"] * 2
+    assert cfgs["full"]["band_height"] == H and cfgs["full"]["bin_arena_bytes"] == 0
+    assert cfgs["banded_32k"]["ram_budget_bytes"] == 32768 > cfgs["banded_32k"]["buffer_bytes"]
+
+
+def test_unknown_config_is_refused():
+    proc = subprocess.run([BENCH, "--pose", "0", "--config", "huge"], capture_output=True, text=True, timeout=30)
+    assert proc.returncode == 2 and "usage" in proc.stderr

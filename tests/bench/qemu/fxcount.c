@@ -82,7 +82,7 @@ static void *alloc(size_t n)
 {
     void *p = calloc(1, n);
     if (!p) {
-        qemu_plugin_outs("fxcount: out of memory\n");
+        fputs("fxcount: out of memory\n", stderr);
         abort();
     }
     return p;
@@ -230,7 +230,7 @@ static int fail(const char *what, const char *arg)
 {
     char msg[512];
     snprintf(msg, sizeof msg, "fxcount: %s%s\n", what, arg ? arg : "");
-    qemu_plugin_outs(msg);
+    fputs(msg, stderr); /* qemu_plugin_outs() is only shown with -d plugin */
     return -1;
 }
 
