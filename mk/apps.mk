@@ -90,7 +90,7 @@ run: ## render the demo headless: $(B)/out/demo.png (+ a few frames) and frame s
 	@mkdir -p $(B)/out
 	$(B)/bin/fixel-demo --out $(B)/out
 
-bench: ## count instructions per frame of the anchor scene (callgrind): $(B)/bench/results.json
+bench: ## instructions per frame of the anchor scene: x86-64 (callgrind), Cortex-M0+/M4F (QEMU): $(B)/bench/results.json
 	@bash scripts/bootstrap.sh
 	@$(MAKE) --no-print-directory -j$(JOBS) $(B)/bin/fixel-bench $(BENCH_SIZE_BUILDS) $(BENCH_QEMU_BUILDS)
 	@mkdir -p $(B) && rm -f $(B)/m0plus-min/anchor_link.map
