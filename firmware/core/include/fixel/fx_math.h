@@ -53,19 +53,23 @@ static inline fx32 fx_sub(fx32 a, fx32 b) { return fx_sat64((int64_t)a - b); }
  * building the product from 16-bit halves inline is about twice as fast there.
  * Elsewhere the compiler's widening multiply (SMULL/UMULL, IMUL) is used. */
 #if FX_MUL_HALVES   /* fixel/fx_config.h */
+/* The words are formed with 32-bit operations only (carries by comparison): gcc keeps
+ * 64-bit temporaries on the stack on ARMv6-M. */
 static inline uint64_t fx_umul64(uint32_t a, uint32_t b)
 {
     uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
-    uint64_t mid = (uint64_t)(al * bh) + (ah * bl);
-    return ((uint64_t)(ah * bh) << 32) + (mid << 16) + al * bl;
+    uint32_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
+    uint32_t mid = lh + hl;                        /* may wrap: 2^32 is 2^16 of hi */
+    uint32_t lo = ll + (mid << 16);
+    uint32_t hi = hh + (mid >> 16) + (mid < lh ? 0x10000u : 0u) + (lo < ll);
+    return ((uint64_t)hi << 32) | lo;
 }
 static inline int64_t fx_mul64(int32_t a, int32_t b)
 {
-    int32_t ah = a >> 16, bh = b >> 16;   /* a = ah * 2^16 + al, al in [0, 2^16) */
-    uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
-    int64_t mid = (int64_t)(ah * (int32_t)bl) + ((int32_t)al * bh);   /* each fits int32 */
-    uint64_t r = ((uint64_t)(uint32_t)(ah * bh) << 32) + ((uint64_t)mid << 16) + al * bl;
-    return (int64_t)r;   /* two's complement wrap: the exact product */
+    uint64_t p = fx_umul64((uint32_t)a, (uint32_t)b);
+    /* two's complement: the unsigned product less b 2^32 when a < 0, a 2^32 when b < 0 */
+    uint32_t hi = (uint32_t)(p >> 32) - (a < 0 ? (uint32_t)b : 0u) - (b < 0 ? (uint32_t)a : 0u);
+    return (int64_t)(((uint64_t)hi << 32) | (uint32_t)p);
 }
 #else
 static inline uint64_t fx_umul64(uint32_t a, uint32_t b) { return (uint64_t)a * b; }

@@ -1,9 +1,22 @@
 /*
  * fx_arith.c — the reciprocal of fx_arith.h for cores without a 64-bit divide: a table of
  * 256 first guesses (9 bits), two Newton steps in 32-bit fixed point (about 30 bits), and
- * a correction to the exact floor (at most a few steps of one), so every core agrees.
+ * a correction to the exact floor (at most a few steps of one), so every core agrees;
+ * and on ARMv6-M the leading-zero table.
  */
 #include "math/fx_arith.h"
+
+#if FX_ARCH_ARMV6M
+const uint8_t fx__clz8[256] = {
+    8, 7, 6, 6, 5, 5, 5, 5, 4, 4, 4, 4, 4, 4, 4, 4, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3,
+    2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2,
+    1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+    1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+#endif
 
 #if !FX_HAVE_DIV64
 
@@ -57,7 +70,7 @@ uint32_t fx__recip32(uint32_t d)
     return y;
 }
 
-#else
+#elif !FX_ARCH_ARMV6M
 
 typedef int fx_arith_uses_the_divide_instruction; /* an empty unit is not C99 */
 

@@ -17,10 +17,23 @@
 #include "fixel/fx_config.h"
 #include "fixel/fx_math.h"
 
+#if FX_ARCH_ARMV6M
+/* Leading zeros of the top byte (fx_arith.c): ARMv6-M has no CLZ, and libgcc's
+ * __clzsi2 is a call. */
+extern const uint8_t fx__clz8[256];
+#endif
+
 /* Leading zeros of x != 0. */
 static FX_INLINE int fx__clz32(uint32_t x)
 {
-#if defined(__GNUC__)
+#if FX_ARCH_ARMV6M
+    int n = 0;
+    if (x < 0x10000u)
+        n = 16, x <<= 16;
+    if (x < 0x1000000u)
+        n += 8, x <<= 8;
+    return n + fx__clz8[x >> 24];
+#elif defined(__GNUC__)
     return __builtin_clz(x);
 #else
     int n = 0;
@@ -74,6 +87,29 @@ static FX_INLINE uint32_t fx__shr64_lo(uint64_t v, int s)
 #else
     return (uint32_t)(v >> s);
 #endif
+}
+
+/* v >> s for a signed v, 0 <= s <= 63 (arithmetic: floor), composed of 32-bit shifts on
+ * ARMv6-M (gcc would call __aeabi_lasr). */
+static FX_INLINE int64_t fx__sar64(int64_t v, int s)
+{
+#if FX_MUL_HALVES
+    const int32_t hi = (int32_t)(v >> 32); /* a constant shift: inline */
+    const uint32_t lo = (uint32_t)v;
+    if (s >= 32)
+        return (int64_t)(hi >> (s - 32));
+    if (s == 0)
+        return v;
+    return (int64_t)(((uint64_t)(uint32_t)(hi >> s) << 32) | ((lo >> s) | ((uint32_t)hi << (32 - s))));
+#else
+    return v >> s;
+#endif
+}
+
+/* v / 2^s rounded to nearest (halves up), 1 <= s <= 62. */
+static FX_INLINE int64_t fx__round_shift64(int64_t v, int s)
+{
+    return fx__sar64(v + ((int64_t)1 << (s - 1)), s);
 }
 
 /* The reciprocal of a normalised d in [2^31, 2^32): min(floor(2^63 / d), 2^32 - 1), which

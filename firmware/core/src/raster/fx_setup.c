@@ -107,19 +107,6 @@ static void edge_init(fx_edge *E, const fx_raster_vertex *a, const fx_raster_ver
     E->r = step - q * d;
 }
 
-/* Points the span state at a new left edge starting on row y: the values of the slots the
- * state uses (fx_span.h: FX__USE_*), from the planes. */
-static void left_edge(fx_span *S, const fx_tri *T, const fx_edge *L, int y)
-{
-    const uint32_t key = S->key;
-    const int first = FX__USE_Z(key) ? FX_AZ : FX_AR;
-    const int last = FX__USE_Q(key) ? FX_AQ : FX__USE_UV(key) ? FX_AV : FX_AA;
-    int i;
-    S->l = *L;
-    for (i = first; i <= last; i++)
-        S->at[i] = T->c[i] + S->gx[i] * (uint32_t)L->x + S->gy[i] * (uint32_t)y;
-}
-
 /* The planes of r, g, b and (when interpolated) a: Q8.23 from the 8-bit vertex values, or
  * with FX_K_PCOL premultiplied by q / 2^30. */
 static void channel_planes(fx_span *S, fx_tri *T, uint32_t key, const fx_raster_vertex *const v[3],
@@ -193,7 +180,7 @@ void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_rast
     int32_t xmin, xmax;
     fx_tri T;
     fx_span S;
-    fx_edge L, E;
+    fx_edge L;
 
     if (!loop || area == 0)
         return;
@@ -315,9 +302,14 @@ void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_rast
             (size_t)(ctx->format == FX_FMT_MONO1_PAGE ? ry >> 3 : ry) * (size_t)ctx->stride;
     S.drow = ctx->depth ? ctx->depth + (size_t)ry * (size_t)ctx->width : NULL;
     S.y = ya;
+    {
+        int i;
+        for (i = 0; i < FX_NATTR; i++) /* the values at (0, ya) */
+            S.at[i] = T.c[i] + S.gy[i] * (uint32_t)ya;
+    }
     edge_init(&L, v[0], v[2], ya);
     if (area > 0) {
-        left_edge(&S, &T, &L, ya);
+        S.l = L;
         if (ya < ymid) {
             edge_init(&S.r, v[0], v[1], ya);
             S.yend = ymid < yb ? ymid : yb;
@@ -331,14 +323,12 @@ void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_rast
     } else {
         S.r = L;
         if (ya < ymid) {
-            edge_init(&E, v[0], v[1], ya);
-            left_edge(&S, &T, &E, ya);
+            edge_init(&S.l, v[0], v[1], ya);
             S.yend = ymid < yb ? ymid : yb;
             loop(&S);
         }
         if (S.y < yb) {
-            edge_init(&E, v[1], v[2], S.y);
-            left_edge(&S, &T, &E, S.y);
+            edge_init(&S.l, v[1], v[2], S.y);
             S.yend = yb;
             loop(&S);
         }

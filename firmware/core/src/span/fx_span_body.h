@@ -464,17 +464,19 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
     fx__run(S, tv, key, p, d, n, x, y, v, g, S->lod);
 }
 
-/* The trapezoid: rows [S->y, S->yend) between S->l and S->r. */
+/* The trapezoid: rows [S->y, S->yend) between S->l and S->r. A row's values come straight
+ * from the planes, value = at + gx x0 with at = C + gy y stepped per row (the same bits as
+ * any other path to that pixel: fx_setup.c), so neither the left edge's carries nor the
+ * frame's left border cost anything. */
 static FX_INLINE void fx__walk(fx_span *S, uint32_t key)
 {
-    fx_edge l = S->l, r = S->r;
     const int w = S->width, mono = FX__FMT(key) == FX_FMT_MONO1_PAGE;
     const size_t stride = (size_t)S->stride;
     const int bpp = mono ? 1 : fx__bpp(key);
     uint8_t *row = S->row;
     uint16_t *drow = S->drow;
-    fx_px v, g, sr; /* left-edge values, per-pixel gradients, per-row steps */
-    uint32_t q = S->at[FX_AQ], gq = S->gx[FX_AQ], sq = S->gy[FX_AQ] + (uint32_t)l.q * gq;
+    fx_px v, g; /* values at (0, y), per-pixel gradients */
+    uint32_t q = S->at[FX_AQ];
     int y = S->y;
     const int yend = S->yend;
     fx_tview tv;
@@ -494,67 +496,34 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key)
     v.a = S->at[FX_AA], v.u = S->at[FX_AU], v.v = S->at[FX_AV];
     g.z = S->gx[FX_AZ], g.r = S->gx[FX_AR], g.g = S->gx[FX_AG], g.b = S->gx[FX_AB];
     g.a = S->gx[FX_AA], g.u = S->gx[FX_AU], g.v = S->gx[FX_AV];
-    sr.z = S->gy[FX_AZ] + (uint32_t)l.q * g.z;
-    sr.r = S->gy[FX_AR] + (uint32_t)l.q * g.r;
-    sr.g = S->gy[FX_AG] + (uint32_t)l.q * g.g;
-    sr.b = S->gy[FX_AB] + (uint32_t)l.q * g.b;
-    sr.a = S->gy[FX_AA] + (uint32_t)l.q * g.a;
-    sr.u = S->gy[FX_AU] + (uint32_t)l.q * g.u;
-    sr.v = S->gy[FX_AV] + (uint32_t)l.q * g.v;
     for (; y < yend; y++) {
-        const int xl = l.x, x0 = xl < 0 ? 0 : xl, x1 = r.x > w ? w : r.x;
+        const int xl = S->l.x, x0 = xl < 0 ? 0 : xl, x1 = S->r.x > w ? w : S->r.x;
         if (x0 < x1) {
-            fx_px pv = v;
-            uint32_t pq = q;
-            if (xl < 0) { /* clipped at the frame's left edge */
-                const uint32_t off = (uint32_t)-xl;
-                pv.z += off * g.z, pv.r += off * g.r, pv.g += off * g.g, pv.b += off * g.b;
-                pv.a += off * g.a, pv.u += off * g.u, pv.v += off * g.v;
-                pq += off * gq;
-            }
+            const uint32_t ux = (uint32_t)x0;
+            fx_px pv;
+            pv.z = v.z + ux * g.z, pv.r = v.r + ux * g.r, pv.g = v.g + ux * g.g, pv.b = v.b + ux * g.b;
+            pv.a = v.a + ux * g.a, pv.u = v.u + ux * g.u, pv.v = v.v + ux * g.v;
             fx__row(S, &tv, key, row + (size_t)x0 * (size_t)bpp, FX__USE_Z(key) ? drow + x0 : NULL,
-                    x1 - x0, x0, y, pv, pq, g);
+                    x1 - x0, x0, y, pv, q + ux * S->gx[FX_AQ], g);
         }
-        /* one row down: both edges, and the left edge's values */
-        l.x += l.q;
-        l.e -= l.r;
+        /* one row down: both edges, and the values at x = 0 */
+        fx__edge_step(&S->l);
+        fx__edge_step(&S->r);
         if (FX__USE_Z(key))
-            v.z += sr.z;
+            v.z += S->gy[FX_AZ];
         if (FX__USE_RGB(key))
-            v.r += sr.r, v.g += sr.g, v.b += sr.b;
+            v.r += S->gy[FX_AR], v.g += S->gy[FX_AG], v.b += S->gy[FX_AB];
         if (FX__USE_A(key))
-            v.a += sr.a;
+            v.a += S->gy[FX_AA];
         if (FX__USE_UV(key))
-            v.u += sr.u, v.v += sr.v;
+            v.u += S->gy[FX_AU], v.v += S->gy[FX_AV];
         if (FX__USE_Q(key))
-            q += sq;
-        if (l.e < 0) {
-            l.e += l.d;
-            l.x++;
-            if (FX__USE_Z(key))
-                v.z += g.z;
-            if (FX__USE_RGB(key))
-                v.r += g.r, v.g += g.g, v.b += g.b;
-            if (FX__USE_A(key))
-                v.a += g.a;
-            if (FX__USE_UV(key))
-                v.u += g.u, v.v += g.v;
-            if (FX__USE_Q(key))
-                q += gq;
-        }
-        r.x += r.q;
-        r.e -= r.r;
-        if (r.e < 0) {
-            r.e += r.d;
-            r.x++;
-        }
+            q += S->gy[FX_AQ];
         if (!mono || ((y + 1 - S->band_y0) & 7) == 0)
             row += stride;
         if (FX__USE_Z(key))
             drow += w;
     }
-    S->l = l;
-    S->r = r;
     S->y = y;
     if (FX__USE_Z(key))
         S->at[FX_AZ] = v.z;

@@ -143,7 +143,7 @@ void fx_pipeline_set_color(fx_pipeline *p, uint8_t r, uint8_t g, uint8_t b, uint
  * product is split so the int64 sum cannot overflow, whatever the inputs. */
 static fx32 dot4(fx32 m0, fx32 x, fx32 m1, fx32 y, fx32 m2, fx32 z, fx32 m3)
 {
-    int64_t p0 = (int64_t)m0 * x, p1 = (int64_t)m1 * y, p2 = (int64_t)m2 * z;
+    int64_t p0 = fx_mul64(m0, x), p1 = fx_mul64(m1, y), p2 = fx_mul64(m2, z);
     int64_t hi = (p0 >> 16) + (p1 >> 16) + (p2 >> 16) + (int64_t)m3;   /* m3 * 1.0 */
     int64_t lo = (p0 & 0xffff) + (p1 & 0xffff) + (p2 & 0xffff);
     int64_t s = hi + ((lo + 0x8000) >> 16);
@@ -156,8 +156,7 @@ static fx32 dot4(fx32 m0, fx32 x, fx32 m1, fx32 y, fx32 m2, fx32 z, fx32 m3)
  * int64 sum (< 2^62 with the rounding term) cannot overflow. */
 static fx32 dot4_small(fx32 m0, fx32 x, fx32 m1, fx32 y, fx32 m2, fx32 z, fx32 m3)
 {
-    int64_t s = ((int64_t)m0 * x + (int64_t)m1 * y + (int64_t)m2 * z +
-                 (int64_t)m3 * 65536 + 0x8000) >> 16;
+    int64_t s = (fx_mul64(m0, x) + fx_mul64(m1, y) + fx_mul64(m2, z) + (int64_t)m3 * 65536 + 0x8000) >> 16;
     if (s > INT32_MAX) return INT32_MAX;
     if (s < INT32_MIN) return INT32_MIN;
     return (fx32)s;
