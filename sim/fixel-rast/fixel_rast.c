@@ -293,18 +293,6 @@ static fx_raster_vertex to_raster(const tri_vertex *t, int white) {
     return v;
 }
 
-static const char *status_name(fx_status st) {
-    switch (st) {
-    case FX_OK: return "ok";
-    case FX_ERR_ARG: return "bad argument";
-    case FX_ERR_FORMAT: return "pixel format not usable with this configuration";
-    case FX_ERR_ARENA_FULL: return "bin arena full";
-    case FX_ERR_RANGE: return "value out of range";
-    case FX_ERR_BUFFER: return "buffer too small";
-    }
-    return "unknown status";
-}
-
 /* Renders the list once. coverage_pass: plain white, no depth or blend, RGB888 (to count
  * covered pixels with the same culling). Returns the bands flushed. */
 static int render(const options *o, const tri_list *list, const tex_image *tex, int coverage_pass,
@@ -345,7 +333,7 @@ static int render(const options *o, const tri_list *list, const tex_image *tex, 
     cfg.bin_arena_bytes = arena ? (size_t)oo.bin_bytes : 0;
     fx_context ctx;
     fx_status st = fx_context_init(&ctx, &cfg);
-    if (st != FX_OK) die(2, "the renderer refused this configuration: %s", status_name(st));
+    if (st != FX_OK) die(2, "the renderer refused this configuration: %s", fx_status_str(st));
 
     fx_state state;
     fx_state_default(&state);
@@ -369,7 +357,7 @@ static int render(const options *o, const tri_list *list, const tex_image *tex, 
     fx_sampler sampler = {wrap_enum[oo.wrap], wrap_enum[oo.wrap], filter_enum[oo.filter], 0};
     if (tex && !coverage_pass) {
         st = fx_bind_texture(&ctx, &tex->tex, &sampler);
-        if (st != FX_OK) die(2, "the renderer refused the texture binding: %s", status_name(st));
+        if (st != FX_OK) die(2, "the renderer refused the texture binding: %s", fx_status_str(st));
     }
     fx_set_clear_color(&ctx, (uint8_t)oo.clear[0], (uint8_t)oo.clear[1], (uint8_t)oo.clear[2]);
     fx_set_clear_depth(&ctx, 65535);

@@ -83,6 +83,9 @@ typedef enum fx_status {
     FX_ERR_TEX_LEVELS = -43 /* MIP level count 0, too many, or a NULL level */
 } fx_status;
 
+/* A short English description of a status ("ok", "bad argument", ...), for messages. */
+const char *fx_status_str(fx_status status);
+
 /* Output pixel formats, as the bytes land in the band buffer handed to flush(). */
 typedef enum fx_format {
     FX_FMT_RGB565_LE = 0, /* uint16 rrrrrggg gggbbbbb, low byte first */

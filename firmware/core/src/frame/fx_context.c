@@ -11,6 +11,23 @@
 #include "fixel/fx_texture.h"
 #endif
 
+const char *fx_status_str(fx_status status)
+{
+    switch (status) {
+    case FX_OK: return "ok";
+    case FX_ERR_ARG: return "bad argument";
+    case FX_ERR_FORMAT: return "format or state not drawable by this build";
+    case FX_ERR_ARENA_FULL: return "bin arena full";
+    case FX_ERR_RANGE: return "value out of range";
+    case FX_ERR_BUFFER: return "buffer too small";
+    case FX_ERR_TEX_SIZE: return "texture size not a power of two in 1..1024";
+    case FX_ERR_TEX_FORMAT: return "unknown texture format";
+    case FX_ERR_TEX_PALETTE: return "indexed texture without a palette";
+    case FX_ERR_TEX_LEVELS: return "bad MIP level count or level";
+    }
+    return "unknown status";
+}
+
 size_t fx_band_color_bytes(fx_format format, int width, int band_height)
 {
     if (width <= 0 || band_height <= 0 || (unsigned)format >= (unsigned)FX_FMT_COUNT)
