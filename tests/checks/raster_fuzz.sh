@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# raster_fuzz.sh — fuzzes the rasteriser and the vertex stage (tests/fuzz/fuzz_raster.c) for
+# a fixed, seeded number of inputs from the seed corpus that fixel-raster-seeds writes (every
+# target format, texture format, wrap, filter, texenv, persp_step, the draw calls, bin
+# arenas ample and too small), after replaying the committed regression inputs
+# (tests/fuzz/raster_regress/, if any). Each input is drawn full-frame, in bands and in
+# bin mode; the frames must be byte-identical and the guard bytes around every caller buffer
+# intact, under ASan + UBSan.
+# First a self-test: the variant with a planted write one byte past a colour band must be
+# reported by the guard check.
+# Fails if clang's libFuzzer is missing (the bootstrap installs clang + libclang-rt-14-dev),
+# if the fuzzer finds a crash, sanitizer report or failed check, or if it did not run.
+set -u
+cd "$(dirname "$0")/../.."
+B=${B:-build}
+RUNS=${RASTER_FUZZ_RUNS:-1500}
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+
+if ! make --no-print-directory B="$B" "$B/fuzz/fuzz_raster" "$B/fuzz/fuzz_raster_selftest" \
+        "$B/bin/fixel-raster-seeds" > "$TMP/build.log" 2>&1; then
+    echo "FAIL: cannot build the raster libFuzzer target (clang -fsanitize=fuzzer: packages clang, libclang-rt-14-dev):"
+    tail -20 "$TMP/build.log" | sed 's/^/    /'
+    exit 1
+fi
+mkdir -p "$TMP/seeds" "$TMP/corpus"
+"$B/bin/fixel-raster-seeds" "$TMP/seeds" || { echo "FAIL: fixel-raster-seeds"; exit 1; }
+nseeds=$(ls "$TMP/seeds" | wc -l)
+if [ "$nseeds" -lt 100 ]; then
+    echo "FAIL: only $nseeds seed files"
+    exit 1
+fi
+# Self-test: the planted write must be caught on the first seed.
+if timeout 60 "$B/fuzz/fuzz_raster_selftest" -runs=1 -artifact_prefix="$TMP/" \
+        "$TMP/seeds/seed_000.bin" > "$TMP/selftest.log" 2>&1 ||
+   ! grep -q "CHECK FAILED: run A:full: colour band 0 ([0-9]* bytes): guard byte 0 past the end overwritten" \
+        "$TMP/selftest.log"; then
+    echo "FAIL: the self-test fuzzer (a planted write past a colour band) was not caught"
+    tail -10 "$TMP/selftest.log" | sed 's/^/    /'
+    exit 1
+fi
+echo "self-test: a planted write one byte past a colour band is reported by the guard check, as it should be"
+# Regression inputs (inputs that once found a bug): each must pass.
+nregress=0
+if [ -d tests/fuzz/raster_regress ] && ls tests/fuzz/raster_regress/*.bin > /dev/null 2>&1; then
+    nregress=$(ls tests/fuzz/raster_regress/*.bin | wc -l)
+    if ! timeout 120 "$B/fuzz/fuzz_raster" -runs=1 tests/fuzz/raster_regress/*.bin > "$TMP/regress.log" 2>&1; then
+        echo "FAIL: a regression input of tests/fuzz/raster_regress/ fails:"
+        grep -E "Running|CHECK FAILED|runtime error|ERROR" "$TMP/regress.log" | head -20 | sed 's/^/    /'
+        exit 1
+    fi
+fi
+start=$(date +%s)
+if ! timeout 300 "$B/fuzz/fuzz_raster" -runs="$RUNS" -seed=1 -max_len=4096 -artifact_prefix="$TMP/" \
+        "$TMP/corpus" "$TMP/seeds" > "$TMP/fuzz.log" 2>&1; then
+    echo "FAIL: the fuzzer stopped with an error:"
+    grep -E "CHECK FAILED|ERROR|SUMMARY|runtime error|Test unit written" "$TMP/fuzz.log" | head -20 | sed 's/^/    /'
+    tail -30 "$TMP/fuzz.log" | sed 's/^/    /'
+    exit 1
+fi
+secs=$(( $(date +%s) - start ))
+done_line=$(grep -E "^#[0-9]+.*DONE" "$TMP/fuzz.log" | tail -1)
+if [ -z "$done_line" ]; then
+    echo "FAIL: the fuzzer did not report completing its runs"
+    tail -20 "$TMP/fuzz.log" | sed 's/^/    /'
+    exit 1
+fi
+echo "seeds: $nseeds files, $nregress regression inputs; $RUNS runs in ${secs} s; $done_line"
+echo "PASS"
