@@ -27,6 +27,8 @@
  *   - the read-only inputs (texels, palettes, LUT, colour map, blend table, vertex
  *     arrays, indices) are unchanged;
  *   - A..E give byte-identical frames ("every band height gives the same bytes");
+ *   - fx_pipeline_clip_polygon writes at most FX_PIPELINE_MAX_POLY vertices and
+ *     fx_pipeline_project hands out only guard-band positions (or FX_ERR_RANGE);
  *   - the frame loop keeps its contract: one flush per band in order with the band's rows,
  *     the ping-pong buffer of the band, wait() before a flushed buffer is drawn into again,
  *     as many passes as bands (picture loop), 1 (bin mode) or 1 + bands (bin mode that
@@ -36,7 +38,10 @@
  *
  * FXR_FULL_RANGE (default 0): 1 fuzzes the whole documented range. 0 keeps out the inputs
  * of the findings listed at RF_KNOWN below, which the core does not handle yet, so that the
- * fuzzer looks for new ones; remove each once its fix has landed.
+ * fuzzer looks for new ones; remove each once its fix has landed. The environment variable
+ * FXR_KEEP_OUT overrides the choice at run time: a comma-separated list of "uv" (F1, F2),
+ * "cmap" (F3), "affine" (every persp_step forced to 0: F1 only, so that the rest of the
+ * range is fuzzed), or "none".
  * FXR_SELFTEST: plants an out-of-bounds write (one byte past a colour band) after each
  * frame; raster_fuzz.sh checks that the guard check reports it.
  */
@@ -66,8 +71,22 @@
  *       state change: fx_bind_colormap does not mark the binding for the next record, so
  *       the replay draws later triangles with the previous colour map. Kept out by a
  *       fx_set_state() after every fx_bind_colormap. */
-#define RF_KNOWN_UV (!FXR_FULL_RANGE)   /* F1, F2 */
-#define RF_KNOWN_CMAP (!FXR_FULL_RANGE) /* F3 */
+static int keep_uv = !FXR_FULL_RANGE;   /* F1, F2 */
+static int keep_cmap = !FXR_FULL_RANGE; /* F3 */
+static int keep_affine = 0;             /* F1 (FXR_KEEP_OUT=affine) */
+
+int LLVMFuzzerInitialize(int *argc, char ***argv);
+int LLVMFuzzerInitialize(int *argc, char ***argv)
+{
+    const char *k = getenv("FXR_KEEP_OUT");
+    (void)argc, (void)argv;
+    if (k) {
+        keep_uv = strstr(k, "uv") != NULL;
+        keep_cmap = strstr(k, "cmap") != NULL;
+        keep_affine = strstr(k, "affine") != NULL;
+    }
+    return 0;
+}
 
 /* ---- failing ------------------------------------------------------------------------- */
 
@@ -223,7 +242,7 @@ typedef struct scene {
     uint8_t *tex_palette, *tex_alpha;
     size_t tex_palette_bytes, tex_alpha_bytes;
     /* palette shading */
-    uint8_t *cmap, *blend;
+    uint8_t *cmap, *cmap2, *blend; /* two colour maps of cmap_rows rows */
     int cmap_rows;
     /* vertex arrays */
     fx_vertex_arrays va;
@@ -256,6 +275,8 @@ static void rd_state(rd *r, fx_state *st)
     st->alpha_test = (uint8_t)(u8(r) & 1);
     st->alpha_ref = (uint8_t)u8(r);
     st->persp_step = persp_steps[u8(r) % 6];
+    if (keep_affine)
+        st->persp_step = 0;
 }
 
 /* Screen coordinate in 1/16 px; d = frame size on that axis in pixels. */
@@ -300,11 +321,11 @@ static fx32 rd_w(rd *r)
 /* The limit fx_texture.h sets on a texture coordinate: "|u| * width must stay below 2^15
  * (repeat and mirror stay exact beyond that, modulo 2^16 texels; clamp does not)". A clamp
  * axis keeps |u| * 2^log2 < 2^15 texels, i.e. |u raw| < 2^(31 - log2); repeat and mirror
- * take any fx32 (unless RF_KNOWN_UV keeps findings F1, F2 out). */
+ * take any fx32 (unless keep_uv keeps findings F1, F2 out). */
 static fx32 uv_limit(fx32 u, int wrap, int log2n)
 {
     int64_t lim;
-    if (wrap != FX_WRAP_CLAMP && !RF_KNOWN_UV)
+    if (wrap != FX_WRAP_CLAMP && !keep_uv)
         return u;
     lim = ((int64_t)1 << (31 - log2n)) - 1;
     return u > lim ? (fx32)lim : u < -lim ? (fx32)-lim : u;
@@ -565,7 +586,7 @@ static void rd_op(rd *r, scene *s, op *o)
         o->arg = (int)(u8(r) & 1);
         break;
     case RF_OP_BIND_CMAP:
-        o->arg = (int)(u8(r) % 3);
+        o->arg = (int)(u8(r) % 5);
         break;
     case RF_OP_TRI:
     case RF_OP_LINE:
@@ -677,12 +698,13 @@ static void decode(rd *r, scene *s)
         const int bad[4] = {0, 1, 257, -1};
         s->cmap_rows = bad[u8(r) % 4];
     }
-    if (s->cmap_rows >= 2 && s->cmap_rows <= 256) {
-        s->cmap = (uint8_t *)exact((size_t)s->cmap_rows * 256);
-        fill_random(s->cmap, (size_t)s->cmap_rows * 256, dseed ^ 3);
-    } else {
-        s->cmap = (uint8_t *)exact(256); /* the binding must refuse it: never read */
-        fill_random(s->cmap, 256, dseed ^ 3);
+    {
+        /* a rows value outside 2..256 must be refused by the binding: never read */
+        size_t n = s->cmap_rows >= 2 && s->cmap_rows <= 256 ? (size_t)s->cmap_rows * 256 : 256;
+        s->cmap = (uint8_t *)exact(n);
+        s->cmap2 = (uint8_t *)exact(n);
+        fill_random(s->cmap, n, dseed ^ 3);
+        fill_random(s->cmap2, n, dseed ^ 5);
     }
     if (u8(r) & 1) {
         s->blend = (uint8_t *)exact(65536);
@@ -705,6 +727,7 @@ static void scene_free(scene *s)
     free(s->tex_palette);
     free(s->tex_alpha);
     free(s->cmap);
+    free(s->cmap2);
     free(s->blend);
     free(s->pos);
     free(s->uv);
@@ -738,6 +761,7 @@ static uint64_t inputs_hash(const scene *s)
     h = fnv(h, s->tex_palette, s->tex_palette_bytes);
     h = fnv(h, s->tex_alpha, s->tex_alpha_bytes);
     h = fnv(h, s->cmap, s->cmap_rows >= 2 && s->cmap_rows <= 256 ? (size_t)s->cmap_rows * 256 : 256);
+    h = fnv(h, s->cmap2, s->cmap_rows >= 2 && s->cmap_rows <= 256 ? (size_t)s->cmap_rows * 256 : 256);
     h = fnv(h, s->blend, 65536);
     h = fnv(h, s->pos, sizeof(fx32) * 3 * n);
     h = fnv(h, s->uv, sizeof(fx32) * 2 * n);
@@ -820,14 +844,55 @@ static void set_matrices(fx_pipeline *p, const mat_op *m)
         fx_pipeline_set_mvp(p, &m->a);
 }
 
+/* which: 0 unbind, 1 / 2 the first colour map without / with the blend table, 3 / 4 the
+ * second. */
 static void bind_cmap(fx_context *ctx, const scene *s, int which, const fx_state *cur)
 {
     if (which == 0)
         fx_bind_colormap(ctx, NULL, 0, NULL);
     else
-        fx_bind_colormap(ctx, s->cmap, s->cmap_rows, which == 2 ? s->blend : NULL);
-    if (RF_KNOWN_CMAP)
+        fx_bind_colormap(ctx, which <= 2 ? s->cmap : s->cmap2, s->cmap_rows,
+                         which % 2 == 0 ? s->blend : NULL);
+    if (keep_cmap)
         fx_set_state(ctx, cur); /* F3: makes the bin recorder write the new binding */
+}
+
+/* The vertex stage's helpers for tests and tools on the same clip-space vertices:
+ * fx_pipeline_clip_polygon writes at most FX_PIPELINE_MAX_POLY vertices (into a guarded
+ * array here) and returns 0 or 3..12; fx_pipeline_project either projects into the guard
+ * band or says FX_ERR_RANGE and leaves its output alone. */
+static void clip_helpers(const run *R, const fx_pipeline *p, const fx_clip_vertex *v, int n)
+{
+    gbuf g;
+    fx_clip_vertex *poly;
+    int k, m;
+    if (n == 3) {
+        poly = (fx_clip_vertex *)gb_alloc(&g, sizeof *poly * FX_PIPELINE_MAX_POLY);
+        m = fx_pipeline_clip_polygon(p, v, poly);
+        if (m != 0 && (m < 3 || m > FX_PIPELINE_MAX_POLY))
+            fail("run %s: fx_pipeline_clip_polygon returned %d vertices", R->name, m);
+        gb_check(&g, "fx_pipeline_clip_polygon output", R->name);
+        gb_free(&g);
+    }
+    for (k = 0; k < n; k++) {
+        fx_raster_vertex out, keep;
+        int32_t fx = 0, fy = 0;
+        fx_status st;
+        memset(&out, 0x5A, sizeof out);
+        keep = out;
+        st = fx_pipeline_project(p, &v[k], &out, &fx, &fy);
+        if (st == FX_OK) {
+            if (out.x < -(int32_t)FX_GUARD_HALF || out.x >= (int32_t)FX_GUARD_HALF ||
+                out.y < -(int32_t)FX_GUARD_HALF || out.y >= (int32_t)FX_GUARD_HALF)
+                fail("run %s: fx_pipeline_project put (%d, %d, %d, %d) at (%d, %d), outside the guard "
+                     "band", R->name, v[k].x, v[k].y, v[k].z, v[k].w, out.x, out.y);
+            if (out.z > 0xFFFF0000u || out.w < FX_PIPELINE_W_MIN)
+                fail("run %s: fx_pipeline_project: depth %u, w %d", R->name, out.z, out.w);
+        } else if (st != FX_ERR_RANGE || memcmp(&out, &keep, sizeof out) != 0) {
+            fail("run %s: fx_pipeline_project: status %d, or it wrote its output on FX_ERR_RANGE",
+                 R->name, st);
+        }
+    }
 }
 
 /* One pass of the app's draw calls (re-run per band in the picture loop). */
@@ -899,16 +964,22 @@ static void draw_pass(run *R, fx_context *ctx, fx_pipeline *p, int pipe_ok)
             break;
         }
         case RF_OP_CLIP_TRI:
-            if (pipe_ok)
+            if (pipe_ok) {
+                clip_helpers(R, p, o->cv, 3);
                 fx_draw_clip_triangle(p, o->cv);
+            }
             break;
         case RF_OP_CLIP_LINE:
-            if (pipe_ok)
+            if (pipe_ok) {
+                clip_helpers(R, p, o->cv, 2);
                 fx_draw_clip_line(p, o->cv);
+            }
             break;
         case RF_OP_CLIP_POINT:
-            if (pipe_ok)
+            if (pipe_ok) {
+                clip_helpers(R, p, o->cv, 1);
                 fx_draw_clip_point(p, &o->cv[0], o->size);
+            }
             break;
         case RF_OP_MATRICES:
             if (pipe_ok)

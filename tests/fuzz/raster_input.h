@@ -25,8 +25,8 @@
  *           (indexed formats: as 1), 3: u8 count 1 + x % max;
  *        u8 pattern x % 4 (noise, coordinate code, checker, constant), u8 palette_alpha & 1,
  *        u8 wrap_u % 3, u8 wrap_v % 3, u8 filter % 5, u8 reference & 1
- *   u8   colour map rows: < 255 -> 2 + x; 255 -> u8: {0, 1, 257, -1}[x % 4] (rejected);
- *        u8 blend table & 1
+ *   u8   colour map rows (two colour maps of that many rows): < 255 -> 2 + x;
+ *        255 -> u8: {0, 1, 257, -1}[x % 4] (rejected); u8 blend table & 1
  *   vertex arrays: u8 count 1 + x % RF_MAX_VERTS, u8 attrs (RF_A_*), positions (pos value
  *        x 3 per vertex), colours (u8 x 4) if RF_A_COLOR, uvs (uv value x 2) if RF_A_UV,
  *        normals (u32 x 3) if RF_A_NORMAL, u8 index count x % (RF_MAX_INDICES + 1) and
@@ -54,7 +54,7 @@
  * Op bodies:
  *   RF_OP_STATE       state
  *   RF_OP_BIND_TEX    u8 & 1 (bind the texture with its sampler / unbind)
- *   RF_OP_BIND_CMAP   u8 % 3 (unbind / colour map / colour map + blend table)
+ *   RF_OP_BIND_CMAP   u8 % 5 (unbind / colour map 1 / 1 + blend table / 2 / 2 + blend table)
  *   RF_OP_TRI, _LINE  3 / 2 raster vertices
  *   RF_OP_POINT       raster vertex, u8 size (int8; 127 -> 300)
  *   RF_OP_DRAW        u8 kind % 6 (triangles, strip, fan, lines, line strip, points),

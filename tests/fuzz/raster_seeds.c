@@ -5,7 +5,10 @@
  * w-buffer; guard-band limits; slivers) and, for every texture format, textured ones (each
  * wrap mode pair, filter, texenv, alpha test, persp_step, MIP chains), colour-mapped I8
  * scenes, and vertex-stage scenes (perspective and raw matrices, every draw call, clip-space
- * triangles, lines and points), with bin arenas ample and too small.
+ * triangles, lines and points), with bin arenas ample and too small, and one seed per
+ * specialised textured span loop.
+ * fixel-raster-seeds --findings DIR writes the reproducers of the findings F1..F3 (see
+ * fuzz_raster.c; committed as tests/fuzz/raster_findings/).
  */
 #include <stdint.h>
 #include <stdio.h>
@@ -258,6 +261,12 @@ static void put_raster_ops(wr *w, const cfg *c, const st *s2, int texscale)
     put_rv(w, W16 / 2, -5, 0x1000u, 7 * FX_ONE, 0xFFFFFFFFu, -T, T / 3);
     put_rv(w, W16 + 100, H16 / 2, 0x30000000u, FX_ONE, 0x808080FFu, T, -T);
     put_rv(w, -100, H16 - 3, 0x20000000u, 100 * FX_ONE, 0x000000FFu, 0, 2 * T);
+    p8(w, RF_OP_BIND_CMAP); /* the second colour map, with the blend table */
+    p8(w, 4);
+    p8(w, RF_OP_TRI);
+    put_rv(w, W16, H16, 0x1000u, FX_ONE, 0xC0C0C0FFu, 0, 0);
+    put_rv(w, W16 / 4, H16, 0x1000u, 2 * FX_ONE, 0x808080FFu, T, 0);
+    put_rv(w, W16, H16 / 4, 0x1000u, 3 * FX_ONE, 0xFFFFFF80u, 0, T);
     p8(w, RF_OP_STATE);
     put_state(w, s2);
     p8(w, RF_OP_TRI); /* sliver along the diagonal */
@@ -328,11 +337,109 @@ static void put_pipeline_ops(wr *w, const st *s2)
     p8(w, 1);
 }
 
+static int write_named(const char *dir, const char *name, const wr *w)
+{
+    char path[1024];
+    FILE *f;
+    int ok;
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    f = fopen(path, "wb");
+    if (!f)
+        return 0;
+    ok = fwrite(w->b, 1, w->n, f) == w->n;
+    return fclose(f) == 0 && ok;
+}
+
+/* The findings' reproducers (tests/fuzz/raster_findings/): each fails today in
+ * fuzz_raster_full (the whole documented range), and passes in fuzz_raster, which keeps the
+ * findings out. */
+static int write_findings(const char *dir)
+{
+    wr w;
+    cfg c;
+    st s0 = state_default();
+    int ok = 1;
+    memset(&c, 0, sizeof c);
+    c.fmt = FX_FMT_RGB565_LE;
+    c.W = c.H = 48;
+    c.band = 7;
+    c.flags = RF_F_TEX_BOUND;
+    c.tex_fmt = FX_TEX_RGB565;
+    c.wrap_u = c.wrap_v = FX_WRAP_REPEAT;
+    c.cmap_rows = 2;
+    s0.depth_test = 0;
+    s0.texenv = FX_TEXENV_REPLACE;
+
+    /* F1: u = 10000.0 on a 16-texel texture at persp_step 8 (a perspective quad, w 1..4):
+     * fx_raster_tex.c `uu[i] * q[i]` overflows int64. */
+    c.lw = c.lh = 4;
+    s0.persp_step_index = 4;
+    memset(&w, 0, sizeof w);
+    put_header(&w, &c, &s0);
+    put_arrays(&w, FX_ONE);
+    p8(&w, 0);
+    p8(&w, RF_OP_TRI);
+    put_rv(&w, 32, 32, 0, FX_ONE, 0xFFFFFFFFu, 10000 * FX_ONE, 0);
+    put_rv(&w, 736, 48, 0, 2 * FX_ONE, 0xFFFFFFFFu, 10000 * FX_ONE + 3 * FX_ONE / 2, 0);
+    put_rv(&w, 720, 736, 0, 4 * FX_ONE, 0xFFFFFFFFu, 10000 * FX_ONE + 3 * FX_ONE / 2, FX_ONE);
+    ok &= write_named(dir, "F1_persp_u10000_16texels.bin", &w);
+
+    /* F2: a sliver of doubled area 1/256 px^2 with u = -32768.0 at its last vertex on a
+     * 1024-texel texture, affine: fx_tri_setup.h fx__grad `n *= 1 << lshift` overflows. */
+    c.lw = 10;
+    c.lh = 2;
+    s0.persp_step_index = 0;
+    memset(&w, 0, sizeof w);
+    put_header(&w, &c, &s0);
+    put_arrays(&w, FX_ONE);
+    p8(&w, 0);
+    p8(&w, RF_OP_TRI);
+    put_rv(&w, 0, 0, 0, FX_ONE, 0xFFFFFFFFu, 0, 0);
+    put_rv(&w, 65535, 65536, 0, FX_ONE, 0xFFFFFFFFu, 0, 0);
+    put_rv(&w, 131069, 131071, 0, FX_ONE, 0xFFFFFFFFu, INT32_MIN, 0);
+    ok &= write_named(dir, "F2_tiny_area_huge_u.bin", &w);
+
+    /* F3: I8 target, I8 texture shaded through colour map 1, a triangle, then colour map 2
+     * bound with no state change, a second triangle: bin mode (run C) replays the second
+     * with colour map 1, and its frame differs from the full frame's (run A). */
+    c.fmt = FX_FMT_I8;
+    c.flags = RF_F_TEX_BOUND | RF_F_CMAP_BOUND;
+    c.tex_fmt = FX_TEX_I8;
+    c.lw = c.lh = 3;
+    c.cmap_rows = 32;
+    c.blend = 0;
+    s0.texenv = FX_TEXENV_MODULATE;
+    memset(&w, 0, sizeof w);
+    put_header(&w, &c, &s0);
+    put_arrays(&w, FX_ONE);
+    p8(&w, 0);
+    p8(&w, RF_OP_BIND_CMAP);
+    p8(&w, 1);
+    p8(&w, RF_OP_TRI);
+    put_rv(&w, 0, 0, 0, FX_ONE, 0xFFFFFFFFu, 0, 0);
+    put_rv(&w, 768, 0, 0, FX_ONE, 0xFFFFFFFFu, 3 * FX_ONE, 0);
+    put_rv(&w, 0, 768, 0, FX_ONE, 0xFFFFFFFFu, 0, 3 * FX_ONE);
+    p8(&w, RF_OP_BIND_CMAP);
+    p8(&w, 3);
+    p8(&w, RF_OP_TRI);
+    put_rv(&w, 768, 0, 0, FX_ONE, 0xFFFFFFFFu, 3 * FX_ONE, 0);
+    put_rv(&w, 768, 768, 0, FX_ONE, 0xFFFFFFFFu, 3 * FX_ONE, 3 * FX_ONE);
+    put_rv(&w, 0, 768, 0, FX_ONE, 0xFFFFFFFFu, 0, 3 * FX_ONE);
+    ok &= write_named(dir, "F3_bin_colormap_change.bin", &w);
+    return ok;
+}
+
 int main(int argc, char **argv)
 {
     int k = 0, fmt, tf, i;
+    if (argc == 3 && strcmp(argv[1], "--findings") == 0) {
+        if (write_findings(argv[2]))
+            return 0;
+        fprintf(stderr, "error: %s: cannot write the findings' inputs\n", argv[2]);
+        return 1;
+    }
     if (argc != 2) {
-        fprintf(stderr, "usage: fixel-raster-seeds DIR\n");
+        fprintf(stderr, "usage: fixel-raster-seeds DIR | --findings DIR\n");
         return 2;
     }
     for (fmt = 0; fmt < FX_FMT_COUNT; fmt++) {
@@ -422,6 +529,48 @@ int main(int argc, char **argv)
                     goto fail;
             }
         }
+    }
+    /* every specialised textured loop (fx_span_tex.c): RGB565 textures on RGB565 targets
+     * and I8 textures through a colour map on I8 targets, x nearest | bilinear x depth off |
+     * LEQUAL + write x blend off | alpha x MODULATE | REPLACE */
+    for (i = 0; i < 48; i++) {
+        static const int tgt[3] = {FX_FMT_RGB565_LE, FX_FMT_RGB565_BE, FX_FMT_I8};
+        wr w;
+        cfg c;
+        st s0 = state_default(), s2;
+        int t = i / 16, bits = i % 16;
+        memset(&c, 0, sizeof c);
+        c.fmt = tgt[t];
+        c.W = 37;
+        c.H = 29;
+        c.band = 6;
+        c.flags = RF_F_DEPTH | RF_F_TEX_BOUND | RF_F_CMAP_BOUND;
+        c.arena = bits % 3;
+        c.tex_fmt = t == 2 ? FX_TEX_I8 : FX_TEX_RGB565;
+        c.lw = 1 + bits % 7;
+        c.lh = 2 + bits % 5;
+        c.levels = bits & 8 ? 1 : 0;
+        c.pattern = bits % 4;
+        c.wrap_u = bits % 3;
+        c.wrap_v = (bits / 3) % 3;
+        c.filter = bits & 1 ? (bits & 8 ? FX_FILTER_BILINEAR_MIPMAP_NEAREST : FX_FILTER_BILINEAR)
+                            : (bits & 8 ? FX_FILTER_NEAREST_MIPMAP_NEAREST : FX_FILTER_NEAREST);
+        c.cmap_rows = 16;
+        c.blend = 1;
+        c.seed = (unsigned)(5000 + i);
+        s0.depth_test = (bits >> 1) & 1;
+        s0.blend = (bits >> 2) & 1 ? FX_BLEND_ALPHA : FX_BLEND_OFF;
+        s0.texenv = (bits >> 3) & 1;
+        s0.persp_step_index = bits % 6;
+        s2 = s0;
+        s2.persp_step_index = (bits + 3) % 6;
+        memset(&w, 0, sizeof w);
+        put_header(&w, &c, &s0);
+        put_arrays(&w, 2 * FX_ONE);
+        p8(&w, 0);
+        put_raster_ops(&w, &c, &s2, 2);
+        if (!write_seed(argv[1], k++, &w))
+            goto fail;
     }
     return 0;
 fail:
