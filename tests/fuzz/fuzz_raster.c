@@ -400,10 +400,11 @@ static void rd_cvert(rd *r, const scene *s, fx_clip_vertex *v)
     rd_uv(r, s, &v->u, &v->v);
 }
 
+/* A point size: the header is silent on its range, so any int (<= 0 draws nothing). */
 static int rd_size(rd *r)
 {
     int v = (int8_t)u8(r);
-    return v == 127 ? 300 : v;
+    return v == 127 ? 300 : v == 126 ? INT32_MAX : v == -128 ? INT32_MIN : v;
 }
 
 static void rd_matrices(rd *r, mat_op *m)

@@ -56,7 +56,7 @@
  *   RF_OP_BIND_TEX    u8 & 1 (bind the texture with its sampler / unbind)
  *   RF_OP_BIND_CMAP   u8 % 5 (unbind / colour map 1 / 1 + blend table / 2 / 2 + blend table)
  *   RF_OP_TRI, _LINE  3 / 2 raster vertices
- *   RF_OP_POINT       raster vertex, u8 size (int8; 127 -> 300)
+ *   RF_OP_POINT       raster vertex, u8 size (int8; 127 -> 300, 126 -> INT_MAX, -128 -> INT_MIN)
  *   RF_OP_DRAW        u8 kind % 6 (triangles, strip, fan, lines, line strip, points),
  *                     u8 indexed & 1, u8 count, u8 point size (int8)
  *   RF_OP_CLIP_TRI, _LINE, _POINT  3 / 2 / 1 clip vertices (point: + u8 size, int8)
