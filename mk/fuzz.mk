@@ -5,10 +5,8 @@
 #   $(B)/bin/fixel-raster-seeds DIR   writes the raster fuzzer's seed corpus (tests/fuzz/raster_seeds.c)
 #   $(B)/fuzz/fuzz_raster             libFuzzer target for fx_raster_*, fx_draw_* and fx_draw_clip_*
 #                                     (tests/fuzz/fuzz_raster.c: guard bytes, bands == bin == full frame)
-#   $(B)/fuzz/fuzz_raster_full        the same over the whole documented range, known findings included
-#   make fuzz [FUZZ_TIME=60] [FUZZ_FULL=1]
-#                                     fuzzes the loader, then the rasteriser (fuzz_raster, or with
-#                                     FUZZ_FULL=1 fuzz_raster_full), FUZZ_TIME seconds each; new inputs
+#   make fuzz [FUZZ_TIME=60]          fuzzes the loader, then the rasteriser, FUZZ_TIME seconds
+#                                     each; new inputs
 #                                     go to $(B)/fuzz/corpus and $(B)/fuzz/raster-corpus, crashes to
 #                                     $(B)/fuzz/crash-* and $(B)/fuzz/raster-crash-*
 # tests/checks/asset_fuzz.sh and raster_fuzz.sh run each for a fixed, seeded number of inputs
@@ -71,7 +69,6 @@ $(B)/fuzz/$(1): $(RASTER_FUZZ_SRCS) $(FUZZ_ALL_OBJS)
 	  tests/fuzz/fuzz_raster.c $(FUZZ_ALL_OBJS)
 endef
 $(eval $(call raster_fuzzer,fuzz_raster,))
-$(eval $(call raster_fuzzer,fuzz_raster_full,-DFXR_FULL_RANGE=1))
 # With a planted write past a colour band: raster_fuzz.sh proves the guard check reports it.
 $(eval $(call raster_fuzzer,fuzz_raster_selftest,-DFXR_SELFTEST))
 
@@ -81,9 +78,9 @@ $(B)/bin/fixel-raster-seeds: tests/fuzz/raster_seeds.c tests/fuzz/raster_input.h
 
 ALL_BUILDS += $(B)/bin/fixel-raster-seeds $(B)/fuzz/fuzz_raster $(B)/fuzz/fuzz_raster_selftest
 
-RASTER_FUZZER := $(if $(filter 1,$(FUZZ_FULL)),fuzz_raster_full,fuzz_raster)
+RASTER_FUZZER := fuzz_raster
 
-fuzz: $(B)/fuzz/fuzz_asset $(B)/bin/fixel-asset-seeds $(B)/fuzz/$(RASTER_FUZZER) $(B)/bin/fixel-raster-seeds ## fuzz the .fxa loader, then the rasteriser, FUZZ_TIME s each (default 60; FUZZ_FULL=1: whole range)
+fuzz: $(B)/fuzz/fuzz_asset $(B)/bin/fixel-asset-seeds $(B)/fuzz/$(RASTER_FUZZER) $(B)/bin/fixel-raster-seeds ## fuzz the .fxa loader, then the rasteriser, FUZZ_TIME s each (default 60)
 	@mkdir -p $(B)/fuzz/corpus $(B)/fuzz/seeds $(B)/fuzz/raster-corpus $(B)/fuzz/raster-seeds
 	$(B)/bin/fixel-asset-seeds $(B)/fuzz/seeds
 	$(B)/bin/fixel-raster-seeds $(B)/fuzz/raster-seeds

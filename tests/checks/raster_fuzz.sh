@@ -2,9 +2,8 @@
 # raster_fuzz.sh — fuzzes the rasteriser and the vertex stage (tests/fuzz/fuzz_raster.c) for
 # a fixed, seeded number of inputs from the seed corpus that fixel-raster-seeds writes (every
 # target format, texture format, wrap, filter, texenv, persp_step, the draw calls, bin
-# arenas ample and too small) and the findings' reproducers (tests/fuzz/raster_findings/,
-# which the default build keeps out of their failing range), after replaying the committed
-# regression inputs (tests/fuzz/raster_regress/, if any). Each input is drawn full-frame,
+# arenas ample and too small), after replaying the committed regression inputs (inputs that
+# once found a bug: tests/fuzz/raster_regress/). Each input is drawn full-frame,
 # in bands and in bin mode; the frames must be byte-identical and the guard bytes around
 # every caller buffer intact, under ASan + UBSan. RASTER_FUZZ_RUNS overrides the 1500 runs.
 # First a self-test: the variant with a planted write one byte past a colour band must be
@@ -53,7 +52,7 @@ if [ -d tests/fuzz/raster_regress ] && ls tests/fuzz/raster_regress/*.bin > /dev
 fi
 start=$(date +%s)
 if ! timeout 300 "$B/fuzz/fuzz_raster" -runs="$RUNS" -seed=1 -max_len=4096 -artifact_prefix="$TMP/" \
-        "$TMP/corpus" "$TMP/seeds" tests/fuzz/raster_findings > "$TMP/fuzz.log" 2>&1; then
+        "$TMP/corpus" "$TMP/seeds" tests/fuzz/raster_regress > "$TMP/fuzz.log" 2>&1; then
     echo "FAIL: the fuzzer stopped with an error:"
     grep -E "CHECK FAILED|ERROR|SUMMARY|runtime error|Test unit written" "$TMP/fuzz.log" | head -20 | sed 's/^/    /'
     tail -30 "$TMP/fuzz.log" | sed 's/^/    /'

@@ -36,12 +36,10 @@
  *     within the arena.
  * A failed check prints what differed and aborts (libFuzzer then saves the input).
  *
- * FXR_FULL_RANGE (default 0): 1 fuzzes the whole documented range. 0 keeps out the inputs
- * of the findings listed at RF_KNOWN below, which the core does not handle yet, so that the
- * fuzzer looks for new ones; remove each once its fix has landed. The environment variable
- * FXR_KEEP_OUT overrides the choice at run time: a comma-separated list of "uv" (F1, F2),
- * "cmap" (F3), "affine" (every persp_step forced to 0: F1 only, so that the rest of the
- * range is fuzzed), or "none".
+ * Inputs that once failed are replayed by raster_fuzz.sh from tests/fuzz/raster_regress/
+ * (F1: perspective texturing with |u| x width beyond 2^15 texels, F2: tiny-area triangles
+ * with huge u differences, F3: a colour-map change lost in bin mode; fixed by the second
+ * core pass, and their unit tests are in tests/unit/test_texture_extreme.cpp).
  * FXR_SELFTEST: plants an out-of-bounds write (one byte past a colour band) after each
  * frame; raster_fuzz.sh checks that the guard check reports it.
  */
@@ -53,40 +51,6 @@
 
 #include "fixel/fixel.h"
 #include "raster_input.h"
-
-#ifndef FXR_FULL_RANGE
-#define FXR_FULL_RANGE 0
-#endif
-
-/* RF_KNOWN: findings kept out of the default build (FXR_FULL_RANGE 0). Each is reproduced by
- * a DISABLED_ test in tests/unit/test_texture_extreme.cpp.
- *   F1  textured perspective (persp_step != 0) with |u| * texture width >= 2^15 texels:
- *       fx_raster_tex.c `uu[i] * q[i]` overflows int64 from 2^17 texels (UB), and from
- *       2^15 texels P no longer fits persp_coord's 32-bit shift (wrong texels) and the MIP
- *       lambda saturates. Kept out by limiting |u| * size to 2^15 texels on every axis.
- *   F2  textured triangles of tiny area (|2A| < 128/256 px^2, where fx__grad scales n up)
- *       with u differences beyond 2^15 texels: fx_tri_setup.h `n *= 1 << lshift` overflows
- *       int64 (UB). Kept out by the same limit.
- *   F3  bin mode drops a colour-map change (fx_bind_colormap) that is not followed by a
- *       state change: fx_bind_colormap does not mark the binding for the next record, so
- *       the replay draws later triangles with the previous colour map. Kept out by a
- *       fx_set_state() after every fx_bind_colormap. */
-static int keep_uv = !FXR_FULL_RANGE;   /* F1, F2 */
-static int keep_cmap = !FXR_FULL_RANGE; /* F3 */
-static int keep_affine = 0;             /* F1 (FXR_KEEP_OUT=affine) */
-
-int LLVMFuzzerInitialize(int *argc, char ***argv);
-int LLVMFuzzerInitialize(int *argc, char ***argv)
-{
-    const char *k = getenv("FXR_KEEP_OUT");
-    (void)argc, (void)argv;
-    if (k) {
-        keep_uv = strstr(k, "uv") != NULL;
-        keep_cmap = strstr(k, "cmap") != NULL;
-        keep_affine = strstr(k, "affine") != NULL;
-    }
-    return 0;
-}
 
 /* ---- failing ------------------------------------------------------------------------- */
 
@@ -275,8 +239,6 @@ static void rd_state(rd *r, fx_state *st)
     st->alpha_test = (uint8_t)(u8(r) & 1);
     st->alpha_ref = (uint8_t)u8(r);
     st->persp_step = persp_steps[u8(r) % 6];
-    if (keep_affine)
-        st->persp_step = 0;
 }
 
 /* Screen coordinate in 1/16 px; d = frame size on that axis in pixels. */
@@ -321,11 +283,11 @@ static fx32 rd_w(rd *r)
 /* The limit fx_texture.h sets on a texture coordinate: "|u| * width must stay below 2^15
  * (repeat and mirror stay exact beyond that, modulo 2^16 texels; clamp does not)". A clamp
  * axis keeps |u| * 2^log2 < 2^15 texels, i.e. |u raw| < 2^(31 - log2); repeat and mirror
- * take any fx32 (unless keep_uv keeps findings F1, F2 out). */
+ * take any fx32. */
 static fx32 uv_limit(fx32 u, int wrap, int log2n)
 {
     int64_t lim;
-    if (wrap != FX_WRAP_CLAMP && !keep_uv)
+    if (wrap != FX_WRAP_CLAMP)
         return u;
     lim = ((int64_t)1 << (31 - log2n)) - 1;
     return u > lim ? (fx32)lim : u < -lim ? (fx32)-lim : u;
@@ -847,15 +809,13 @@ static void set_matrices(fx_pipeline *p, const mat_op *m)
 
 /* which: 0 unbind, 1 / 2 the first colour map without / with the blend table, 3 / 4 the
  * second. */
-static void bind_cmap(fx_context *ctx, const scene *s, int which, const fx_state *cur)
+static void bind_cmap(fx_context *ctx, const scene *s, int which)
 {
     if (which == 0)
         fx_bind_colormap(ctx, NULL, 0, NULL);
     else
         fx_bind_colormap(ctx, which <= 2 ? s->cmap : s->cmap2, s->cmap_rows,
                          which % 2 == 0 ? s->blend : NULL);
-    if (keep_cmap)
-        fx_set_state(ctx, cur); /* F3: makes the bin recorder write the new binding */
 }
 
 /* The vertex stage's helpers for tests and tools on the same clip-space vertices:
@@ -904,7 +864,7 @@ static void draw_pass(run *R, fx_context *ctx, fx_pipeline *p, int pipe_ok)
     int i;
     fx_set_state(ctx, &cur);
     fx_bind_texture(ctx, s->has_tex && (s->flags & RF_F_TEX_BOUND) ? &s->tex : NULL, &R->sampler);
-    bind_cmap(ctx, s, s->flags & RF_F_CMAP_BOUND ? 2 : 0, &cur);
+    bind_cmap(ctx, s, s->flags & RF_F_CMAP_BOUND ? 2 : 0);
     if (pipe_ok) {
         fx_viewport vp;
         vp.x = vp.y = 0;
@@ -927,7 +887,7 @@ static void draw_pass(run *R, fx_context *ctx, fx_pipeline *p, int pipe_ok)
                 fail("fx_bind_texture refused a valid texture and sampler");
             break;
         case RF_OP_BIND_CMAP:
-            bind_cmap(ctx, s, o->arg, &cur);
+            bind_cmap(ctx, s, o->arg);
             break;
         case RF_OP_TRI:
             fx_raster_triangle(ctx, &o->rv[0], &o->rv[1], &o->rv[2]);

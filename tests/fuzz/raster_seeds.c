@@ -7,8 +7,8 @@
  * scenes, and vertex-stage scenes (perspective and raw matrices, every draw call, clip-space
  * triangles, lines and points), with bin arenas ample and too small, and one seed per
  * specialised textured span loop.
- * fixel-raster-seeds --findings DIR writes the reproducers of the findings F1..F3 (see
- * fuzz_raster.c; committed as tests/fuzz/raster_findings/).
+ * fixel-raster-seeds --findings DIR writes the inputs of the findings F1..F3 (see
+ * fuzz_raster.c; committed as tests/fuzz/raster_regress/).
  */
 #include <stdint.h>
 #include <stdio.h>
@@ -350,9 +350,8 @@ static int write_named(const char *dir, const char *name, const wr *w)
     return fclose(f) == 0 && ok;
 }
 
-/* The findings' reproducers (tests/fuzz/raster_findings/): each fails today in
- * fuzz_raster_full (the whole documented range), and passes in fuzz_raster, which keeps the
- * findings out. */
+/* The findings' inputs (tests/fuzz/raster_regress/): each failed before the second core
+ * pass and must pass now. */
 static int write_findings(const char *dir)
 {
     wr w;

@@ -275,13 +275,13 @@ TEST(TextureExtreme, PerspectiveRepeatMirrorWithinTheLimit) {
 // F1 (fx_raster_tex.c: `uu[i] * q[i]` overflows; persp_coord and chunk_lambda beyond 2^15
 // texels). Beyond the limit the header still promises repeat and mirror exact modulo 2^16
 // texels. Today: UBSan "signed integer overflow" in the san build, wrong texels in -O2.
-TEST(TextureExtreme, DISABLED_PerspectiveRepeatMirrorExactModuloThePeriod) {
+TEST(TextureExtreme, PerspectiveRepeatMirrorExactModuloThePeriod) {
     exact_modulo_period({1, 2, 4, 8, 16}, [](int) { return 16380; });
     exact_modulo_period({1, 2, 4, 8, 16}, [](int) { return -16380; });
 }
 
 // F1, the smallest case of the brief: u = 10000 on a 16-texel texture at persp_step 8.
-TEST(TextureExtreme, DISABLED_PerspectiveU10000On16Texels) {
+TEST(TextureExtreme, PerspectiveU10000On16Texels) {
     Tex tex(FX_TEX_RGB565, 4, 4, 1, code565);
     fx_sampler s = sampler(FX_WRAP_REPEAT, FX_WRAP_REPEAT, FX_FILTER_NEAREST);
     fx_state st = tex_state(8);
@@ -294,7 +294,7 @@ TEST(TextureExtreme, DISABLED_PerspectiveU10000On16Texels) {
 
 // F1 without undefined behaviour: |u| * width = 48000 texels (between 2^15 and 2^17), where
 // persp_coord's `(uint64_t)p << 32` loses P's high bits: wrong texels in every build.
-TEST(TextureExtreme, DISABLED_PerspectiveBeyond2To15TexelsKeepsTheTexels) {
+TEST(TextureExtreme, PerspectiveBeyond2To15TexelsKeepsTheTexels) {
     Tex tex(FX_TEX_RGB565, 4, 4, 1, code565);
     fx_sampler s = sampler(FX_WRAP_REPEAT, FX_WRAP_MIRROR, FX_FILTER_NEAREST);
     for (int step : {1, 8}) {
@@ -310,7 +310,7 @@ TEST(TextureExtreme, DISABLED_PerspectiveBeyond2To15TexelsKeepsTheTexels) {
 // F2 (fx_tri_setup.h fx__grad `n *= (int64_t)1 << r->lshift`): a diagonal sliver of doubled
 // area 1/256 px^2 with u = -32768.0 at one vertex (-2^25 texels on 1024: repeat takes it,
 // exact modulo 2^16 texels, i.e. the same as u = 0). Today: UBSan "signed integer overflow".
-TEST(TextureExtreme, DISABLED_TinyAreaSliverWithHugeU) {
+TEST(TextureExtreme, TinyAreaSliverWithHugeU) {
     Tex tex(FX_TEX_RGB565, 10, 2, 1, code565);
     fx_sampler s = sampler(FX_WRAP_REPEAT, FX_WRAP_REPEAT, FX_FILTER_NEAREST);
     for (int step : {0, 8}) {
@@ -410,7 +410,7 @@ TEST(TextureExtreme, BinModeColormapChangeWithAStateChange) {
     EXPECT_EQ(full.px, bin.px);
 }
 
-TEST(TextureExtreme, DISABLED_BinModeKeepsAColormapChange) {
+TEST(TextureExtreme, BinModeKeepsAColormapChange) {
     PaletteScene ps;
     Tex tex(FX_TEX_I8, 3, 3, 1, [](int, int x, int y) { return (unsigned)(x * 8 + y * 3); });
     Frame full = colormap_frame(ps, tex, 0, H, false);
@@ -513,7 +513,7 @@ TEST(TextureExtreme, EveryFieldAtItsLimitsWithAConstantTexture) {
 
 // F1, F2: the same with u, v anywhere in fx32 on repeat and mirror axes (documented: exact
 // modulo 2^16 texels). Today: UBSan reports in the san build.
-TEST(TextureExtreme, DISABLED_EveryFieldAtItsLimitsFullRange) {
+TEST(TextureExtreme, EveryFieldAtItsLimitsFullRange) {
     every_field_at_its_limits({true});
 }
 

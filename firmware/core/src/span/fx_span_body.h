@@ -350,8 +350,8 @@ static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, uint32_t U, uint32_t V,
     for (i = 0; i < 4; i++) {
         const uint32_t gp = i & 1 ? (i & 2 ? S->gy[FX_AV] : S->gx[FX_AV]) : (i & 2 ? S->gy[FX_AU] : S->gx[FX_AU]);
         const uint32_t gq = i & 2 ? S->gy[FX_AQ] : S->gx[FX_AQ];
-        const int32_t t = (int32_t)gp - (int32_t)(fx__smul((int32_t)(i & 1 ? V : U), (int32_t)gq) >> 30);
-        d[i] = (int32_t)fx__unpersp_s((uint32_t)t, rn, s);
+        const uint32_t t = gp - (uint32_t)(fx__smul((int32_t)(i & 1 ? V : U), (int32_t)gq) >> 30);
+        d[i] = (int32_t)fx__unpersp_s(t, rn, s);
     }
     return fx__tex_lambda32(d[0], d[1], d[2], d[3]);
 }
