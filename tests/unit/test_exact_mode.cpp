@@ -223,13 +223,10 @@ TexelCheck texel_check(int persp_step, uint64_t seed) {
                 int tx = got & 255, ty = got >> 8;
                 // distance (mod 256) from the reference point to the sampled texel's square
                 auto dist = [](double c, int t) {
-                    double f = c - 256 * std::floor(c / 256);  // 0 .. 256
-                    double d = 0;
-                    if (f < t)
-                        d = t - f;
-                    else if (f >= t + 1)
-                        d = f - (t + 1);
-                    return std::min(d, 256 - d);
+                    double f = c - 256 * std::floor(c / 256), best = 1e9;  // 0 .. 256
+                    for (int lo = t - 256; lo <= t + 256; lo += 256)
+                        best = std::min(best, f < lo ? lo - f : f >= lo + 1 ? f - (lo + 1) : 0.0);
+                    return best;
                 };
                 double d = std::max(dist(U, tx), dist(Vv, ty));
                 c.worst = std::max(c.worst, d);

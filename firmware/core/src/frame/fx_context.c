@@ -158,6 +158,8 @@ uint32_t fx__state_key(const fx_context *ctx)
         key |= FX_K_ALPHA;
     if (FX_CONFIG_PERSPECTIVE && st->perspective && st->persp_step && !flat && !replace)
         key |= FX_K_PCOL;
+    if ((key & FX_K_CHUNK) && st->persp_step == 1)
+        key |= FX_K_EXACT;
     return key;
 }
 

@@ -18,10 +18,9 @@ const uint8_t fx__clz8[256] = {
     0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
 #endif
 
-#if !FX_HAVE_DIV64
-
-/* round(2^16 / x) - 2^16 for x the middle of [(256 + i) / 512, (257 + i) / 512). */
-static const uint16_t fx_recip_table[256] = {
+/* round(2^16 / x) - 2^16 for x the middle of [(256 + i) / 512, (257 + i) / 512): the first
+ * guess of both reciprocals. */
+const uint16_t fx__recip_table[256] = {
 65280, 64772, 64268, 63768, 63272, 62779, 62290, 61805, 61324, 60846, 60372, 59901,
 59434, 58970, 58510, 58053, 57600, 57149, 56702, 56259, 55818, 55381, 54947, 54516,
 54088, 53663, 53241, 52822, 52406, 51993, 51582, 51175, 50771, 50369, 49970, 49574,
@@ -45,18 +44,29 @@ static const uint16_t fx_recip_table[256] = {
 2046, 1910, 1775, 1640, 1506, 1372, 1239, 1106, 974, 843, 712, 581,
 451, 322, 193, 64};
 
+#if !FX_HAVE_DIV64
+
+
 uint32_t fx__recip32(uint32_t d)
 {
-    /* y approximates 2^31 / x in Q31 for x = d / 2^32 in [1/2, 1) */
-    uint32_t y = ((uint32_t)fx_recip_table[(d >> 23) & 0xFFu] + 65536u) << 15;
+    /* y approximates 2^63 / d = 2^31 / x for x = d / 2^32 in [1/2, 1): the table (9 bits),
+     * one Newton step on the top 16 bits of d (16 x 16-bit products: about 16 bits), one on
+     * the exact remainder (about 30 bits), then the correction to the floor */
+    const uint32_t dh = d >> 16;                                        /* 2^15 .. 2^16 - 1 */
+    uint32_t yh = (uint32_t)fx__recip_table[(d >> 23) & 0xFFu] + 65536u; /* 2^32 / dh, 9 bits */
+    uint32_t y;
     uint64_t p;
-    int i;
-    for (i = 0; i < 2; i++) {
-        uint32_t t = fx__umulhi(d, y);        /* x y in Q31, about 2^31 */
-        uint64_t n = fx__umul(y, 0u - t);     /* y (2 - x y): Q62 */
-        uint32_t hi = (uint32_t)(n >> 32);
-        y = hi >= 0x80000000u ? 0xFFFFFFFFu : (hi << 1) | ((uint32_t)n >> 31);
-    }
+    int64_t err;
+    int32_t e;
+    /* y' = y + y (1 - x y), 1 - x y = e1 / 2^32 with |e1| < 2^22.2 (the table's 1/1024) */
+    const int32_t e1 = (int32_t)(0u - dh * yh);
+    yh += (uint32_t)(((int32_t)(yh >> 1) * (e1 >> 8)) >> 23);
+    y = yh >= 0x20000u ? 0xFFFFFFFFu : yh << 15;
+    /* y' = y + y (2^63 - d y) / 2^63, with the remainder exact */
+    p = fx__umul(d, y);
+    err = (int64_t)(((uint64_t)1 << 63) - p);                           /* |err| < 2^49 */
+    e = (int32_t)fx__sar64(err, 17);
+    y += (uint32_t)(int32_t)fx__sar64(fx__smul(e, (int32_t)(y >> 1)), 45);
     /* exact floor: y d <= 2^63 < (y + 1) d, clamped to 2^32 - 1 */
     p = fx__umul(d, y);
     while (p > ((uint64_t)1 << 63)) {
@@ -69,9 +79,5 @@ uint32_t fx__recip32(uint32_t d)
     }
     return y;
 }
-
-#elif !FX_ARCH_ARMV6M
-
-typedef int fx_arith_uses_the_divide_instruction; /* an empty unit is not C99 */
 
 #endif

@@ -133,6 +133,45 @@ static FX_INLINE uint32_t fx__recip_norm(uint32_t v, int *s)
     return fx__recip32(v << n);
 }
 
+/* The first guesses of the reciprocals (fx_arith.c). */
+extern const uint16_t fx__recip_table[256];
+
+/* a * m for m <= 2^16: two 32 x 32 -> 32 multiplies of 16-bit halves (exact). */
+static FX_INLINE uint64_t fx__umul16(uint32_t a, uint32_t m)
+{
+#if FX_MUL_HALVES
+    const uint32_t h = (a >> 16) * m, l = (a & 0xFFFFu) * m; /* each < 2^32 */
+    const uint32_t lo = l + (h << 16);
+    return ((uint64_t)((h >> 16) + (lo < l)) << 32) | lo;
+#else
+    return (uint64_t)a * m;
+#endif
+}
+
+/* A reciprocal of q >= 1 to about 2^-16 (relative): 1/q ~ m 2^(s - 47) with m in
+ * [2^15, 2^16] — the table and one Newton step on the top 16 bits, 16 x 16-bit products
+ * only, the same computation on every core (no divide instruction: every core agrees).
+ * The perspective divides use it: a chunk's values need no more (fx_span_body.h). */
+static FX_INLINE uint32_t fx__recip16(uint32_t q, int *s)
+{
+    const int n = fx__clz32(q);
+    const uint32_t d = q << n, dh = d >> 16;
+    uint32_t y = (uint32_t)fx__recip_table[(d >> 23) & 0xFFu] + 65536u; /* 2^32 / dh, 9 bits */
+    const int32_t e = (int32_t)(0u - dh * y);                            /* |e| < 2^22.2 */
+    y += (uint32_t)(((int32_t)(y >> 1) * (e >> 8)) >> 23);                /* 16 bits */
+    *s = n;
+    return (y + 1) >> 1;
+}
+
+/* P 2^30 / q rounded, from fx__recip16 (m, s): P m 2^(s - 17), modulo 2^32. */
+static FX_INLINE uint32_t fx__div16(uint32_t P, uint32_t m, int s)
+{
+    const uint64_t p = fx__umul16(P, m);
+    if (s >= 17)
+        return (uint32_t)p << (s - 17);
+    return fx__shr64_lo(p + ((uint64_t)1 << (16 - s)), 17 - s);
+}
+
 /* P 2^30 / v from the reciprocal of v in floating form (fx__recip_norm: 1/v =
  * rn 2^(s - 63)), rounded to nearest, modulo 2^32 (the perspective divides, q = 2^30 wmin
  * / w): within 1/2 + X 2^-31 of the exact quotient X, so exact when X is an integer below

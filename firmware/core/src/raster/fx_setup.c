@@ -132,12 +132,20 @@ static void channel_planes(fx_span *S, fx_tri *T, uint32_t key, const fx_raster_
 }
 
 #if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
-/* q = 2^30 wmin / w rounded, 0 < wmin <= w: via the reciprocal of w (2^30 for w = wmin). */
-static uint32_t qof(fx32 wmin, fx32 w)
+/* q = 2^30 wmin / w, 0 < wmin <= w: exact in exact mode, else to 2^-16 (fx__recip16, as
+ * the perspective divides of the span loops). */
+static uint32_t qof(uint32_t key, fx32 wmin, fx32 w)
 {
     int s;
-    const uint32_t rn = fx__recip_norm((uint32_t)w, &s);
-    return fx__div_recip((uint32_t)wmin, rn, s);
+    uint32_t q;
+    if (key & FX_K_EXACT) {
+        const uint32_t rn = fx__recip_norm((uint32_t)w, &s);
+        q = fx__div_recip((uint32_t)wmin, rn, s);
+    } else {
+        const uint32_t m = fx__recip16((uint32_t)w, &s);
+        q = fx__div16((uint32_t)wmin, m, s);
+    }
+    return q > (1u << 30) ? 1u << 30 : q;
 }
 #endif
 
@@ -235,7 +243,7 @@ void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_rast
                 wmin = 1;
             S.wmin = wmin;
             for (i = 0; i < 3; i++)
-                q[i] = (int32_t)qof(wmin, v[i]->w < wmin ? wmin : v[i]->w);
+                q[i] = (int32_t)qof(key, wmin, v[i]->w < wmin ? wmin : v[i]->w);
             plane(&S, &T, FX_AQ, q[0], q[1], q[2], 0, 0, q[2]);
         } else
 #endif

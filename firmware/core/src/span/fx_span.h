@@ -48,12 +48,13 @@
 #define FX_K_PUV (1u << 25)         /* u, v perspective-correct */
 #define FX_K_INDEXED (1u << 26)     /* I8 target, I8/I4 texture shaded by the colour map */
 #define FX_K_REF (1u << 27)         /* sampler->reference: the reference sampler per pixel */
+#define FX_K_EXACT (1u << 28)       /* persp_step 1: the exact reciprocal (else 16 bits) */
 #define FX_K_CHUNK (FX_K_PCOL | FX_K_WBUF | FX_K_PUV) /* divides per chunk */
 
 /* What points and lines leave out of their key: they are untextured and affine. */
 #define FX_K_POINT_DROPS                                                                            \
-    (FX_K_CHUNK | FX_K_TEX | (7u << FX_K_TFMT_SHIFT) | (7u << FX_K_FILTER_SHIFT) | (3u << FX_K_ENV_SHIFT) | \
-     FX_K_ATEST | FX_K_REPEAT | FX_K_INDEXED | FX_K_REF)
+    (FX_K_CHUNK | FX_K_EXACT | FX_K_TEX | (7u << FX_K_TFMT_SHIFT) | (7u << FX_K_FILTER_SHIFT) |           \
+     (3u << FX_K_ENV_SHIFT) | FX_K_ATEST | FX_K_REPEAT | FX_K_INDEXED | FX_K_REF)
 
 #define FX_K_DFUNC(f) ((uint32_t)(f) << FX_K_DFUNC_SHIFT)
 #define FX_K_BLEND(b) ((uint32_t)(b) << FX_K_BLEND_SHIFT)

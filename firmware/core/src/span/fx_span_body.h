@@ -168,15 +168,45 @@ static FX_INLINE void fx__frag_plain(const fx_context *ctx, uint32_t key, uint8_
 #if FX_CONFIG_TEXTURE
 /* One textured fragment that passed the depth test; returns 0 when the alpha test drops
  * it (no depth write then). */
-static FX_INLINE int fx__frag_tex(const fx_span *S, const fx_tview *tv, uint32_t key, uint8_t *p,
-                                  int x, int y, const fx_px *v, int32_t lod)
+/* The specialised texel path: RGB565 texels, nearest, level 0 (fetched raw). */
+#define FX__TEX565N(key) \
+    (!((key) & (FX_K_REF | FX_K_INDEXED)) && FX__TFMT(key) == FX_TEX_RGB565 && FX__FILTER(key) == FX_FILTER_NEAREST)
+
+/* The texel at (u, v) for the shading pass: the raw RGB565 word on the specialised path,
+ * else the sampler's RGBA as r | g << 8 | b << 16 | a << 24. */
+static FX_INLINE uint32_t fx__texel(const fx_span *S, const fx_tview *tv, uint32_t key, uint32_t u,
+                                    uint32_t v, int32_t lod)
+{
+    if (FX__TEX565N(key)) {
+        const int lw = tv->lw, lh = tv->lh;
+        int tx = (int32_t)u >> 16, ty = (int32_t)v >> 16;
+        if (key & FX_K_REPEAT) {
+            tx &= (1 << lw) - 1;
+            ty &= (1 << lh) - 1;
+        } else {
+            tx = fx__tex_wrap(tv->wrap_u, tx, lw);
+            ty = fx__tex_wrap(tv->wrap_v, ty, lh);
+        }
+        return fx__tex_u16(tv->texels + 2 * (((size_t)ty << lw) + (size_t)tx));
+    } else {
+        uint8_t t[4];
+        fx_texture_sample_texel(S->ctx->tex, S->ctx->sampler, u, v, lod, t);
+        return (uint32_t)t[0] | (uint32_t)t[1] << 8 | (uint32_t)t[2] << 16 | (uint32_t)t[3] << 24;
+    }
+}
+
+/* One textured fragment that passed the depth test, from its texel (fx__texel); returns 0
+ * when the alpha test drops it (no depth write then). */
+static FX_INLINE int fx__frag_tex(const fx_span *S, uint32_t key, uint8_t *p, int x, int y,
+                                  const fx_px *v, uint32_t texel, int32_t lod)
 {
     const fx_context *ctx = S->ctx;
-    const fx_texture *tex = ctx->tex;
     const unsigned env = FX__ENV(key);
+    const uint32_t fmt = FX__FMT(key);
     unsigned c[4];
     if (key & FX_K_INDEXED) {
         /* palette-aware shading: the texel index through the colour map and blend table */
+        const fx_texture *tex = ctx->tex;
         const int l = fx__tex_level_for(tex, FX__FILTER(key), lod);
         const int lw = fx__tex_lw(tex, l), lh = fx__tex_lh(tex, l);
         const int tx = fx__tex_wrap(ctx->sampler->wrap_u, (int32_t)v->u >> (16 + l), lw);
@@ -194,39 +224,25 @@ static FX_INLINE int fx__frag_tex(const fx_span *S, const fx_tview *tv, uint32_t
         *p = (uint8_t)o;
         return 1;
     }
-    if (!(key & FX_K_REF) && FX__TFMT(key) == FX_TEX_RGB565 && FX__FILTER(key) == FX_FILTER_NEAREST) {
-        /* the specialised texel: RGB565, nearest on level 0 */
-        const int lw = tv->lw, lh = tv->lh;
-        int tx = (int32_t)v->u >> 16, ty = (int32_t)v->v >> 16;
-        unsigned t;
-        if (key & FX_K_REPEAT) {
-            tx &= (1 << lw) - 1;
-            ty &= (1 << lh) - 1;
-        } else {
-            tx = fx__tex_wrap(tv->wrap_u, tx, lw);
-            ty = fx__tex_wrap(tv->wrap_v, ty, lh);
-        }
-        t = fx__tex_u16(tv->texels + 2 * (((size_t)ty << lw) + (size_t)tx));
-        c[0] = fx__tex_rep5(t >> 11);
-        c[1] = (((t >> 5) & 63u) << 2) | ((t >> 9) & 3u);
-        c[2] = fx__tex_rep5(t & 31u);
+    if (FX__TEX565N(key) && env == FX_TEXENV_MODULATE && !FX__BLEND(key) &&
+        !(key & (FX_K_DITHER | FX_K_ATEST)) && (fmt == FX_FMT_RGB565_LE || fmt == FX_FMT_RGB565_BE)) {
+        /* round(t c / 255) = ((t c + 128) 257) >> 16 exactly, and t 257 comes from a table
+         * of the replicated 5/6-bit texel channels: three multiplies, then the top bits */
+        const unsigned o = (((fx__tex_rep5x257[texel >> 11] * (v->r >> 23) + 32896u) >> 19) << 11) |
+                           (((fx__tex_rep6x257[(texel >> 5) & 63u] * (v->g >> 23) + 32896u) >> 18) << 5) |
+                           ((fx__tex_rep5x257[texel & 31u] * (v->b >> 23) + 32896u) >> 19);
+        *(uint16_t *)(void *)p = (uint16_t)(fmt == FX_FMT_RGB565_BE ? fx__bswap16(o) : o);
+        return 1;
+    }
+    if (FX__TEX565N(key)) {
+        c[0] = fx__tex_rep5(texel >> 11);
+        c[1] = (((texel >> 5) & 63u) << 2) | ((texel >> 9) & 3u);
+        c[2] = fx__tex_rep5(texel & 31u);
         c[3] = 255;
     } else {
-        uint8_t t[4];
-        fx_texture_sample_texel(tex, ctx->sampler, v->u, v->v, lod, t);
-        c[0] = t[0], c[1] = t[1], c[2] = t[2], c[3] = t[3];
+        c[0] = texel & 255u, c[1] = (texel >> 8) & 255u, c[2] = (texel >> 16) & 255u, c[3] = texel >> 24;
     }
     if (env == FX_TEXENV_MODULATE) {
-        const uint32_t fmt = FX__FMT(key);
-        if (!FX__BLEND(key) && !(key & (FX_K_DITHER | FX_K_ATEST)) &&
-            (fmt == FX_FMT_RGB565_LE || fmt == FX_FMT_RGB565_BE)) {
-            /* round(t c / 255) = ((t c + 128) 257) >> 16 exactly; then its top bits */
-            const unsigned o = ((((c[0] * (v->r >> 23) + 128u) * 257u) >> 19) << 11) |
-                               ((((c[1] * (v->g >> 23) + 128u) * 257u) >> 18) << 5) |
-                               (((c[2] * (v->b >> 23) + 128u) * 257u) >> 19);
-            *(uint16_t *)(void *)p = (uint16_t)(fmt == FX_FMT_RGB565_BE ? fx__bswap16(o) : o);
-            return 1;
-        }
         c[0] = fx__div255(c[0] * (v->r >> 23));
         c[1] = fx__div255(c[1] * (v->g >> 23));
         c[2] = fx__div255(c[2] * (v->b >> 23));
@@ -249,19 +265,65 @@ static FX_INLINE int fx__frag_tex(const fx_span *S, const fx_tview *tv, uint32_t
 
 /* n pixels from (x, y) rightwards: p, d their colour and depth addresses, v the values at
  * the first, s the per-pixel steps. */
+/* n pixels from (x, y) rightwards: p, d their colour and depth addresses, v the values at
+ * the first, s the per-pixel steps. Textured runs go in blocks of up to FX__TBLOCK pixels,
+ * the texels of a block fetched first (u, v and the texture in registers), then shaded
+ * (depth, colour and the stores in registers): two small loops instead of one whose state
+ * does not fit the registers. */
+#define FX__TBLOCK 16
 static FX_INLINE void fx__run(const fx_span *S, const fx_tview *tv, uint32_t key, uint8_t *p,
-                              uint16_t *d, int n, int x, int y, fx_px v, const fx_px s, int32_t lod)
+                              uint16_t *d, int n, int x, int y, fx_px *vp, const fx_px *sp, int32_t lod)
 {
     const int bpp = fx__bpp(key);
+    const fx_px s = *sp;
+    fx_px v = *vp;
     int i;
     (void)lod, (void)S, (void)tv;
+#if FX_CONFIG_TEXTURE
+    if ((key & FX_K_TEX) && !(key & FX_K_INDEXED)) {
+        uint32_t tb[FX__TBLOCK];
+        while (n > 0) {
+            const int m = n < FX__TBLOCK ? n : FX__TBLOCK;
+            for (i = 0; i < m; i++) {
+                tb[i] = fx__texel(S, tv, key, v.u, v.v, lod);
+                v.u += s.u;
+                v.v += s.v;
+            }
+            for (i = 0; i < m; i++) {
+                if (key & FX_K_DEPTH) {
+                    const unsigned zz = v.z >> 15;
+                    if (fx__depth_pass(key, zz, d[i]) && fx__frag_tex(S, key, p, x + i, y, &v, tb[i], lod) &&
+                        (key & FX_K_DWRITE))
+                        d[i] = (uint16_t)zz;
+                    v.z += s.z;
+                } else {
+                    (void)fx__frag_tex(S, key, p, x + i, y, &v, tb[i], lod);
+                }
+                p += bpp;
+                if (FX__USE_RGB(key)) {
+                    v.r += s.r;
+                    v.g += s.g;
+                    v.b += s.b;
+                }
+                if (FX__USE_A(key))
+                    v.a += s.a;
+            }
+            if (FX__USE_Z(key))
+                d += m;
+            x += m;
+            n -= m;
+        }
+        *vp = v;
+        return;
+    }
+#endif
     for (i = 0; i < n; i++) {
         if (key & FX_K_DEPTH) {
             const unsigned zz = v.z >> 15;
             if (!fx__depth_pass(key, zz, d[i]))
                 goto next;
 #if FX_CONFIG_TEXTURE
-            if ((key & FX_K_TEX) && !fx__frag_tex(S, tv, key, p, x + i, y, &v, lod))
+            if ((key & FX_K_TEX) && !fx__frag_tex(S, key, p, x + i, y, &v, 0, lod))
                 goto next;
 #endif
             if (!(key & FX_K_TEX))
@@ -271,7 +333,7 @@ static FX_INLINE void fx__run(const fx_span *S, const fx_tview *tv, uint32_t key
         } else {
 #if FX_CONFIG_TEXTURE
             if (key & FX_K_TEX)
-                (void)fx__frag_tex(S, tv, key, p, x + i, y, &v, lod);
+                (void)fx__frag_tex(S, key, p, x + i, y, &v, 0, lod);
             else
 #endif
                 fx__frag_plain(S->ctx, key, p, x + i, y, v.r, v.g, v.b, v.a);
@@ -292,36 +354,42 @@ static FX_INLINE void fx__run(const fx_span *S, const fx_tview *tv, uint32_t key
             v.v += s.v;
         }
     }
+    *vp = v;
 }
 
 #if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
-/* P 2^30 / q for the premultiplied value P (unsigned, or signed: _s) and a reciprocal of
- * q in floating form (fx__recip_norm: 1/q = rn 2^(s - 63)), rounded. */
-static FX_INLINE uint32_t fx__unpersp(uint32_t P, uint32_t rn, int s)
+/* The reciprocal of q for the perspective divides: exact in exact mode (persp_step 1,
+ * FX_K_EXACT: fx__recip_norm), else to 2^-16 (fx__recip16, several times cheaper on cores
+ * without a 64-bit multiply; a chunk's values need no more). The key is in scope. */
+#define FX__PRECIP(q, s) ((key & FX_K_EXACT) ? fx__recip_norm(q, s) : fx__recip16(q, s))
+
+/* P 2^30 / q for the premultiplied value P (unsigned, or signed: _s) and the reciprocal
+ * of q from FX__PRECIP, rounded. */
+static FX_INLINE uint32_t fx__unpersp(uint32_t key, uint32_t P, uint32_t rn, int s)
 {
-    return fx__div_recip(P, rn, s);
+    return (key & FX_K_EXACT) ? fx__div_recip(P, rn, s) : fx__div16(P, rn, s);
 }
-static FX_INLINE uint32_t fx__unpersp_s(uint32_t P, uint32_t rn, int s)
+static FX_INLINE uint32_t fx__unpersp_s(uint32_t key, uint32_t P, uint32_t rn, int s)
 {
     const int neg = (int32_t)P < 0;
-    const uint32_t m = fx__unpersp(neg ? 0u - P : P, rn, s);
+    const uint32_t m = fx__unpersp(key, neg ? 0u - P : P, rn, s);
     return neg ? 0u - m : m;
 }
 
 /* Colour from its premultiplied value (below 2^31; rounding may take it just under 0),
  * clamped to the channel range, bias included. */
-static FX_INLINE uint32_t fx__uncol(uint32_t P, uint32_t rn, int s)
+static FX_INLINE uint32_t fx__uncol(uint32_t key, uint32_t P, uint32_t rn, int s)
 {
-    const uint32_t c = (int32_t)P < 0 ? 0u : fx__unpersp(P, rn, s);
+    const uint32_t c = (int32_t)P < 0 ? 0u : fx__unpersp(key, P, rn, s);
     return (c > (255u << 23) ? (255u << 23) : c) + (1u << 22);
 }
 
 /* The w-buffer depth (Q16.15 plus 1/2) for q. */
-static FX_INLINE uint32_t fx__wdepth(const fx_span *S, uint32_t rn, int s)
+static FX_INLINE uint32_t fx__wdepth(const fx_span *S, uint32_t key, uint32_t rn, int s)
 {
     const fx_context *ctx = S->ctx;
     /* w = wmin 2^30 / q, then (w - near) / (far - near) of 65535, clamped */
-    uint32_t w = fx__unpersp((uint32_t)S->wmin, rn, s), wd, z;
+    uint32_t w = fx__unpersp(key, (uint32_t)S->wmin, rn, s), wd, z;
     if ((int32_t)w < 0)
         w = 0x7FFFFFFFu;
     wd = (int32_t)w <= ctx->wnear ? 0u : w - (uint32_t)ctx->wnear;
@@ -343,7 +411,8 @@ static FX_INLINE uint32_t fx__chunk_step(uint32_t a, uint32_t b, int k, int shif
 
 /* lambda (Q8.8) at the start of a chunk of a perspective triangle, from the exact
  * derivatives dU/dx = (Pu_x - U q_x / 2^30) 2^30 / q (and y, V), 32-bit products. */
-static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, uint32_t U, uint32_t V, uint32_t rn, int s)
+static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, uint32_t key, uint32_t U, uint32_t V, uint32_t rn,
+                                       int s)
 {
     int32_t d[4];
     int i;
@@ -351,7 +420,7 @@ static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, uint32_t U, uint32_t V,
         const uint32_t gp = i & 1 ? (i & 2 ? S->gy[FX_AV] : S->gx[FX_AV]) : (i & 2 ? S->gy[FX_AU] : S->gx[FX_AU]);
         const uint32_t gq = i & 2 ? S->gy[FX_AQ] : S->gx[FX_AQ];
         const uint32_t t = gp - (uint32_t)(fx__smul((int32_t)(i & 1 ? V : U), (int32_t)gq) >> 30);
-        d[i] = (int32_t)fx__unpersp_s(t, rn, s);
+        d[i] = (int32_t)fx__unpersp_s(key, t, rn, s);
     }
     return fx__tex_lambda32(d[0], d[1], d[2], d[3]);
 }
@@ -364,31 +433,29 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
 {
 #if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
     if (key & FX_K_CHUNK) {
-        const int shift = S->persp_shift, bpp = FX__FMT(key) == FX_FMT_MONO1_PAGE ? 1 : fx__bpp(key);
+        const int shift = S->persp_shift, bpp = fx__bpp(key);
         const uint32_t gq = S->gx[FX_AQ];
-        fx_px P = v, c = v, s = g;
+        fx_px P = v, s = g; /* the premultiplied values at the current pixel; the run's steps */
         int32_t lod = S->lod;
         int sh;
-        uint32_t rn = fx__recip_norm(q ? q : 1u, &sh);
-        /* the exact values at the first pixel */
+        uint32_t rn = FX__PRECIP(q ? q : 1u, &sh);
+        /* v: the values the runs step; the perspective ones exact at the first pixel */
         if (key & FX_K_PCOL) {
-            c.r = fx__uncol(P.r, rn, sh);
-            c.g = fx__uncol(P.g, rn, sh);
-            c.b = fx__uncol(P.b, rn, sh);
+            v.r = fx__uncol(key, P.r, rn, sh);
+            v.g = fx__uncol(key, P.g, rn, sh);
+            v.b = fx__uncol(key, P.b, rn, sh);
             if (FX__USE_A(key))
-                c.a = fx__uncol(P.a, rn, sh);
+                v.a = fx__uncol(key, P.a, rn, sh);
         }
         if (key & FX_K_PUV) {
-            c.u = fx__unpersp_s(P.u, rn, sh);
-            c.v = fx__unpersp_s(P.v, rn, sh);
+            v.u = fx__unpersp_s(key, P.u, rn, sh);
+            v.v = fx__unpersp_s(key, P.v, rn, sh);
         }
         if (key & FX_K_WBUF)
-            c.z = fx__wdepth(S, rn, sh);
-        while (n > 0) {
+            v.z = fx__wdepth(S, key, rn, sh);
+        for (;;) {
             int len = n > (1 << shift) ? 1 << shift : n, k;
-            uint32_t q1, rn1;
-            int sh1;
-            fx_px c1 = c;
+            fx_px e = v; /* the end sample of the chunk */
             if (key & FX_K_WBUF) {
                 /* shorter runs while 1/w changes fast: bounds the linear depth's error */
                 while (len > 1) {
@@ -400,68 +467,59 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
             }
             k = len < n ? len : len - 1; /* the last sample stays inside the span */
             if ((key & FX_K_PUV) && FX__FILTER(key) >= FX_FILTER_NEAREST_MIPMAP_NEAREST)
-                lod = fx__chunk_lod(S, c.u, c.v, rn, sh);
+                lod = fx__chunk_lod(S, key, v.u, v.v, rn, sh);
             if (k) {
-                q1 = q + (uint32_t)k * gq;
-                rn1 = fx__recip_norm(q1 ? q1 : 1u, &sh1);
+                q += (uint32_t)k * gq;
+                rn = FX__PRECIP(q ? q : 1u, &sh);
                 if (key & FX_K_PCOL) {
-                    c1.r = fx__uncol(P.r + (uint32_t)k * g.r, rn1, sh1);
-                    c1.g = fx__uncol(P.g + (uint32_t)k * g.g, rn1, sh1);
-                    c1.b = fx__uncol(P.b + (uint32_t)k * g.b, rn1, sh1);
-                    s.r = fx__chunk_step(c.r, c1.r, k, shift);
-                    s.g = fx__chunk_step(c.g, c1.g, k, shift);
-                    s.b = fx__chunk_step(c.b, c1.b, k, shift);
+                    P.r += (uint32_t)k * g.r, P.g += (uint32_t)k * g.g, P.b += (uint32_t)k * g.b;
+                    e.r = fx__uncol(key, P.r, rn, sh);
+                    e.g = fx__uncol(key, P.g, rn, sh);
+                    e.b = fx__uncol(key, P.b, rn, sh);
+                    s.r = fx__chunk_step(v.r, e.r, k, shift);
+                    s.g = fx__chunk_step(v.g, e.g, k, shift);
+                    s.b = fx__chunk_step(v.b, e.b, k, shift);
                     if (FX__USE_A(key)) {
-                        c1.a = fx__uncol(P.a + (uint32_t)k * g.a, rn1, sh1);
-                        s.a = fx__chunk_step(c.a, c1.a, k, shift);
+                        P.a += (uint32_t)k * g.a;
+                        e.a = fx__uncol(key, P.a, rn, sh);
+                        s.a = fx__chunk_step(v.a, e.a, k, shift);
                     }
                 }
                 if (key & FX_K_PUV) {
-                    c1.u = fx__unpersp_s(P.u + (uint32_t)k * g.u, rn1, sh1);
-                    c1.v = fx__unpersp_s(P.v + (uint32_t)k * g.v, rn1, sh1);
-                    s.u = fx__chunk_step(c.u, c1.u, k, shift);
-                    s.v = fx__chunk_step(c.v, c1.v, k, shift);
+                    P.u += (uint32_t)k * g.u, P.v += (uint32_t)k * g.v;
+                    e.u = fx__unpersp_s(key, P.u, rn, sh);
+                    e.v = fx__unpersp_s(key, P.v, rn, sh);
+                    s.u = fx__chunk_step(v.u, e.u, k, shift);
+                    s.v = fx__chunk_step(v.v, e.v, k, shift);
                 }
                 if (key & FX_K_WBUF) {
-                    c1.z = fx__wdepth(S, rn1, sh1);
-                    s.z = fx__chunk_step(c.z, c1.z, k, shift);
+                    e.z = fx__wdepth(S, key, rn, sh);
+                    s.z = fx__chunk_step(v.z, e.z, k, shift);
                 }
-            } else {
-                q1 = q, rn1 = rn, sh1 = sh;
             }
-            fx__run(S, tv, key, p, d, len, x, y, c, s, lod);
+            fx__run(S, tv, key, p, d, len, x, y, &v, &s, lod); /* steps v by len pixels */
             if (len == n)
                 return;
-            /* the next chunk starts at this one's end sample (k == len here) */
+            /* k == len: the next chunk starts at this one's end sample */
+            if (key & FX_K_PCOL) {
+                v.r = e.r, v.g = e.g, v.b = e.b;
+                if (FX__USE_A(key))
+                    v.a = e.a;
+            }
+            if (key & FX_K_PUV)
+                v.u = e.u, v.v = e.v;
+            if (key & FX_K_WBUF)
+                v.z = e.z;
             p += len * bpp;
             if (FX__USE_Z(key))
                 d += len;
             x += len;
             n -= len;
-            q = q1, rn = rn1, sh = sh1;
-            P.r += (uint32_t)len * g.r, P.g += (uint32_t)len * g.g, P.b += (uint32_t)len * g.b;
-            P.a += (uint32_t)len * g.a, P.u += (uint32_t)len * g.u, P.v += (uint32_t)len * g.v;
-            /* affine attributes step on; perspective ones take the end sample */
-            c.z = (key & FX_K_WBUF) ? c1.z : c.z + (uint32_t)len * g.z;
-            if (key & FX_K_PCOL) {
-                c.r = c1.r, c.g = c1.g, c.b = c1.b;
-                c.a = FX__USE_A(key) ? c1.a : c.a + (uint32_t)len * g.a;
-            } else {
-                c.r += (uint32_t)len * g.r, c.g += (uint32_t)len * g.g, c.b += (uint32_t)len * g.b;
-                c.a += (uint32_t)len * g.a;
-            }
-            if (key & FX_K_PUV) {
-                c.u = c1.u, c.v = c1.v;
-            } else {
-                c.u += (uint32_t)len * g.u, c.v += (uint32_t)len * g.v;
-            }
-            s = g;
         }
-        return;
     }
 #endif
     (void)q;
-    fx__run(S, tv, key, p, d, n, x, y, v, g, S->lod);
+    fx__run(S, tv, key, p, d, n, x, y, &v, &g, S->lod);
 }
 
 /* The trapezoid: rows [S->y, S->yend) between S->l and S->r. A row's values come straight

@@ -44,6 +44,10 @@ static inline unsigned fx__tex_u16(const uint8_t *p)
 #endif
 }
 
+/* rep5(i) * 257 and rep6(i) * 257 (fx_texture.c): the modulate of the RGB565 span loops. */
+extern const uint16_t fx__tex_rep5x257[32];
+extern const uint16_t fx__tex_rep6x257[64];
+
 static inline unsigned fx__tex_rep5(unsigned c5)
 {
     return (c5 << 3) | (c5 >> 2);
