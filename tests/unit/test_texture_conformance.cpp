@@ -176,17 +176,32 @@ std::vector<uint8_t> decode565(const uint16_t *p, size_t n) {
 }
 
 struct SceneResult {
-    Diff diff;
+    Diff diff;        // colour where both drew
     long ref_px = 0, core_px = 0, both = 0;
-    std::vector<uint8_t> frame;
-    std::vector<int> core_lit;
+    long ref_only = 0, core_only = 0;  // the two sets: pixels only one of them drew
+    std::vector<uint8_t> frame;        // the core's frame as RGB888 (565 and I8 decoded)
+    std::vector<int> core_lit;         // pixels the core drew (depth written)
 };
 
-struct Fragments {  // texenv, alpha test and blending, the same on both sides
+struct Fragments {  // texenv, alpha test and blending, the same on both sides; the target
     fx_texenv env = FX_TEXENV_MODULATE;
     bool alpha_test = false, blend = false;
     uint8_t alpha_ref = 128;
+    fx_format format = FX_FMT_RGB888;  // RGB888, RGB565_LE (the specialised loops) or I8
+    bool colormap = false;             // I8: bind a colour map (palette-shaded texel indices)
 };
+
+// The oracle's colour as the target stores it: RGB565 truncates each channel to its 5 / 6
+// bits (read back by bit replication); I8 with a colour map under REPLACE stores the texel
+// index, which the oracle's texture carries as a grey level.
+glm::dvec3 as_stored(const glm::dvec3 &c, fx_format f) {
+    if (f != FX_FMT_RGB565_LE) return c;
+    auto q = [](double v, int bits) {
+        int i = (int)std::lround(std::clamp(v, 0.0, 255.0)) >> (8 - bits);
+        return bits == 5 ? (double)(i << 3 | i >> 2) : (double)(i << 2 | i >> 4);
+    };
+    return glm::dvec3(q(c.r, 5), q(c.g, 6), q(c.b, 5));
+}
 
 SceneResult render_both(const std::vector<ClipTri> &tris, const fx_texture &tex, const fx_sampler &fs,
                         const Texture &otex, const Sampler &os, int persp_step, bool cull,
@@ -195,6 +210,7 @@ SceneResult render_both(const std::vector<ClipTri> &tris, const fx_texture &tex,
     harness::Options o;
     o.width = kW;
     o.height = kH;
+    o.format = fr.format;
     harness::CoreTarget tg(o);
     EXPECT_EQ(tg.init_status, FX_OK);
     fx_pipeline pipe;
@@ -212,6 +228,9 @@ SceneResult render_both(const std::vector<ClipTri> &tris, const fx_texture &tex,
     st.alpha_ref = fr.alpha_ref;
     st.blend = fr.blend ? FX_BLEND_ALPHA : FX_BLEND_OFF;
     EXPECT_EQ(fx_bind_texture(&tg.ctx, &tex, &fs), FX_OK);
+    static uint8_t identity_map[2 * 256];  // two rows (the least there may be): index -> index
+    for (int i = 0; i < 512; ++i) identity_map[i] = (uint8_t)i;
+    if (fr.colormap) fx_bind_colormap(&tg.ctx, identity_map, 2, nullptr);
     tg.render(st, [&](fx_context *) {
         for (const ClipTri &t : tris) fx_draw_clip_triangle(&pipe, t.fx);
     });
@@ -233,20 +252,35 @@ SceneResult render_both(const std::vector<ClipTri> &tris, const fx_texture &tex,
     rs.blend = fr.blend ? Blend::Alpha : Blend::Off;
     for (const ClipTri &t : tris) draw_textured_clip_triangle(ref, rs, ts, t.ref[0], t.ref[1], t.ref[2]);
 
-    // Compare where both drew (coverage of clip-made or guard-band edges may differ by a
-    // pixel: counted and bounded below, colour is what this test is about).
-    std::vector<uint8_t> mask((size_t)kW * kH, 0);
-    res.core_lit.assign((size_t)kW * kH, 0);
-    for (int y = 0; y < kH; ++y)
-        for (int x = 0; x < kW; ++x) {
-            bool r = ref.hits(x, y) > 0, c = tg.lit(x, y);
-            res.ref_px += r;
-            res.core_px += c;
-            res.core_lit[(size_t)y * kW + x] = c;
-            if (r && c) mask[(size_t)y * kW + x] = 1, res.both++;
+    // Which pixels each drew: the core's are those whose depth was written (every drawn
+    // fragment writes depth here; the alpha test drops depth with colour), the oracle's
+    // those with a fragment that passed. Both sets are compared; colour where both drew.
+    const size_t n = (size_t)kW * kH;
+    std::vector<uint8_t> mask(n, 0);
+    std::vector<glm::dvec3> ref_rgb(n);
+    res.core_lit.assign(n, 0);
+    res.frame.assign(3 * n, 0);
+    for (size_t i = 0; i < n; ++i) {
+        bool r = ref.hits((int)(i % kW), (int)(i / kW)) > 0, c = tg.frame_depth[i] != 65535;
+        res.ref_px += r;
+        res.core_px += c;
+        res.ref_only += r && !c;
+        res.core_only += c && !r;
+        res.core_lit[i] = c;
+        if (r && c) mask[i] = 1, res.both++;
+        ref_rgb[i] = as_stored(ref.colors()[i], fr.format);
+        uint8_t *p = &res.frame[3 * i];
+        if (fr.format == FX_FMT_RGB888) {
+            std::memcpy(p, &tg.frame[3 * i], 3);
+        } else if (fr.format == FX_FMT_RGB565_LE) {
+            unsigned v = (unsigned)tg.frame[2 * i] | (unsigned)tg.frame[2 * i + 1] << 8, r5 = v >> 11,
+                     g6 = (v >> 5) & 63, b5 = v & 31;
+            p[0] = (uint8_t)(r5 << 3 | r5 >> 2), p[1] = (uint8_t)(g6 << 2 | g6 >> 4), p[2] = (uint8_t)(b5 << 3 | b5 >> 2);
+        } else {
+            p[0] = p[1] = p[2] = tg.frame[i];
         }
-    res.diff = compare_rgb(ref.colors(), tg.frame, &mask);
-    res.frame = tg.frame;
+    }
+    res.diff = compare_rgb(ref_rgb, res.frame, &mask);
     return res;
 }
 
@@ -318,37 +352,71 @@ struct CheckerTex {
     }
 };
 
-// assert_psnr: false for nearest without MIP maps on a floor that aliases to the horizon,
-// where any 1/65536 coordinate difference flips a whole texel (figures printed only).
+// What one scene measures at one persp_step, with the bounds it is held to: PSNR (where
+// both drew) within [psnr_min, psnr_max], max channel error <= max_err, at most `differ`
+// pixels with another colour (-1: not bounded, every pixel differs by the oracle's
+// fractions), and the two coverage sets equal but for at most 2 pixels each way (measured:
+// equal). psnr_max bounds the affine rows from above: a plane seen at an angle must look
+// wrong without the divide, or the affine mode is not affine.
+struct StepBound {
+    int step;
+    double psnr_min, psnr_max;
+    int max_err;
+    long differ;
+};
+
 void scene_psnr(const char *name, const std::vector<ClipTri> &tris, bool mips, fx_filter ff, Filter of,
-                bool cull, bool assert_psnr = true) {
+                bool cull, const std::vector<StepBound> &bounds) {
     CheckerTex ct(mips);
     fx_sampler fs = fxs(ff);
     Sampler os = oss(of);
-    for (int step : {1, 8, 16, 0}) {
+    for (const StepBound &sb : bounds) {
+        int step = sb.step;
         SceneResult r = render_both(tris, ct.tex, fs, ct.otex, os, step, cull);
         std::printf("%s persp_step %2d%s: PSNR %.2f dB, max channel error %d, %ld of %ld px differ "
-                    "(oracle %ld, core %ld covered)\n",
+                    "(oracle %ld, core %ld covered; only oracle %ld, only core %ld)\n",
                     name, step, step == 0 ? " (affine)" : "", r.diff.psnr, r.diff.max_error, r.diff.differing,
-                    r.diff.pixels, r.ref_px, r.core_px);
+                    r.diff.pixels, r.ref_px, r.core_px, r.ref_only, r.core_only);
         EXPECT_GT(r.both, 2000) << name;
-        // Coverage is the rasteriser's (tested elsewhere); here it must agree but for a
-        // few edge pixels where the vertex stage and the oracle's clipper snap apart.
-        EXPECT_LE(std::labs(r.ref_px - r.both) + std::labs(r.core_px - r.both), r.both / 50) << name;
-        if (step == 1 && assert_psnr) {
-            EXPECT_GE(r.diff.psnr, 40.0) << name << " at persp_step 1";
+        // Coverage is the rasteriser's (tested elsewhere) but the vertex stage and the
+        // oracle's clipper could snap a clip-made edge apart: measured equal sets.
+        EXPECT_LE(r.ref_only, 2) << name << " step " << step;
+        EXPECT_LE(r.core_only, 2) << name << " step " << step;
+        EXPECT_GE(r.diff.psnr, sb.psnr_min) << name << " step " << step;
+        EXPECT_LE(r.diff.psnr, sb.psnr_max) << name << " step " << step;
+        EXPECT_LE(r.diff.max_error, sb.max_err) << name << " step " << step;
+        if (sb.differ >= 0) {
+            EXPECT_LE(r.diff.differing, sb.differ) << name << " step " << step;
         }
     }
 }
 
+constexpr double kNoMax = 1e9;
+
 TEST(TextureConformance, TexturedCubeAgainstTheOracle) {
-    scene_psnr("cube bilinear", cube_scene(), false, FX_FILTER_BILINEAR, Filter::Bilinear, true);
+    // Bilinear on a 64 x 64 checker whose green is an XOR pattern (jumps of up to 252
+    // between texels): a tenth of a texel moves green by tens of levels, so the chunked
+    // divides (step 8, 16) cost far more PSNR here than on the trilinear floor.
+    scene_psnr("cube bilinear", cube_scene(), false, FX_FILTER_BILINEAR, Filter::Bilinear, true,
+               {{1, 46.7, kNoMax, 28, -1},      // measured 47.24 dB, max 26
+                {8, 23.5, kNoMax, 200, -1},     // measured 23.95 dB, max 190
+                {16, 18.0, kNoMax, 200, -1},    // measured 18.46 dB, max 190
+                {0, 11.2, 13.0, 220, -1}});     // measured 11.71 dB, max 208
 }
 
 TEST(TextureConformance, CheckerboardFloorToTheHorizonAgainstTheOracle) {
-    scene_psnr("floor trilinear", floor_scene(), true, FX_FILTER_TRILINEAR, Filter::Trilinear, false);
-    scene_psnr("floor nearest (aliased, not asserted)", floor_scene(), false, FX_FILTER_NEAREST,
-               Filter::Nearest, false, false);
+    scene_psnr("floor trilinear", floor_scene(), true, FX_FILTER_TRILINEAR, Filter::Trilinear, false,
+               {{1, 45.0, kNoMax, 6, -1},       // measured 45.40 dB, max 5
+                {8, 45.0, kNoMax, 6, -1},       // measured 45.38 dB, max 5
+                {16, 44.8, kNoMax, 6, -1},      // measured 45.28 dB, max 5
+                {0, 9.9, 12.0, 250, -1}});      // measured 10.38 dB, max 241
+    // Nearest without MIP maps aliases towards the horizon, where a 1/65536 difference in
+    // a coordinate flips a whole texel: few pixels, but each by up to 247 levels.
+    scene_psnr("floor nearest (aliased)", floor_scene(), false, FX_FILTER_NEAREST, Filter::Nearest, false,
+               {{1, 33.0, kNoMax, 255, 24},     // measured 33.59 dB, 16 px differ
+                {8, 33.0, kNoMax, 255, 24},     // measured the same
+                {16, 33.0, kNoMax, 255, 24},    // measured the same
+                {0, 6.7, 9.0, 255, -1}});       // measured 7.19 dB, 8204 of 8528 px differ
 }
 
 // ARGB4444 texture with alpha rising along x: alpha test (MASK) and alpha blending
@@ -375,23 +443,227 @@ TEST(TextureConformance, AlphaTestAndBlendingAgainstTheOracle) {
     // the (black) clear, decal keeps the vertex colour. Compared where both drew something.
     quad(tris, back[0], back[1], back[2], back[3]);
     quad(tris, front[0], front[1], front[2], front[3]);
+    struct Case {
+        fx_texenv env;
+        bool test;         // alpha test (ref 100), else alpha blending
+        double psnr_min;   // where both drew
+        int max_err;
+    } cases[] = {
+        {FX_TEXENV_MODULATE, true, 60.7, 2},   // measured 61.28 dB, max 1
+        {FX_TEXENV_MODULATE, false, 58.7, 7},  // measured 59.26 dB, max 6
+        {FX_TEXENV_REPLACE, true, 58.2, 18},   // measured 58.73 dB, max 17 (a texel boundary)
+        {FX_TEXENV_REPLACE, false, 60.0, 9},   // measured 60.53 dB, max 8
+        {FX_TEXENV_DECAL, true, 60.0, 9},      // measured 60.51 dB, max 8
+        {FX_TEXENV_DECAL, false, 57.5, 8},     // measured 58.06 dB, max 7
+    };
     const char *names[] = {"modulate", "replace", "decal"};
-    const fx_texenv envs[] = {FX_TEXENV_MODULATE, FX_TEXENV_REPLACE, FX_TEXENV_DECAL};
-    for (int e = 0; e < 3; ++e)
-        for (int mode = 0; mode < 2; ++mode) {
+    for (const Case &c : cases) {
+        Fragments fr;
+        fr.env = c.env;
+        fr.alpha_test = c.test;
+        fr.blend = !c.test;
+        fr.alpha_ref = 100;
+        SceneResult r = render_both(tris, tex, fxs(FX_FILTER_NEAREST, FX_WRAP_CLAMP), otex,
+                                    oss(Filter::Nearest, Wrap::Clamp), 1, false, fr);
+        const char *name = names[c.env];
+        std::printf("%s, %s: PSNR %.2f dB, max channel error %d, %ld px (oracle %ld, core %ld drawn; "
+                    "only oracle %ld, only core %ld)\n",
+                    name, c.test ? "alpha test (ref 100)" : "alpha blend", r.diff.psnr, r.diff.max_error,
+                    r.diff.pixels, r.ref_px, r.core_px, r.ref_only, r.core_only);
+        EXPECT_GT(r.both, 2000);
+        // The alpha test decides which pixels are drawn: the sets must agree (measured
+        // equal; the alpha steps of 17 are far from the reference 100 after modulation).
+        EXPECT_LE(r.ref_only, 2) << name << (c.test ? " alpha test" : " blend");
+        EXPECT_LE(r.core_only, 2) << name << (c.test ? " alpha test" : " blend");
+        EXPECT_GE(r.diff.psnr, c.psnr_min) << name << (c.test ? " alpha test" : " blend");
+        EXPECT_LE(r.diff.max_error, c.max_err) << name << (c.test ? " alpha test" : " blend");
+    }
+}
+
+// The alpha test with an opaque RGB565 texture on an RGB565 target (the state the
+// specialised loops draw when there is no alpha test): the fragment alpha is the vertex
+// alpha. One quad at alpha 90 (dropped whole at ref 128), one facing the camera with alpha
+// 40 .. 250 across it (cut along a line), both against the oracle's sets.
+TEST(TextureConformance, AlphaTestOnVertexAlphaWithAnOpaqueTexture) {
+    CheckerTex ct(false);
+    std::vector<ClipTri> tris;
+    auto C = [](double a) { return glm::dvec4(255, 255, 255, a); };
+    // (Odd sizes: no pixel centre falls exactly on a texel boundary, where the XOR green
+    // of the checker would turn a tie into a jump of 200 levels.)
+    const double z = -4.03;
+    quad(tris, {{-2.47, -1.49, z}, {0, 1}, C(90)}, {{-0.29, -1.49, z}, {1, 1}, C(90)},
+         {{-0.29, 1.52, z}, {1, 0}, C(90)}, {{-2.47, 1.52, z}, {0, 0}, C(90)});
+    quad(tris, {{0.31, -1.49, z}, {0, 1}, C(40)}, {{2.47, -1.49, z}, {1, 1}, C(250)},
+         {{2.47, 1.52, z}, {1, 0}, C(250)}, {{0.31, 1.52, z}, {0, 0}, C(40)});
+    for (fx_texenv env : {FX_TEXENV_MODULATE, FX_TEXENV_REPLACE})
+        for (int step : {1, 8}) {
             Fragments fr;
-            fr.env = envs[e];
-            fr.alpha_test = mode == 0;
-            fr.blend = mode == 1;
-            fr.alpha_ref = 100;
-            SceneResult r = render_both(tris, tex, fxs(FX_FILTER_NEAREST, FX_WRAP_CLAMP), otex,
-                                        oss(Filter::Nearest, Wrap::Clamp), 1, false, fr);
-            std::printf("%s, %s: PSNR %.2f dB, max channel error %d, %ld px (oracle %ld, core %ld lit)\n",
-                        names[e], mode == 0 ? "alpha test (ref 100)" : "alpha blend", r.diff.psnr,
-                        r.diff.max_error, r.diff.pixels, r.ref_px, r.core_px);
-            EXPECT_GT(r.both, 2000);
-            EXPECT_GE(r.diff.psnr, 40.0) << names[e] << " mode " << mode;
+            fr.env = env;
+            fr.alpha_test = true;
+            fr.alpha_ref = 128;
+            fr.format = FX_FMT_RGB565_LE;
+            SceneResult r = render_both(tris, ct.tex, fxs(FX_FILTER_NEAREST), ct.otex, oss(Filter::Nearest), step,
+                                        false, fr);
+            std::printf("opaque texture, vertex alpha, %s, persp_step %d: %ld px drawn (oracle %ld; only oracle "
+                        "%ld, only core %ld); %ld px another colour (RGB565)\n",
+                        env == FX_TEXENV_REPLACE ? "replace" : "modulate", step, r.core_px, r.ref_px, r.ref_only,
+                        r.core_only, r.diff.differing);
+            if (env == FX_TEXENV_REPLACE) {
+                // REPLACE takes the texel's alpha (255): nothing is cut.
+                EXPECT_EQ(r.ref_px, r.both + r.ref_only);
+                EXPECT_GT(r.both, 4000);
+            } else {
+                EXPECT_GT(r.both, 1500);
+                EXPECT_LT(r.ref_px, 4000);  // the alpha-90 quad and half the other are gone
+            }
+            // Measured: equal sets and equal colours (nearest, white vertices: the texel).
+            EXPECT_LE(r.ref_only, 2);
+            EXPECT_LE(r.core_only, 2);
+            EXPECT_LE(r.diff.differing, 2);
         }
+}
+
+// Palette alpha (I8 texture with palette_alpha, 0..255 by index) on an I8 target with a
+// colour map: the texel-index path. REPLACE stores the index; the oracle's texture holds
+// the index as grey with the palette alpha.
+TEST(TextureConformance, AlphaTestOnPaletteAlphaOnAnIndexedTarget) {
+    static uint8_t idx[32 * 32], pal[768], palpha[256];
+    std::vector<uint8_t> rgba(32 * 32 * 4);
+    for (int i = 0; i < 256; ++i) palpha[i] = (uint8_t)i, pal[3 * i] = pal[3 * i + 1] = pal[3 * i + 2] = (uint8_t)i;
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) {
+            uint8_t v = (uint8_t)((x * 8 + y * 37) & 255);
+            idx[y * 32 + x] = v;
+            uint8_t *p = &rgba[(size_t)(y * 32 + x) * 4];
+            p[0] = p[1] = p[2] = p[3] = v;
+        }
+    fx_texture tex;
+    ASSERT_EQ(fx_texture_init(&tex, FX_TEX_I8, 32, 32, idx, pal), FX_OK);
+    tex.palette_alpha = palpha;
+    Texture otex = Texture::from_rgba8(32, 32, rgba.data(), false);
+    std::vector<ClipTri> tris;
+    quad(tris, {{-2.03, -1.49, -3.61}, {0, 1}}, {{1.97, -1.49, -4.23}, {1, 1}}, {{1.97, 1.53, -4.23}, {1, 0}},
+         {{-2.03, 1.53, -3.61}, {0, 0}});
+    for (int ref : {100, 200}) {
+        Fragments fr;
+        fr.env = FX_TEXENV_REPLACE;
+        fr.alpha_test = true;
+        fr.alpha_ref = (uint8_t)ref;
+        fr.format = FX_FMT_I8;
+        fr.colormap = true;
+        SceneResult r = render_both(tris, tex, fxs(FX_FILTER_NEAREST), otex, oss(Filter::Nearest), 1, false, fr);
+        std::printf("palette alpha, ref %d: %ld px drawn (oracle %ld; only oracle %ld, only core %ld), %ld of them "
+                    "another index\n",
+                    ref, r.core_px, r.ref_px, r.ref_only, r.core_only, r.diff.differing);
+        EXPECT_GT(r.both, 1000);
+        EXPECT_LE(r.ref_only, 2);          // measured: equal sets
+        EXPECT_LE(r.core_only, 2);
+        EXPECT_LE(r.diff.differing, 4);    // measured 0
+    }
+}
+
+// ---- Wrap modes per axis (wrap_u != wrap_v) ----
+
+// Nearest samples of a 32 x 32 texture whose texel (x, y) encodes x and y, for every
+// (wrap_u, wrap_v) pair and coordinates off the texture on both sides of both axes: the
+// core's reference sampler picks the oracle's texel exactly (exact GL wrap on indices).
+TEST(TextureConformance, WrapModesPerAxisSamplerAgainstTheOracle) {
+    static uint16_t t[32 * 32];
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) t[y * 32 + x] = (uint16_t)(x << 11 | (2 * y) << 5);
+    fx_texture tex;
+    ASSERT_EQ(fx_texture_init(&tex, FX_TEX_RGB565, 32, 32, t, nullptr), FX_OK);
+    const fx_wrap fw[3] = {FX_WRAP_CLAMP, FX_WRAP_REPEAT, FX_WRAP_MIRROR};
+    const Wrap ow[3] = {Wrap::Clamp, Wrap::Repeat, Wrap::Mirror};
+    int checked = 0, wrong = 0;
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+            fx_sampler s = {(uint8_t)fw[a], (uint8_t)fw[b], FX_FILTER_NEAREST, 0};
+            for (int i = -70; i <= 100; i += 3)
+                for (int j = -80; j <= 90; j += 7) {
+                    double u = (i + 0.37) / 32.0, v = (j + 0.61) / 32.0;  // never on a texel edge
+                    uint8_t rgba[4];
+                    fx_texture_sample(&tex, &s, F(u), F(v), 0, rgba);
+                    int cx = rgba[0] >> 3, cy = (rgba[1] >> 2) / 2;
+                    int ex = wrap_index(ow[a], (int)std::floor(u * 32), 32);
+                    int ey = wrap_index(ow[b], (int)std::floor(v * 32), 32);
+                    ++checked;
+                    if (cx != ex || cy != ey) {
+                        if (++wrong <= 5)
+                            ADD_FAILURE() << "wrap " << a << "," << b << " u " << u << " v " << v << ": core texel "
+                                          << cx << "," << cy << ", oracle " << ex << "," << ey;
+                    }
+                }
+        }
+    EXPECT_GT(checked, 7000);
+    EXPECT_EQ(wrong, 0);
+}
+
+// A quad with u in [-1.3, 2.2] and v in [-0.8, 1.7], tilted, through the vertex stage, for
+// every (wrap_u, wrap_v) pair: RGB565 texture on an RGB565 target (the specialised loops)
+// and the same through the reference sampler, nearest and bilinear; an I8 texture on an
+// I8 target with a colour map (the texel-index loops), both ways. Against the oracle.
+TEST(TextureConformance, WrapModesPerAxisInEveryLoopAgainstTheOracle) {
+    static uint16_t t565[16 * 16];
+    static uint8_t t8[16 * 16], pal[768];
+    std::vector<uint8_t> rgba565, rgba8(16 * 16 * 4);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) {
+            t565[y * 16 + x] = (uint16_t)((2 * x) << 11 | (4 * y) << 5 | (((3 * x) ^ (5 * y)) & 31));
+            uint8_t v = (uint8_t)(x + 16 * y);
+            t8[y * 16 + x] = v;
+            uint8_t *p = &rgba8[(size_t)(y * 16 + x) * 4];
+            p[0] = p[1] = p[2] = v, p[3] = 255;
+        }
+    for (int i = 0; i < 768; ++i) pal[i] = (uint8_t)(i / 3);
+    rgba565 = decode565(t565, 16 * 16);
+    fx_texture tex565, tex8;
+    ASSERT_EQ(fx_texture_init(&tex565, FX_TEX_RGB565, 16, 16, t565, nullptr), FX_OK);
+    ASSERT_EQ(fx_texture_init(&tex8, FX_TEX_I8, 16, 16, t8, pal), FX_OK);
+    Texture o565 = Texture::from_rgba8(16, 16, rgba565.data(), false), o8 = Texture::from_rgba8(16, 16, rgba8.data(), false);
+    std::vector<ClipTri> tris;
+    quad(tris, {{-2.03, -1.49, -3.61}, {-1.3, 1.7}}, {{1.97, -1.49, -4.23}, {2.2, 1.7}},
+         {{1.97, 1.53, -4.23}, {2.2, -0.8}}, {{-2.03, 1.53, -3.61}, {-1.3, -0.8}});
+    struct Path {
+        const char *name;
+        bool indexed, bilinear, reference;
+        long max_differ;    // nearest: pixels with another colour
+        double psnr_min;    // bilinear
+    } paths[] = {
+        {"565 specialised nearest", false, false, false, 4, 0},      // measured 1 or 2 px
+        {"565 reference nearest", false, false, true, 4, 0},         // measured 1 or 2 px
+        {"565 specialised bilinear", false, true, false, -1, 49.0},  // measured 49.40 .. 56.27 dB
+        {"565 reference bilinear", false, true, true, -1, 49.0},     // measured the same
+        {"I8 specialised", true, false, false, 4, 0},                // measured 1 or 2 px
+        {"I8 reference", true, false, true, 4, 0},                   // measured 1 or 2 px
+    };
+    const fx_wrap fw[3] = {FX_WRAP_CLAMP, FX_WRAP_REPEAT, FX_WRAP_MIRROR};
+    const Wrap ow[3] = {Wrap::Clamp, Wrap::Repeat, Wrap::Mirror};
+    const char *wn[3] = {"clamp", "repeat", "mirror"};
+    for (const Path &p : paths)
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b) {
+                fx_sampler fs = {(uint8_t)fw[a], (uint8_t)fw[b],
+                                 (uint8_t)(p.bilinear ? FX_FILTER_BILINEAR : FX_FILTER_NEAREST), (uint8_t)p.reference};
+                Sampler os;
+                os.wrap_u = ow[a], os.wrap_v = ow[b], os.filter = p.bilinear ? Filter::Bilinear : Filter::Nearest;
+                Fragments fr;
+                fr.env = FX_TEXENV_REPLACE;
+                fr.format = p.indexed ? FX_FMT_I8 : FX_FMT_RGB565_LE;
+                fr.colormap = p.indexed;
+                SceneResult r = render_both(tris, p.indexed ? tex8 : tex565, fs, p.indexed ? o8 : o565, os, 1, false, fr);
+                std::printf("wrap u %-6s v %-6s %-24s: %ld px (only oracle %ld, only core %ld), %ld another colour, "
+                            "PSNR %.2f dB\n",
+                            wn[a], wn[b], p.name, r.both, r.ref_only, r.core_only, r.diff.differing, r.diff.psnr);
+                EXPECT_GT(r.both, 5000);
+                EXPECT_LE(r.ref_only, 2) << p.name;  // measured: equal sets
+                EXPECT_LE(r.core_only, 2) << p.name;
+                if (p.max_differ >= 0) {
+                    EXPECT_LE(r.diff.differing, p.max_differ) << p.name << " wrap " << wn[a] << " " << wn[b];
+                } else {
+                    EXPECT_GE(r.diff.psnr, p.psnr_min) << p.name << " wrap " << wn[a] << " " << wn[b];
+                }
+            }
 }
 
 // ---- MIP selection and the level seam ----
@@ -473,7 +745,14 @@ TEST(TextureConformance, MipLevelOnTiltedPlanesMatchesTheOracleLambda) {
                     theta, n, lo, hi, maxdev, off_by_level, r.diff.psnr, r.diff.differing);
         EXPECT_GT(n, 1000);
         EXPECT_EQ(off_by_level, 0) << "tilt " << theta;
-        EXPECT_LE(r.diff.differing, n / 50) << "tilt " << theta;  // level choices the oracle makes too
+        EXPECT_LE(maxdev, 0.51) << "tilt " << theta;  // measured 0.503 at most (0.115 facing the camera)
+        EXPECT_GE(hi - lo, theta * 0.02) << "tilt " << theta;  // the tilt spreads lambda (measured 1.5 .. 4.4)
+        // Pixels on another level than the oracle's (lambda within 1/16 of a half): measured
+        // 0, 12, 31, 15 of 9000 .. 17000; PSNR measured 330.6 (equal), 49.5, 44.5, 46.5 dB.
+        EXPECT_LE(r.diff.differing, 40) << "tilt " << theta;
+        EXPECT_GE(r.diff.psnr, 44.0) << "tilt " << theta;
+        EXPECT_LE(r.ref_only, 2) << "tilt " << theta;  // measured: equal sets
+        EXPECT_LE(r.core_only, 2) << "tilt " << theta;
     }
 }
 
@@ -499,10 +778,12 @@ TEST(TextureConformance, TrilinearRemovesTheSeamBetweenLevels) {
     std::printf("max neighbour step across levels: nearest-MIP %d, trilinear %d; trilinear vs oracle "
                 "PSNR %.1f dB, max error %d\n",
                 s_nm, s_tri, tri.diff.psnr, tri.diff.max_error);
-    EXPECT_GE(s_nm, 30);  // the plane crosses at least one level boundary
+    EXPECT_GE(s_nm, 30);  // the plane crosses at least one level boundary (measured 30: one level)
     EXPECT_LT(s_tri, s_nm);
-    EXPECT_LE(s_tri, 10);
-    EXPECT_GE(tri.diff.psnr, 40.0);
+    EXPECT_LE(s_tri, 5);                // measured 4
+    EXPECT_GE(tri.diff.psnr, 58.0);     // measured 58.5 dB
+    EXPECT_LE(tri.diff.max_error, 2);   // measured 1
+    EXPECT_LE(tri.ref_only + tri.core_only, 2);  // measured: equal sets
 }
 
 }  // namespace
