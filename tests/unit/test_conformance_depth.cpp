@@ -107,11 +107,14 @@ TEST(ConformanceDepth, EveryDepthFunctionPicksTheOraclesSurface) {
         std::printf("[ depth ] %-8s %ld pixels checked (%ld with surfaces closer than 2 units skipped), "
                     "%ld drawn: %ld wrong surface, %ld depth values off by more than 1\n",
                     func_name(f), checked, ambiguous, drawn, wrong_surface, depth_off);
-        EXPECT_GT(checked, kW * kH / 2);
+        EXPECT_GE(checked, 7600);   // measured 7679 of 7680
+        EXPECT_LE(ambiguous, 4);    // measured 1
         EXPECT_EQ(wrong_surface, 0) << func_name(f);
         EXPECT_EQ(depth_off, 0) << func_name(f);
         if (f != FX_DEPTH_NEVER && f != FX_DEPTH_EQUAL) {
-            EXPECT_GT(drawn, 1000) << func_name(f);
+            EXPECT_GE(drawn, 7200) << func_name(f);  // measured 7277
+        } else {
+            EXPECT_EQ(drawn, 0) << func_name(f);     // nothing is equal to the clear depth
         }
     }
 }
@@ -174,10 +177,12 @@ TEST(ConformanceDepth, BlendingMatchesTheOracle) {
         std::printf("[ blend ] %s: %d triangles, %ld pixels with 2+ layers; PSNR %.2f dB, max error %d "
                     "over %ld pixels\n",
                     b == FX_BLEND_ALPHA ? "alpha" : "add", n, layered, d.psnr, d.max_error, d.pixels);
-        EXPECT_GT(layered, 800);
+        bool alpha = b == FX_BLEND_ALPHA;
+        EXPECT_GT(layered, alpha ? 5200 : 3200);  // measured 5431, 3329
+        EXPECT_EQ(d.pixels, (long)kW * kH);
         // Each layer rounds to 8 bits in fixel (the frame buffer holds bytes) and not in the
-        // oracle: errors of about half a level per layer may add up.
-        EXPECT_GE(d.psnr, 40.0);
-        EXPECT_LE(d.max_error, 6);
+        // oracle: errors of about half a level per layer may add up, but they are unbiased.
+        EXPECT_GE(d.psnr, alpha ? 56.6 : 63.2);    // measured 57.07 dB, 63.73 dB
+        EXPECT_LE(d.max_error, alpha ? 3 : 2);     // measured 2, 1
     }
 }

@@ -20,7 +20,7 @@ namespace {
 constexpr int kW = 128, kH = 96;
 
 struct Stats {
-    double sq = 0;
+    double sq = 0, sum = 0;  // squared and signed (fixel - oracle) channel errors
     long n = 0;
     int max_err = 0;
     long over2 = 0, over8 = 0;  // pixels with a channel error > 2 levels, > 8 levels
@@ -30,6 +30,7 @@ struct Stats {
         for (int c = 0; c < 3; ++c) {
             double e = ref[c] - got[c];
             sq += e * e;
+            sum -= e;
             px_err = std::max(px_err, (int)std::lround(std::fabs(e) + 0.499999));  // ceil, robust to 1e-12
         }
         max_err = std::max(max_err, px_err);
@@ -38,6 +39,8 @@ struct Stats {
         ++n;
     }
     double frac2() const { return n ? (double)over2 / n : 0; }
+    // Mean signed error: rounding to nearest leaves none; truncation would give -1/2.
+    double bias() const { return n ? sum / (3.0 * n) : 0; }
 };
 
 struct ColourRun {
@@ -139,13 +142,14 @@ ColourRun run(uint64_t seed, int count, bool perspective, double wmin, double wm
 }
 
 void print(const char *name, const ColourRun &r, double secs) {
-    std::printf("[ colour ] %s: %ld triangles; interior %ld px: PSNR %.2f dB, max error %d, error > 2: %ld px "
-                "(%.3f%%), > 8: %ld px; all covered %ld px: PSNR %.2f dB, max error %d (%.2f s)\n",
-                name, r.tris, r.interior.n, r.interior.psnr(), r.interior.max_err, r.interior.over2,
+    std::printf("[ colour ] %s: %ld triangles; interior %ld px: PSNR %.2f dB, max error %d, mean error %+.4f, "
+                "error > 2: %ld px (%.3f%%), > 8: %ld px; all covered %ld px: PSNR %.2f dB, max error %d (%.2f s)\n",
+                name, r.tris, r.interior.n, r.interior.psnr(), r.interior.max_err, r.interior.bias(), r.interior.over2,
                 100 * r.interior.frac2(), r.interior.over8, r.all.n, r.all.psnr(), r.all.max_err, secs);
     if (r.chunk_model.n)
-        std::printf("[ colour ]   vs the 8-pixel chunk model: PSNR %.2f dB, max error %d, error > 2: %ld px\n",
-                    r.chunk_model.psnr(), r.chunk_model.max_err, r.chunk_model.over2);
+        std::printf("[ colour ]   vs the 8-pixel chunk model: PSNR %.2f dB, max error %d, mean error %+.4f, "
+                    "error > 2: %ld px\n",
+                    r.chunk_model.psnr(), r.chunk_model.max_err, r.chunk_model.bias(), r.chunk_model.over2);
     if (r.interior.max_err > 2) std::printf("[ colour ]   worst: %s\n", r.worst.c_str());
 }
 
@@ -155,44 +159,117 @@ double since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
+// 8-bit rounding of a continuous value is at best 58.92 dB (an RMS error of 1/sqrt(12));
+// truncation would give 52.9 dB and a mean error of -1/2. Every figure printed is bounded.
 TEST(ConformanceGouraud, MatchesOracleOnInteriorPixels) {
     auto t0 = std::chrono::steady_clock::now();
     ColourRun r = run(45, 1500, false, 1, 1, FX_SHADE_GOURAUD, FX_FMT_RGB888);
     print("gouraud rgb888", r, since(t0));
-    EXPECT_GT(r.interior.n, 500000);
-    EXPECT_GE(r.interior.psnr(), 45.0);
-    EXPECT_LE(r.interior.max_err, 2);
-    // Edge pixels are not held to the bound, only kept sane (they are printed above).
-    EXPECT_LE(r.all.max_err, 4);
+    EXPECT_GT(r.interior.n, 2200000);               // measured 2253276
+    EXPECT_GE(r.interior.psnr(), 58.5);             // measured 58.92 dB
+    EXPECT_LE(r.interior.max_err, 2);               // measured 1
+    EXPECT_LE(std::fabs(r.interior.bias()), 0.01);  // measured -0.0002
+    EXPECT_EQ(r.interior.over2, 0);
+    // Edge pixels (centre within 1 px of an edge): the same rounding (measured the same).
+    EXPECT_GE(r.all.psnr(), 58.5);                  // measured 58.92 dB
+    EXPECT_LE(r.all.max_err, 2);                    // measured 1
 }
 
 TEST(ConformanceGouraud, PerspectiveCorrectMatchesOracle) {
     // fixel divides every FX_CONFIG_PERSP_STEP (8) pixels and interpolates linearly between,
     // so a thin triangle with a steep colour gradient and a large w ratio can be off by
-    // tens of levels on a few pixels (the worst one is printed): the bound is on PSNR and
-    // on the share of pixels more than 2 levels off, not on the single worst pixel.
+    // tens of levels on a few pixels (the worst one is printed): the bounds are on PSNR, on
+    // the share of pixels more than 2 and 8 levels off, and on the worst pixel as measured.
     // w per vertex in [0.25, 8]: a depth ratio of 32 inside one triangle, far beyond what
     // a mesh of reasonable triangles shows.
     auto t0 = std::chrono::steady_clock::now();
     ColourRun r = run(46, 1500, true, 0.25, 8, FX_SHADE_GOURAUD, FX_FMT_RGB888);
     print("perspective w 0.25..8", r, since(t0));
-    EXPECT_GT(r.interior.n, 500000);
-    EXPECT_GE(r.interior.psnr(), 42.0);  // measured 45.3 dB
+    EXPECT_GT(r.interior.n, 2200000);                // measured 2238847
+    EXPECT_GE(r.interior.psnr(), 44.8);              // measured 45.27 dB
+    EXPECT_LE(r.interior.frac2(), 0.056);            // measured 5.328 %
+    EXPECT_LE(r.interior.over8, 25000);              // measured 23771 px
+    EXPECT_LE(r.interior.max_err, 110);              // measured 103
+    EXPECT_LE(std::fabs(r.interior.bias()), 0.02);   // measured -0.0126
+    EXPECT_GE(r.all.psnr(), 44.8);                   // measured 45.32 dB
+    EXPECT_LE(r.all.max_err, 110);                   // measured 103
     // The implementation itself: exact at the chunk samples, linear between.
-    EXPECT_GE(r.chunk_model.psnr(), 45.0);
-    EXPECT_LE(r.chunk_model.max_err, 2);
+    EXPECT_GE(r.chunk_model.psnr(), 58.5);           // measured 58.92 dB
+    EXPECT_LE(r.chunk_model.max_err, 2);             // measured 1
+    EXPECT_LE(std::fabs(r.chunk_model.bias()), 0.01);  // measured -0.0004
+    EXPECT_EQ(r.chunk_model.over2, 0);
     // Moderate depth range (w in [1, 3]): close to Gouraud-grade accuracy.
     t0 = std::chrono::steady_clock::now();
     ColourRun m = run(47, 1000, true, 1, 3, FX_SHADE_GOURAUD, FX_FMT_RGB888);
     print("perspective w 1..3", m, since(t0));
-    EXPECT_GE(m.interior.psnr(), 50.0);  // measured 53.8 dB
-    EXPECT_GE(m.chunk_model.psnr(), 45.0);
-    EXPECT_LE(m.chunk_model.max_err, 2);
+    EXPECT_GT(m.interior.n, 1400000);                // measured 1466979
+    EXPECT_GE(m.interior.psnr(), 53.4);              // measured 53.83 dB
+    EXPECT_LE(m.interior.frac2(), 0.013);            // measured 1.229 %
+    EXPECT_LE(m.interior.over8, 1400);               // measured 1309 px
+    EXPECT_LE(m.interior.max_err, 42);               // measured 38
+    EXPECT_LE(std::fabs(m.interior.bias()), 0.01);   // measured +0.0006
+    EXPECT_GE(m.all.psnr(), 53.4);                   // measured 53.89 dB
+    EXPECT_LE(m.all.max_err, 42);                    // measured 38
+    EXPECT_GE(m.chunk_model.psnr(), 58.5);           // measured 58.92 dB
+    EXPECT_LE(m.chunk_model.max_err, 2);             // measured 1
+    EXPECT_LE(std::fabs(m.chunk_model.bias()), 0.01);  // measured -0.0003
     // All w equal: perspective-correct must equal affine (and so the oracle's Gouraud).
     ColourRun e = run(48, 300, true, 2, 2, FX_SHADE_GOURAUD, FX_FMT_RGB888);
     print("perspective w == 2", e, 0);
-    EXPECT_GE(e.interior.psnr(), 45.0);
-    EXPECT_LE(e.interior.max_err, 2);
+    EXPECT_GT(e.interior.n, 450000);                 // measured 458826
+    EXPECT_GE(e.interior.psnr(), 58.5);              // measured 58.92 dB
+    EXPECT_LE(e.interior.max_err, 2);                // measured 1
+    EXPECT_LE(std::fabs(e.interior.bias()), 0.01);   // measured -0.0002
+    EXPECT_GE(e.all.psnr(), 58.5);                   // measured 58.92 dB
+    EXPECT_LE(e.all.max_err, 2);                     // measured 1
+    EXPECT_GE(e.chunk_model.psnr(), 58.5);           // measured 58.92 dB
+    EXPECT_LE(e.chunk_model.max_err, 2);             // measured 1
+}
+
+// A colour plane whose value at every pixel centre lies at least 1/16 from a half
+// (r = x / 2, g = y / 2, b = 255 - x / 4 - 3 y / 8 at the centre (x, y)): the stored byte
+// must be exactly the value rounded to nearest, on every covered pixel. Affine, and
+// perspective-correct with every w equal (the divided path), both windings.
+TEST(ConformanceGouraud, ColourRoundsToNearestOnAHandComputedPlane) {
+    harness::Options o;
+    o.width = kW;
+    o.height = kH;
+    harness::CoreTarget tg(o);
+    ASSERT_EQ(tg.init_status, FX_OK);
+    auto expect = [](double v) { return (int)std::floor(v + 0.5); };
+    for (int persp = 0; persp < 2; ++persp)
+        for (int flip = 0; flip < 2; ++flip) {
+            fx32 w = persp ? 2 * FX_ONE : FX_ONE;
+            // (0, 0), (128, 0), (0, 128) px; colours at those points.
+            fx_raster_vertex a = harness::rv(0, 0, 0, 0, 255, 255, 0x80000000u, w),
+                             b = harness::rv(128 * 16, 0, 64, 0, 223, 255, 0x80000000u, w),
+                             c = harness::rv(0, 128 * 16, 0, 64, 207, 255, 0x80000000u, w);
+            fx_state st = harness::plain_state();
+            st.perspective = (uint8_t)persp;
+            tg.render(st, [&](fx_context *ctx) {
+                if (flip)
+                    fx_raster_triangle(ctx, &a, &c, &b);
+                else
+                    fx_raster_triangle(ctx, &a, &b, &c);
+            });
+            long n = 0, bad = 0;
+            for (int y = 0; y < kH; ++y)
+                for (int x = 0; x < kW; ++x) {
+                    if (x + y >= 127) continue;  // centre inside: x + y + 1 < 128
+                    double X = x + 0.5, Y = y + 0.5;
+                    int want[3] = {expect(X / 2), expect(Y / 2), expect(255 - X / 4 - 3 * Y / 8)};
+                    ++n;
+                    for (int k = 0; k < 3; ++k)
+                        if (tg.px(x, y, k) != want[k]) {
+                            if (++bad <= 5)
+                                ADD_FAILURE() << "persp " << persp << " flip " << flip << " pixel " << x << "," << y
+                                              << " channel " << k << ": " << (int)tg.px(x, y, k) << ", want "
+                                              << want[k];
+                        }
+                }
+            EXPECT_GT(n, 7000);
+            EXPECT_EQ(bad, 0) << "persp " << persp << " flip " << flip;
+        }
 }
 
 TEST(ConformanceGouraud, FlatTakesTheLastVertex) {

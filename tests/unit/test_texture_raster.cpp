@@ -169,6 +169,8 @@ TEST(TextureRaster, TexelCoordinatesAgainstExactPerspective) {
     fx_sampler s = sampler(FX_FILTER_NEAREST);
     for (double theta : {30.0, 60.0, 75.0}) {
         auto tris = tilted_quad(theta, 3.0, 3.0, 100.0);
+        std::vector<uint16_t> exact_frame;
+        int exact_off = -1;
         for (int step : {1, 8, 16, 0}) {
             Render R;
             R.run(tris, &ct.tex, &s, state(step));
@@ -203,17 +205,24 @@ TEST(TextureRaster, TexelCoordinatesAgainstExactPerspective) {
                         "%d not at a texel boundary, max %d texel(s)\n",
                         theta, step, n, off, 100.0 * off / n, far, maxd);
             ASSERT_GT(n, 1000);
+            // docs/textures.md quotes these: N = 1 is exact but within 1/256 texel of a
+            // boundary; 8 and 16 draw the same texels as 1 on these scenes (measured: the
+            // same frame); affine puts 94.7-100 % of pixels on another texel, up to 16 away.
             if (step == 1) {
                 EXPECT_EQ(far, 0);
                 EXPECT_LE(maxd, 1);
-            } else if (step == 8) {
-                EXPECT_LE(maxd, 1);
-                EXPECT_LT(off, n / 10);
-            } else if (step == 16) {
-                EXPECT_LE(maxd, 2);
-                EXPECT_LT(off, n / 4);
+                EXPECT_LE(off, n / 100);  // measured 1, 0, 10 px (0.68 %)
+                exact_frame = R.px;
+                exact_off = off;
+            } else if (step != 0) {
+                EXPECT_EQ(off, exact_off) << "tilt " << theta << " step " << step;
+                EXPECT_EQ(far, 0) << "tilt " << theta << " step " << step;
+                EXPECT_LE(maxd, 1) << "tilt " << theta << " step " << step;
+                EXPECT_EQ(R.px, exact_frame) << "tilt " << theta << " step " << step;
             } else {
-                EXPECT_GT(off, n / 20);  // affine is visibly wrong on a tilted plane
+                EXPECT_GE(off, n * 94 / 100) << "tilt " << theta;  // measured 94.71, 100, 97.30 %
+                EXPECT_LE(maxd, 16) << "tilt " << theta;           // measured 8, 14, 16 texels
+                EXPECT_GE(maxd, 6) << "tilt " << theta;
             }
         }
     }
@@ -285,6 +294,82 @@ TEST(TextureRaster, AlphaTestMaskAndBlendWithVertexAlpha) {
     uint16_t want = (uint16_t)(((rr >> 3) << 11) | ((gg >> 2) << 5) | (bl >> 3));
     for (int x = 0; x < 64; x++)
         EXPECT_EQ(B.px[4 * W + x], want) << x;
+}
+
+// The alpha test keeps a fragment exactly when its alpha >= alpha_ref, for references on
+// and next to every alpha present (0, 17, .., 255), whatever carries the alpha: an ARGB4444
+// texel (MODULATE with white vertices, REPLACE), the vertex alpha over an opaque RGB565
+// texture (the state the specialised loops would draw without the test), or the palette
+// alpha of an I8 texture (sampled, and as texel indices on a colour-mapped I8 target).
+// 16 columns of 4 px, column k with alpha 17 k; kept = depth written.
+TEST(TextureRaster, AlphaTestKeepsExactlyAlphaAtOrAboveTheReference) {
+    static uint16_t t4444[16];
+    static uint8_t ti8[16], pal[768], palpha[256], lut[4096], cmap[2 * 256];
+    for (int k = 0; k < 16; k++) {
+        t4444[k] = (uint16_t)(k << 12 | 0x0FFF);
+        ti8[k] = (uint8_t)(100 + k);
+        palpha[100 + k] = (uint8_t)(17 * k);
+    }
+    for (int i = 0; i < 768; i++)
+        pal[i] = (uint8_t)(255 - i / 3);
+    for (int i = 0; i < 512; i++)
+        cmap[i] = (uint8_t)i;
+    fx_palette_build_lut(pal, lut);
+    static const uint16_t white565 = 0xFFFF;
+    fx_texture tex4444, tex565, texi8;
+    ASSERT_EQ(fx_texture_init(&tex4444, FX_TEX_ARGB4444, 16, 1, t4444, nullptr), FX_OK);
+    ASSERT_EQ(fx_texture_init(&tex565, FX_TEX_RGB565, 1, 1, &white565, nullptr), FX_OK);
+    ASSERT_EQ(fx_texture_init(&texi8, FX_TEX_I8, 16, 1, ti8, pal), FX_OK);
+    texi8.palette_alpha = palpha;
+    enum Carrier { kTexelModulate, kTexelReplace, kVertexAlpha, kPaletteSampled, kPaletteIndexed };
+    const char *names[] = {"ARGB4444 modulate", "ARGB4444 replace", "vertex alpha, RGB565 texture",
+                           "palette alpha", "palette alpha, I8 target"};
+    int cases = 0;
+    for (int carrier = kTexelModulate; carrier <= kPaletteIndexed; carrier++)
+        for (int reference = 0; reference < 2; reference++)
+            for (int ref : {0, 1, 16, 17, 18, 101, 102, 119, 128, 136, 137, 238, 254, 255}) {
+                bool indexed = carrier == kPaletteIndexed;
+                rt::Target tg(64, 8, 8, indexed ? FX_FMT_I8 : FX_FMT_RGB565_LE, false, 0, true, pal, lut);
+                ASSERT_EQ(tg.init_status, FX_OK);
+                fx_state st = state(1, carrier == kTexelReplace || indexed ? FX_TEXENV_REPLACE : FX_TEXENV_MODULATE);
+                st.depth_test = 1;
+                st.alpha_test = 1;
+                st.alpha_ref = (uint8_t)ref;
+                fx_set_state(&tg.ctx, &st);
+                fx_sampler s = sampler(FX_FILTER_NEAREST, FX_WRAP_CLAMP, reference);
+                const fx_texture *tex = carrier == kVertexAlpha ? &tex565
+                                        : carrier >= kPaletteSampled ? &texi8 : &tex4444;
+                ASSERT_EQ(fx_bind_texture(&tg.ctx, tex, &s), FX_OK);
+                if (indexed)
+                    fx_bind_colormap(&tg.ctx, cmap, 2, nullptr);
+                tg.run([&](fx_context *ctx) {
+                    for (int k = 0; k < 16; k++) {  // one quad per column (u across the texture)
+                        uint8_t a = carrier == kVertexAlpha ? (uint8_t)(17 * k) : 255;
+                        double u0 = k / 16.0, u1 = (k + 1) / 16.0;
+                        Vtx p{4.0 * k, 0, 1, u0, 0}, q{4.0 * k + 4, 0, 1, u1, 0}, r{4.0 * k + 4, 8, 1, u1, 1},
+                            t{4.0 * k, 8, 1, u0, 1};
+                        for (Vtx *v : {&p, &q, &r, &t})
+                            v->a = a;
+                        fx_raster_vertex A = toV(p), B = toV(q), C = toV(r), D = toV(t);
+                        fx_raster_triangle(ctx, &A, &B, &C);
+                        fx_raster_triangle(ctx, &A, &C, &D);
+                    }
+                });
+                EXPECT_TRUE(tg.guards_ok());
+                int wrong = 0;
+                for (int y = 0; y < 8; y++)
+                    for (int x = 0; x < 64; x++) {
+                        uint16_t dz = ((uint16_t *)(void *)tg.depth.data())[y * 64 + x];
+                        bool kept = dz != 0xFFFF, want = 17 * (x / 4) >= ref;
+                        if (kept != want && ++wrong <= 3)
+                            ADD_FAILURE() << names[carrier] << (reference ? " (reference sampler)" : "")
+                                          << ", alpha_ref " << ref << ": pixel " << x << "," << y << " alpha "
+                                          << 17 * (x / 4) << (kept ? " kept" : " dropped");
+                    }
+                EXPECT_EQ(wrong, 0) << names[carrier] << " alpha_ref " << ref;
+                cases++;
+            }
+    EXPECT_EQ(cases, 5 * 2 * 14);
 }
 
 TEST(TextureRaster, MipLevelOnTiltedPlanesMatchesAnalyticLambda) {
@@ -359,12 +444,25 @@ TEST(TextureRaster, MipLevelOnTiltedPlanesMatchesAnalyticLambda) {
             std::printf("tilt %2.0f deg persp_step %2d: %d px in 0.6 <= lambda <= %.1f, "
                         "max |level - lambda| %.3f, %d beyond 0.52\n",
                         theta, step, n, last - 0.6, maxdev, bad);
-            if (n == 0)
-                continue;
-            if (step == 1 || theta == 0.0) {
-                EXPECT_EQ(bad, 0) << "tilt " << theta << " step " << step;
-            } else if (step != 0) {
-                EXPECT_LE(maxdev, 0.5 + 0.25) << "tilt " << theta << " step " << step;
+            // docs/textures.md quotes the worst of these per persp_step: 0.503, 0.528, 0.555
+            // and 1.004 (affine); facing the camera 0.263 at every step.
+            EXPECT_GT(n, 400) << "tilt " << theta << " step " << step;  // measured 438 .. 1600
+            if (theta == 0.0) {
+                EXPECT_LE(maxdev, 0.27) << "step " << step;  // measured 0.263
+            } else if (step == 1) {
+                EXPECT_EQ(bad, 0) << "tilt " << theta;
+                EXPECT_LE(maxdev, 0.5 + 1.0 / 256 + 0.002) << "tilt " << theta;  // measured 0.503
+            } else if (step == 8) {
+                EXPECT_LE(maxdev, 0.535) << "tilt " << theta;  // measured 0.502 .. 0.528
+                EXPECT_LE(bad, 6) << "tilt " << theta;         // measured 0 .. 3 px
+            } else if (step == 16) {
+                EXPECT_LE(maxdev, 0.565) << "tilt " << theta;  // measured 0.502 .. 0.555
+                EXPECT_LE(bad, 20) << "tilt " << theta;        // measured 0 .. 14 px
+            } else {
+                // affine: lambda from the triangle's centre only, visibly off across it
+                EXPECT_LE(maxdev, 1.02) << "tilt " << theta;   // measured 0.894 .. 1.004
+                EXPECT_GE(maxdev, 0.85) << "tilt " << theta;
+                EXPECT_GE(bad, n / 6) << "tilt " << theta;     // measured 166 .. 490 px (a third)
             }
         }
     }
@@ -512,8 +610,9 @@ TEST(TextureRaster, TrilinearRemovesTheSeamBetweenLevels) {
     }
     std::printf("max step between vertical neighbours: nearest-MIP %d, trilinear %d\n", steps[0],
                 steps[1]);
-    EXPECT_GE(steps[0], 32);  // a whole level (40, in 5-bit red)
+    EXPECT_GE(steps[0], 32);  // a whole level (40, in 5-bit red; measured 40)
     EXPECT_LT(steps[1], steps[0] / 2);
+    EXPECT_LE(steps[1], 10);  // measured 8
 }
 
 TEST(TextureRaster, BandsAndBinModeGiveTheFullFrameBytes) {
