@@ -35,6 +35,7 @@ include tests/tests.mk
 -include mk/apps.mk
 include mk/fuzz.mk
 -include mk/importer.mk
+include mk/mutants.mk
 
 BOOTSTRAP_STAMP := $(VENV)/.fixel-bootstrap
 
@@ -55,7 +56,7 @@ build: ## build the core for every profile, the tools and the tests
 
 all-builds: $(ALL_BUILDS)
 
-test: ## install what is needed, build, run every test; ends with "N passed, N failed"
+test: ## install what is needed, build, run every test; ends with "N passed, N failed, N skipped"
 	@bash scripts/bootstrap.sh
 	@$(MAKE) --no-print-directory -j$(JOBS) all-builds
 	@$(PY) scripts/run_tests.py --build $(B) $(TEST_SUITES)

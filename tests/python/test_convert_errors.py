@@ -97,13 +97,33 @@ def test_not_gltf_and_missing_and_directory(tmp_path):
     assert_one_error(run("convert", tmp_path, "-o", tmp_path / "o.fxa"), tmp_path)
 
 
+def _without_dac_override():
+    """preexec_fn for root: drop CAP_DAC_OVERRIDE and CAP_DAC_READ_SEARCH from the bounding
+    set, so that the exec'd process (still uid 0) is refused a mode-0 file as anyone is."""
+    import ctypes
+    libc = ctypes.CDLL(None, use_errno=True)
+    for cap in (1, 2):  # CAP_DAC_OVERRIDE, CAP_DAC_READ_SEARCH (linux/capability.h)
+        if libc.prctl(24, cap, 0, 0, 0) != 0:  # PR_CAPBSET_DROP
+            raise OSError(ctypes.get_errno(), "prctl(PR_CAPBSET_DROP)")
+
+
 def test_unreadable_file(tmp_path):
-    if os.geteuid() == 0:
-        pytest.skip("root reads everything")
     f = tmp_path / "locked.glb"
     f.write_bytes((ROOT / "models" / "arm.glb").read_bytes())
     f.chmod(0)
-    assert_one_error(run("convert", f, "-o", tmp_path / "o.fxa"), f)
+    try:
+        for cmd in (["convert", f, "-o", tmp_path / "o.fxa"], ["inspect", f]):
+            if os.geteuid() == 0:
+                # root reads everything: run the installed command without that privilege
+                proc = subprocess.run([FIXEL, *map(str, cmd)], capture_output=True, text=True, timeout=60,
+                                      cwd=ROOT, preexec_fn=_without_dac_override)
+            else:
+                proc = run(*cmd)
+            line = assert_one_error(proc, f)
+            assert "permission denied" in line.lower(), line
+        assert not (tmp_path / "o.fxa").exists()
+    finally:
+        f.chmod(0o644)
 
 
 def test_output_directory_missing_and_bad_extension(tmp_path):

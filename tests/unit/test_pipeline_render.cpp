@@ -100,8 +100,9 @@ TEST(PipelineRender, FloorUnderCameraFillsExpectedRows)
             empty++;
         }
     }
-    EXPECT_GT(full, H / 2 - 10);
-    EXPECT_GT(empty, H / 2 - 10);
+    EXPECT_NEAR(row_far, 62.598, 0.002);  // (1 + cot(30 deg) / 40) * 60
+    EXPECT_EQ(full + empty, H);            // no row centre within 0.05 of the horizon
+    EXPECT_EQ(full, 57);                   // rows 63 .. 119 (measured)
     std::printf("horizon (far plane) at row edge %.3f: %d full rows, %d empty rows\n", row_far, full, empty);
 }
 
@@ -136,7 +137,7 @@ TEST(PipelineRender, NothingDrawnFromBehindTheCamera)
     fxref::draw_clip_triangle(ref, rs, cv[0], cv[1], cv[2]);
     // The mirrored projection of the behind vertex (x/w, y/w with w < 0).
     double mx = (cv[2].pos.x / cv[2].pos.w + 1) * W / 2, my = (1 - cv[2].pos.y / cv[2].pos.w) * H / 2;
-    long drawn = 0, ref_px = 0, outside = 0, missing_interior = 0;
+    long drawn = 0, ref_px = 0, outside = 0, missing_interior = 0, only_ref = 0, only_core = 0;
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++) {
             bool got = tg.lit(x, y), want = ref.coverage(x, y) > 0;
@@ -150,12 +151,18 @@ TEST(PipelineRender, NothingDrawnFromBehindTheCamera)
                 }
             outside += got && !near_ref;
             missing_interior += want && !got && !(x == 0 || y == 0 || x == W - 1 || y == H - 1);
+            only_ref += want && !got;
+            only_core += got && !want;
         }
     EXPECT_EQ(outside, 0);
     EXPECT_LE(missing_interior, W + H);   // at most edge pixels, a handful
     EXPECT_GT(drawn, W * H / 4);
-    std::printf("behind-camera triangle: %ld px drawn, oracle %ld, %ld outside oracle+1px; "
-                "mirror point of the behind vertex (%.1f, %.1f)\n", drawn, ref_px, outside, mx, my);
+    // The sets themselves (the clip-made edges snap alike): measured equal.
+    EXPECT_LE(only_ref, 2);
+    EXPECT_LE(only_core, 2);
+    std::printf("behind-camera triangle: %ld px drawn, oracle %ld, %ld outside oracle+1px, only oracle %ld, "
+                "only fixel %ld; mirror point of the behind vertex (%.1f, %.1f)\n", drawn, ref_px, outside, only_ref,
+                only_core, mx, my);
     // The mirror point lies below the two front vertices (row 80), where the true triangle,
     // which runs from them up towards the top, never reaches: it must stay empty.
     ASSERT_TRUE(mx >= 0 && mx < W && my >= 85 && my < H);
@@ -192,7 +199,7 @@ TEST(PipelineRender, StraddlingWZeroDrawsNoHugeSpans)
     ASSERT_LT(cv[1].pos.w, 0.001);
     ASSERT_LT(cv[2].pos.w, 0);
     fxref::draw_clip_triangle(ref, fxref::State(), cv[0], cv[1], cv[2]);
-    long drawn = 0, outside = 0, ref_px = 0;
+    long drawn = 0, outside = 0, ref_px = 0, only_ref = 0, only_core = 0;
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++) {
             bool got = tg.lit(x, y);
@@ -205,11 +212,17 @@ TEST(PipelineRender, StraddlingWZeroDrawsNoHugeSpans)
                     near_ref = near_ref || (xx >= 0 && yy >= 0 && xx < W && yy < H && ref.coverage(xx, yy) > 0);
                 }
             outside += got && !near_ref;
+            bool want = ref.coverage(x, y) > 0;
+            only_ref += want && !got;
+            only_core += got && !want;
         }
     EXPECT_EQ(outside, 0);
     EXPECT_GT(drawn, 0);
-    EXPECT_NEAR((double)drawn, (double)ref_px, 0.05 * ref_px + 10);
-    std::printf("straddling w = 0: %ld px drawn, oracle %ld\n", drawn, ref_px);
+    EXPECT_GT(ref_px, 250);                // measured 270
+    EXPECT_LE(only_ref, 2);                // measured: equal sets
+    EXPECT_LE(only_core, 2);
+    std::printf("straddling w = 0: %ld px drawn, oracle %ld, only oracle %ld, only fixel %ld\n", drawn, ref_px,
+                only_ref, only_core);
 }
 
 // A cube (indexed, 8 vertices, 12 triangles) with Gouraud colour and depth, through
@@ -285,14 +298,19 @@ TEST(PipelineRender, IndexedCubeMatchesOracle)
     uint64_t hash = 1469598103934665603ull;   // FNV-1a of the frame: same in every build
     for (uint8_t b : tg.frame)
         hash = (hash ^ b) * 1099511628211ull;
-    uint64_t ref_hash = 1469598103934665603ull;
-    for (uint8_t b : ref8)
-        ref_hash = (ref_hash ^ b) * 1099511628211ull;
-    std::printf("cube: %ld px lit, %ld coverage differences, max interior channel error %ld, frame %016llx oracle %016llx\n",
-                lit, differ, max_err, (unsigned long long)hash, (unsigned long long)ref_hash);
-    EXPECT_GT(lit, W * H / 8);
-    EXPECT_LE(differ, 20);   // snapped vertices within 1/16 px of GLM's: a few edge pixels at most
-    EXPECT_LE(max_err, 3);
+    long other_rgb = 0;  // pixels whose bytes are not the oracle's rounded colour
+    for (size_t i = 0; i < (size_t)W * H; i++)
+        other_rgb += !std::equal(tg.frame.begin() + 3 * i, tg.frame.begin() + 3 * i + 3, ref8.begin() + 3 * i);
+    std::printf("cube: %ld px lit, %ld coverage differences, max interior channel error %ld, %ld px not the "
+                "oracle's bytes, frame %016llx\n",
+                lit, differ, max_err, other_rgb, (unsigned long long)hash);
+    EXPECT_GT(lit, 3000);    // measured 3066
+    EXPECT_LE(differ, 2);    // snapped vertices within 1/16 px of GLM's (measured 0)
+    EXPECT_LE(max_err, 2);   // measured 1
+    EXPECT_LE(other_rgb, 8);     // measured 2 (a rounding on each side of a half)
+    // The same bytes in every build (host -O2, ASan/UBSan -O1, any band height): the core is
+    // integer only. A deliberate change of the rasteriser's output must update this value.
+    EXPECT_EQ(hash, 0x8cb55b32b60b6b6dull);
 }
 
 // A viewport inside the frame: a triangle much larger than it lights exactly the
