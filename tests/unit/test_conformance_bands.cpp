@@ -106,7 +106,7 @@ TEST(ConformanceBands, IdenticalFramesForEveryBandHeightAndMode) {
         Frame ref = render(scene, f.fmt, kH, 0, f.dither);
         long lit = 0;
         for (size_t i = 0; i < ref.depth.size(); ++i) lit += ref.depth[i] != 65535;
-        EXPECT_GT(lit, kW * kH / 2) << "the scene must be busy";
+        EXPECT_GT(lit, 11000) << "the scene must be busy";  // measured 11144 of 11520
         for (int band : f.bands) {
             for (size_t arena : {(size_t)0, (size_t)1 << 20, (size_t)256}) {
                 Frame fr = render(scene, f.fmt, band, arena, f.dither);
@@ -132,4 +132,5 @@ TEST(ConformanceBands, IdenticalFramesForEveryBandHeightAndMode) {
     }
     double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("[ bands ] %d frames of %zu triangles compared (%.2f s)\n", frames, scene.size(), secs);
+    EXPECT_EQ(frames, 5 * 5 * 3 + 4 * 3);
 }

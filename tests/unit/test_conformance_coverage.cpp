@@ -93,9 +93,10 @@ TEST(ConformanceCoverage, SpanRasteriserEqualsOracle) {
                 t.tris, t.covered, t.bad_pixels, t.bad_tris, secs);
     for (int k = 0; k < kKindCount; ++k)
         if (t.per_kind[k]) std::printf("[ coverage ]   %s: %ld mismatched pixels\n", kind_name(k), t.per_kind[k]);
-    EXPECT_GE(t.tris, 10000);
-    EXPECT_GT(t.covered, 1000000);
+    EXPECT_EQ(t.tris, 12000);
+    EXPECT_GT(t.covered, 1800000);  // measured 1864682
     EXPECT_EQ(t.bad_pixels, 0);
+    EXPECT_EQ(t.bad_tris, 0);
 }
 
 TEST(ConformanceCoverage, NarrowTrianglesWithVerticesOnCentreRows) {

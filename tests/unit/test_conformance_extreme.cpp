@@ -74,6 +74,7 @@ TEST(ConformanceExtreme, FarOutsideIsRejectedCleanly) {
     std::printf("[ extreme ] +-100000 px and int32 limits: %d cases, %u primitives rejected, nothing drawn\n", n,
                 rejected);
     EXPECT_GE(rejected, (uint32_t)n);  // at least every triangle
+    EXPECT_EQ(rejected, 15u);          // measured: the triangle, the line and the point of each case
 }
 
 TEST(ConformanceExtreme, HugeTrianglesUpToTheGuardBand) {
@@ -102,7 +103,7 @@ TEST(ConformanceExtreme, HugeTrianglesUpToTheGuardBand) {
     std::printf("[ extreme ] 1500 huge triangles (vertices up to +-%d px): %ld pixels drawn, %ld mismatched (%.2f s)\n",
                 FX_GUARD_PX, drawn, bad, since(t0));
     EXPECT_EQ(bad, 0);
-    EXPECT_GT(drawn, 500000);
+    EXPECT_GT(drawn, 1100000);  // measured 1121969
 }
 
 TEST(ConformanceExtreme, DegenerateTriangles) {
@@ -133,6 +134,7 @@ TEST(ConformanceExtreme, DegenerateTriangles) {
     EXPECT_TRUE(tg.guards_intact());
     std::printf("[ extreme ] degenerate and sliver triangles: %ld pixels drawn, %ld mismatched\n", drawn, bad);
     EXPECT_EQ(bad, 0);
+    EXPECT_EQ(drawn, 64);  // the slivers' pixels, as the oracle draws them
 }
 
 struct WResult {
@@ -198,22 +200,23 @@ TEST(ConformanceExtreme, ExtremeWAndZAndColour) {
     // Ratios of w inside one triangle up to 2^14 (a near plane of 1/16 and a far plane of
     // 1000 in one triangle): correct output. Beyond that, up to the whole fx32 range (w from
     // 2^-16 to 2^15, ratio 2^31), fixel's normalised 1/w (30 bits relative to the smallest
-    // w) runs out of precision: no crash and no wild write is asserted, the figures printed.
-    struct Tier { const char *name; std::vector<fx32> ws; bool strict; } tiers[] = {
-        {"w 1/16..1000 (ratio 2^14)", {FX_ONE / 16, FX_ONE / 3, FX_ONE, 7 * FX_ONE, 1000 * FX_ONE}, true},
-        {"w 1/256..4096 (ratio 2^20)", {FX_ONE / 256, FX_ONE, 77 * FX_ONE, 4096 * FX_ONE}, false},
-        {"w 2^-16..2^15 (ratio 2^31)", {1, 2, 16, FX_ONE / 1000, FX_ONE, 1000 * FX_ONE, INT32_MAX - 1, INT32_MAX}, false},
+    // w) runs out of precision: no crash and no wild write, and the damage held to what is
+    // measured (max_cov, max_oor: just above the figures printed).
+    struct Tier { const char *name; std::vector<fx32> ws; bool strict; long max_cov, max_oor; } tiers[] = {
+        {"w 1/16..1000 (ratio 2^14)", {FX_ONE / 16, FX_ONE / 3, FX_ONE, 7 * FX_ONE, 1000 * FX_ONE}, true, 0, 0},
+        {"w 1/256..4096 (ratio 2^20)", {FX_ONE / 256, FX_ONE, 77 * FX_ONE, 4096 * FX_ONE}, false, 0, 100},  // 0, 80
+        {"w 2^-16..2^15 (ratio 2^31)", {1, 2, 16, FX_ONE / 1000, FX_ONE, 1000 * FX_ONE, INT32_MAX - 1, INT32_MAX}, false,
+         100, 1000},  // measured 80, 915
     };
     uint64_t seed = 5;
     for (const Tier &t : tiers) {
         WResult r = extreme_w(t.ws, seed += 10, t.strict ? 5 : 0);
         std::printf("[ extreme ] %ld triangles, %s, z at its limits: %ld coverage mismatches, %ld channel values "
                     "outside the vertices' range%s\n",
-                    r.tris, t.name, r.coverage_mismatch, r.out_of_range, t.strict ? "" : " (reported, not asserted)");
-        if (t.strict) {
-            EXPECT_EQ(r.coverage_mismatch, 0) << t.name;
-            EXPECT_EQ(r.out_of_range, 0) << t.name;
-        }
+                    r.tris, t.name, r.coverage_mismatch, r.out_of_range, t.strict ? "" : " (precision runs out)");
+        EXPECT_EQ(r.tris, 3000) << t.name;
+        EXPECT_LE(r.coverage_mismatch, t.max_cov) << t.name;
+        EXPECT_LE(r.out_of_range, t.max_oor) << t.name;
     }
     // Additive saturation.
     harness::CoreTarget add(opts(8, 8));
@@ -253,6 +256,7 @@ TEST(ConformanceExtreme, OddTargetSizes) {
     }
     std::printf("[ extreme ] odd target sizes: %ld triangles, %ld coverage mismatches\n", n, bad);
     EXPECT_EQ(bad, 0);
+    EXPECT_EQ(n, 1800);
 }
 
 TEST(ConformanceExtreme, GarbageThroughTheVertexStage) {
@@ -293,6 +297,7 @@ TEST(ConformanceExtreme, GarbageThroughTheVertexStage) {
     }
     std::printf("[ extreme ] %ld frames of 100 garbage clip-space triangles + 30 lines + 20 points: no crash, "
                 "guards intact (%.2f s)\n", frames, since(t0));
+    EXPECT_EQ(frames, 200);
 }
 
 TEST(ConformanceExtreme, LinesAreBresenham) {
@@ -326,5 +331,6 @@ TEST(ConformanceExtreme, LinesAreBresenham) {
     EXPECT_TRUE(tg.guards_intact());
     std::printf("[ extreme ] %ld lines vs the oracle's Bresenham: %ld pixels drawn, %ld mismatched\n", lines, drawn, bad);
     EXPECT_EQ(bad, 0);
-    EXPECT_GT(drawn, 20000);
+    EXPECT_EQ(lines, 3000);
+    EXPECT_GT(drawn, 27500);  // measured 27946
 }

@@ -241,12 +241,27 @@ void print(const char *name, const Tally &t) {
                 t.max_depth_err, t.max_depth_err_clean, t.depth_px);
 }
 
-void check_bounds(const Tally &t) {
+// What a scene measured, as bounds just beyond it (the stated bounds are tighter or equal).
+struct Measured {
+    long min_covered;        // oracle pixels
+    long max_snapped;        // clip-made vertices + near-tie originals snapped differently
+    long max_allowed;        // pixels that differ next to their edges
+    int max_depth, max_depth_clean;
+};
+
+void check_bounds(const Tally &t, const Measured &m) {
     if (t.max_depth_err_clean > 2) std::printf("[ near ]   worst depth: %s\n", t.worst_depth.c_str());
     EXPECT_EQ(t.unexplained, 0);
     EXPECT_LE((double)t.allowed, 0.5 * t.suspect_len + 2);  // the stated bound
     EXPECT_LE(t.max_depth_err_clean, 2);
     EXPECT_LE(t.max_depth_err, 256);  // 0.4% of the range, next to vertices snapped apart
+    EXPECT_GE(t.covered, m.min_covered);
+    EXPECT_LE(std::labs(t.covered - t.core_px), t.allowed);  // only the allowed pixels differ
+    EXPECT_LE(t.clip_made + t.near_ties, m.max_snapped);
+    EXPECT_LE(t.allowed, m.max_allowed);
+    EXPECT_LE(t.max_depth_err, m.max_depth);
+    EXPECT_LE(t.max_depth_err_clean, m.max_depth_clean);
+    EXPECT_GE(t.depth_px, t.covered - t.allowed);  // depth compared wherever both drew
 }
 
 }  // namespace
@@ -264,7 +279,7 @@ TEST(ConformanceNearPlane, FloorRunningUnderTheCamera) {
         }
     print("floor", t);
     EXPECT_GT(t.covered, kW * kH / 3);
-    check_bounds(t);
+    check_bounds(t, {8400, 6, 4, 2, 1});  // measured 8510 px, 2 + 1 snapped apart, 0 px, depth 0
 }
 
 TEST(ConformanceNearPlane, TriangleStraddlingTheCameraPlane) {
@@ -274,7 +289,7 @@ TEST(ConformanceNearPlane, TriangleStraddlingTheCameraPlane) {
     compare(tri({-0.2, -0.1, -0.6}, {0.3, 0.1, -0.2}, {0, 0.3, 0.3}), t, false);  // crosses w = 0 near the eye
     print("straddling", t);
     EXPECT_GT(t.covered, 2000);
-    check_bounds(t);
+    check_bounds(t, {6800, 2, 2, 2, 1});  // measured 6853 px, nothing snapped apart, depth 0
 }
 
 TEST(ConformanceNearPlane, NothingFromBehindTheCamera) {
@@ -305,5 +320,6 @@ TEST(ConformanceNearPlane, RandomTrianglesAroundTheEye) {
     print("random around the eye", t);
     std::printf("[ near ] (%.2f s)\n", secs);
     EXPECT_GT(t.covered, 200000);
-    check_bounds(t);
+    // measured 779528 px, 23 + 12 snapped apart, 23 px next to them, depth 140 there and 1 elsewhere
+    check_bounds(t, {770000, 40, 30, 160, 2});
 }

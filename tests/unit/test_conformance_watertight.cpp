@@ -89,7 +89,7 @@ TEST(ConformanceWatertight, SphereCulledIsHitOnce) {
                               cull == FX_CULL_BACK ? "cull back" : "cull front", band);
                 report(name, r);
                 EXPECT_EQ(r.hist.size(), 2u);  // 0 or 1 only
-                EXPECT_GT(r.hist[1], 9000);
+                EXPECT_GT(r.hist[1], 9400);  // measured 9488
                 EXPECT_EQ(r.gaps + r.extra, 0);
             }
         }
@@ -101,16 +101,16 @@ TEST(ConformanceWatertight, SphereUnculledIsHitTwice) {
     Result r = draw_mesh(sphere, FX_FMT_RGB888, FX_CULL_NONE, kH, 2);
     report("sphere no culling", r);
     EXPECT_EQ(r.hist.size(), 2u);  // 0 or 2 only
-    EXPECT_GT(r.hist[2], 7000);
+    EXPECT_GT(r.hist[2], 7800);  // measured 7911
     EXPECT_EQ(r.gaps + r.extra, 0);
 }
 
 TEST(ConformanceWatertight, GridAndFanAreHitOnce) {
-    struct M { const char *name; std::vector<Tri16> tris; } meshes[] = {
-        {"grid 24x18 jittered", mesh_grid(3, 4, 24, 18, 96, 11)},
-        {"grid 50x40 small cells", mesh_grid(0, 0, 50, 40, 51, 12)},
-        {"fan 61 spokes", mesh_fan(80.5, 64.25, 60, 61, 13)},
-        {"fan 200 spokes", mesh_fan(70.1, 60.3, 55, 200, 14)},
+    struct M { const char *name; std::vector<Tri16> tris; long min_hit; } meshes[] = {
+        {"grid 24x18 jittered", mesh_grid(3, 4, 24, 18, 96, 11), 15400},  // measured 15552 px
+        {"grid 50x40 small cells", mesh_grid(0, 0, 50, 40, 51, 12), 20000},  // measured 20193
+        {"fan 61 spokes", mesh_fan(80.5, 64.25, 60, 61, 13), 6950},  // measured 7020
+        {"fan 200 spokes", mesh_fan(70.1, 60.3, 55, 200, 14), 6150},  // measured 6205
     };
     for (auto &m : meshes) {
         for (fx_format fmt : {FX_FMT_RGB888, FX_FMT_RGB565_LE}) {
@@ -119,7 +119,7 @@ TEST(ConformanceWatertight, GridAndFanAreHitOnce) {
             std::snprintf(name, sizeof name, "%s %s", m.name, fmt == FX_FMT_RGB888 ? "rgb888" : "rgb565");
             report(name, r);
             EXPECT_EQ(r.hist.size(), 2u) << m.name;
-            EXPECT_GT(r.hist[1], 5000) << m.name;
+            EXPECT_GT(r.hist[1], m.min_hit) << m.name;
             EXPECT_EQ(r.gaps + r.extra, 0) << m.name;
         }
     }

@@ -50,8 +50,9 @@ TEST(MesaCoverage, OracleMatchesLlvmpipe) {
                 "in %ld triangles (%.2f s)\n",
                 mesa.renderer().c_str(), compared, covered, mismatched_pixels, mismatched_tris, secs);
     EXPECT_EQ(mismatched_pixels, 0);
-    EXPECT_GE(compared, 2000);
-    EXPECT_GT(covered, 100000);
+    EXPECT_EQ(mismatched_tris, 0);
+    EXPECT_EQ(compared, kTriangles);
+    EXPECT_GT(covered, 900000);  // measured 922236
 }
 
 TEST(MesaCoverage, SpanRasteriserMatchesLlvmpipe) {
@@ -88,6 +89,7 @@ TEST(MesaCoverage, SpanRasteriserMatchesLlvmpipe) {
                 mesa.renderer().c_str(), compared, covered, mismatched_pixels, mismatched_tris, secs);
     EXPECT_TRUE(core.guards_intact());
     EXPECT_EQ(mismatched_pixels, 0);
-    EXPECT_GE(compared, 2000);
-    EXPECT_GT(covered, 100000);
+    EXPECT_EQ(mismatched_tris, 0);
+    EXPECT_EQ(compared, kTriangles);
+    EXPECT_GT(covered, 850000);  // measured 866226
 }

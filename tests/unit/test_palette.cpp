@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -364,9 +365,18 @@ TEST(PaletteRender, ColormapShadingMatchesTheQuantisedRgbRender) {
                         << p.name << " a " << a << " pixel " << i;
                 }
             }
-            if (rows == 32)
+            if (rows == 32) {
                 std::printf("[ palette ] %-10s 32-row colour map vs RGB render: %d of %zu pixels pick another entry\n",
                             p.name.c_str(), differ, 7 * index_image.size());
+                // Measured (of 10752 per palette); bounded 5 % + 16 above.
+                const std::map<std::string, int> measured = {{"uniform", 320},    {"grey", 5824},
+                                                             {"rgb332", 640},     {"uniform17", 192},
+                                                             {"uniform100", 448}, {"even_greens", 4416},
+                                                             {"reds", 2368}};
+                auto m = measured.find(p.name);
+                ASSERT_NE(m, measured.end()) << "no measured figure for palette " << p.name;
+                EXPECT_LE(differ, m->second + m->second / 20 + 16) << p.name;
+            }
         }
     }
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "fixel/fx_palette.h"
@@ -139,6 +140,8 @@ TEST(PaletteTexture, ColourMapShadingEqualsTheQuantisedRgbModulate) {
                 std::printf("[ palette ] %-8s textured, 32-row colour map vs quantised RGB: %d of %d pixels differ\n",
                             p.name, differ, pixels);
                 EXPECT_LT(differ, pixels / 4) << p.name;
+                // measured 3616 (uniform) and 5504 (rgb332) of 49152; 5 % above
+                EXPECT_LE(differ, std::string(p.name) == "uniform" ? 3800 : 5780) << p.name;
             }
         }
     }

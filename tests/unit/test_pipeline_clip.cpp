@@ -203,8 +203,14 @@ TEST_F(PipelineClip, PolygonMatchesDoubleSutherlandHodgman)
     std::printf("compared %d (%d clipped), count mismatches %d; worst w %.2f LSB (scaled), colour %.2f, "
                 "uv %.2f LSB, on-screen %.4f px\n",
                 compared, clipped, count_mismatch, worst_pos, worst_col, worst_uv, worst_px);
-    EXPECT_GT(clipped, 3000);
-    EXPECT_LE(count_mismatch, 20);
+    EXPECT_EQ(compared, 20000);
+    EXPECT_GT(clipped, 10000);     // measured 10092
+    EXPECT_LE(count_mismatch, 2);  // measured 0
+    // The worst of each, measured 0.60 LSB, 1.49, 290.12 LSB (4.4e-3), 0.0202 px:
+    EXPECT_LE(worst_pos, 0.7);
+    EXPECT_LE(worst_col, 1.6);
+    EXPECT_LE(worst_uv, 320.0);
+    EXPECT_LE(worst_px, 0.022);
 }
 
 // A perspective camera; triangle with one and with two vertices behind it.

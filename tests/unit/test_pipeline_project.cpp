@@ -142,6 +142,7 @@ TEST_F(PipelineProject, DivideAndViewportWithin1Over4096Px)
         }
         std::printf("viewport %dx%d: worst divide/viewport error %.2e px\n", vps[k].width,
                     vps[k].height, worst);
+        EXPECT_LE(worst, 2.0e-4) << "viewport " << k;  // measured 1.23e-4 .. 1.84e-4 px (bound 1/4096)
     }
 }
 
@@ -197,9 +198,11 @@ TEST_F(PipelineProject, RandomScenesAgainstGlm)
             checked++;
         }
     }
-    EXPECT_GT(checked, 15000);
     std::printf("%d vertices: worst screen error %.5f px (w >= 1: %.5f px)\n", checked, worst,
                 worst_far);
+    EXPECT_EQ(checked, 20000);
+    EXPECT_LE(worst, 0.022);      // measured 0.02013 px
+    EXPECT_LE(worst_far, 0.003);  // measured 0.00255 px
 }
 
 TEST_F(PipelineProject, DepthRangeAndViewportValidation)

@@ -65,8 +65,10 @@ TEST(RasterPerspective, ColourIsPerspectiveCorrect) {
     EXPECT_GT(n, 20000);
     // Exact every 8 px, linear between: w ratios up to 4 stay within a few units (the
     // oracle conformance suite also checks the implementation against that chunk model).
-    EXPECT_LE(worst, 6.0);
+    EXPECT_LE(worst, 6.0);          // fx_render.h's stated bound
+    EXPECT_LE(worst, 4.8);          // measured 4.52
     EXPECT_GT(worst_affine, 20.0);  // the test can tell affine from perspective
+    EXPECT_GT(worst_affine, 37.0);  // measured 39.75
     RecordProperty("worst_perspective", (int)(worst * 100));
     RecordProperty("worst_affine", (int)(worst_affine * 100));
 }
@@ -167,7 +169,7 @@ TEST(RasterWBuffer, SeparatesDistantSurfacesTheZBufferCannot) {
             for (int x = 0; x < W; x++)
                 wrong[mode] += t.px16(x, y) != 0xF800;  // the near (red) wall must win
     }
-    EXPECT_GT(wrong[0], W * H / 4) << "z-buffer";  // z-fighting
+    EXPECT_GT(wrong[0], 4400) << "z-buffer";  // z-fighting: measured 4608 of 6144
     EXPECT_EQ(wrong[1], 0) << "w-buffer";
     RecordProperty("zbuffer_wrong_pixels", wrong[0]);
     RecordProperty("wbuffer_wrong_pixels", wrong[1]);

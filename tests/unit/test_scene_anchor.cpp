@@ -288,7 +288,7 @@ TEST(AnchorScene, CoverageAndFrontFacesPerPose)
             }
         std::printf("pose %d: covered pixels fixel %ld, oracle %ld (differ at %ld); front-facing %d\n",
                     k, fixel_px, oracle_px, mismatch, o.front);
-        EXPECT_LE(mismatch, 12) << "pose " << k;
+        EXPECT_LE(mismatch, 3) << "pose " << k;  // measured 1 (pose 0), else 0
         EXPECT_EQ(wrong_colour, 0) << "covered pixels must differ from the clear colour, others not";
         // The page says "about 18,100-18,600"; the exact scene covers 18,2xx-18,8xx.
         EXPECT_GE(fixel_px, 18100) << "pose " << k;
@@ -299,7 +299,8 @@ TEST(AnchorScene, CoverageAndFrontFacesPerPose)
         sum_front += o.front;
     }
     std::printf("mean: %.1f covered pixels, %.1f front-facing triangles\n", sum_fixel / 8.0, sum_front / 8.0);
-    EXPECT_NEAR(sum_front / 8.0, 374.0, 2.0);
+    EXPECT_NEAR(sum_front / 8.0, 374.0, 2.0);    // measured 373.6
+    EXPECT_NEAR(sum_fixel / 8.0, 18601.1, 30.0);  // measured 18601.1
 }
 
 // Gouraud colours against the oracle, away from edges: RGB565 keeps 5-6 bits, so compare
@@ -335,8 +336,12 @@ TEST(AnchorScene, GouraudColoursMatchTheOracle)
             }
         std::printf("pose %d: %ld interior pixels compared, %ld off by more than one RGB565 step; "
                     "worst r %.1f g %.1f b %.1f\n", k, compared, bad, worst[0], worst[1], worst[2]);
-        EXPECT_GT(compared, 15000);
+        EXPECT_GT(compared, 15400);  // measured 15497, 15567
         EXPECT_EQ(bad, 0);
+        // measured r 7.5, g 3.5, b 7.5: half an RGB565 step plus the truncation of the packing
+        EXPECT_LE(worst[0], 8.0) << "pose " << k;
+        EXPECT_LE(worst[1], 4.0) << "pose " << k;
+        EXPECT_LE(worst[2], 8.0) << "pose " << k;
     }
 }
 
