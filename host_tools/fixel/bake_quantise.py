@@ -19,7 +19,7 @@ I16_MAX = 32767
 I32_MIN, I32_MAX = -(1 << 31), (1 << 31) - 1
 INT8_NORMAL_ERROR_BOUND = 0.5 / 127          # per component, vs the normalised normal
 # Octahedral i8 x 2 with the best of 4 neighbours: the decoded unit vector is within this
-# Euclidean distance of the unit normal (measured over 10^6 directions: 0.0106; bound with margin).
+# Euclidean distance of the unit normal (measured over 10^6 directions: 0.0111; bound with margin).
 OCT_ERROR_BOUND = 0.012
 
 

@@ -158,6 +158,16 @@ def _decoded_prims(data):
     return out
 
 
+def test_octahedral_normal_error_is_the_documented_one():
+    """docs/fixel-cli.md: octahedral normals within 0.012 (Euclidean), "measured max 0.0111
+    over 10^6 directions". The same measurement, held to just around that figure."""
+    rng = np.random.default_rng(1)
+    n = rng.normal(size=(10**6, 3))
+    err = np.linalg.norm(bq.oct_decode(bq.normals_oct(n)) - bq.unit(n), axis=1)
+    assert err.max() <= bq.OCT_ERROR_BOUND
+    assert 0.0108 <= err.max() <= 0.0113, err.max()  # measured 0.01108
+
+
 QUANT_MODELS = [m for m in MODELS if m.startswith("models")] + [
     m for m in MODELS if any(k in m for k in ("Fox/glTF-Binary", "Duck/glTF-Binary", "RiggedFigure/glTF-Binary"))]
 

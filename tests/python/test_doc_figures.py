@@ -1,0 +1,78 @@
+"""Figures the docs quote, measured again: a doc that states a number must stay true.
+
+Code sizes on the Cortex-M0+ (arm-none-eabi-size, text + data, 1 KB = 1000 bytes) of the
+asset loader (docs/asset-format.md §3.1) and of the texture modules (docs/textures.md),
+from the m0plus library `make build` compiles (-O2) and, for -Os, the same sources compiled
+here with the m0plus profile's flags. Each figure must still be quoted in its doc, and the
+measurement must round to within 3 % of it (the docs give one decimal).
+"""
+
+import os
+import re
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+BUILD = ROOT / os.environ.get("B", "build")
+LIB_M0 = BUILD / "m0plus" / "libfixel.a"
+PREFIX = os.environ.get("ARM_PREFIX", "arm-none-eabi-")
+M0_FLAGS = ["-mcpu=cortex-m0plus", "-mthumb", "-mfloat-abi=soft", "-ffunction-sections", "-fdata-sections",
+            "-std=c99", "-I", str(ROOT / "firmware" / "core" / "include")]
+ASSET_SOURCES = ["fx_asset.c", "fx_asset_check.c", "fx_asset_view.c", "fx_crc32.c"]
+
+
+def sizes(path):
+    """{object name: text + data} for an archive or object file."""
+    out = subprocess.run([PREFIX + "size", str(path)], check=True, capture_output=True, text=True).stdout
+    result = {}
+    for line in out.splitlines()[1:]:
+        f = line.split()
+        name = os.path.basename(re.sub(r" \(ex .*\)$", "", line.split("\t")[-1].strip()))
+        result[name] = int(f[0]) + int(f[1])
+    return result
+
+
+def lib_sizes():
+    if not LIB_M0.exists():
+        pytest.fail(f"{LIB_M0} missing: build it with `make B={BUILD.name} {LIB_M0.relative_to(ROOT)}`")
+    return sizes(LIB_M0)
+
+
+def source(name):
+    found = sorted((ROOT / "firmware" / "core").rglob(name))
+    assert len(found) == 1, f"{name}: {found} (the core's file moved? update {__file__})"
+    return found[0]
+
+
+def quoted(doc, text):
+    body = (ROOT / "docs" / doc).read_text()
+    assert text in " ".join(body.split()), f"docs/{doc} no longer says {text!r}: update this test with it"
+
+
+def assert_figure(measured_bytes, kb, what):
+    assert abs(measured_bytes / 1000 - kb) <= 0.03 * kb, f"{what}: {measured_bytes} bytes, the doc says {kb} KB"
+
+
+def test_asset_loader_code_size_matches_the_asset_format_doc(tmp_path):
+    quoted("asset-format.md", "for a Cortex-M0+: 10.8 KB at -Os, 13.3 KB at -O2")
+    lib = lib_sizes()
+    o2 = sum(lib[n.replace(".c", ".o")] for n in ASSET_SOURCES)
+    assert_figure(o2, 13.3, "loader at -O2")  # measured 13308
+    os_total = 0
+    for n in ASSET_SOURCES:
+        obj = tmp_path / n.replace(".c", ".o")
+        subprocess.run([PREFIX + "gcc", *M0_FLAGS, "-Os", "-c", str(source(n)), "-o", str(obj)], check=True)
+        os_total += sum(sizes(obj).values())
+    assert_figure(os_total, 10.8, "loader at -Os")  # measured 10823
+
+
+def test_texture_code_sizes_match_the_textures_doc():
+    quoted("textures.md", "Code size at -O2 on Cortex-M0+: specialised loops 29.5 KB")
+    quoted("textures.md", "generic loop 1.3 KB, set-up 6.4 KB, sampler and builder 3.3 KB")
+    lib = lib_sizes()
+    assert_figure(lib["fx_span_tex.o"], 29.5, "specialised textured loops")  # measured 29460
+    assert_figure(lib["fx_span_tex_generic.o"], 1.3, "generic textured loop")  # measured 1308
+    assert_figure(lib["fx_raster_tex.o"], 6.4, "textured set-up")              # measured 6360
+    assert_figure(lib["fx_texture.o"], 3.3, "sampler and MIP builder")         # measured 3272
