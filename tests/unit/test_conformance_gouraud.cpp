@@ -1,7 +1,9 @@
 // Colour interpolation against the oracle: Gouraud (seed §4.1, screen-space barycentrics)
-// must reach PSNR >= 45 dB with a max channel error <= 2 on interior pixels (centre >= 1 px
-// inside every edge), RGB888 target; perspective-correct colour (w != 1) is held to the
-// bound stated below. Flat shading must give exactly the last vertex's colour.
+// on an RGB888 target must round to nearest: PSNR at the 8-bit limit (>= 58.5 dB), a max
+// channel error <= 2 and no mean (signed) error, on interior pixels (centre >= 1 px inside
+// every edge) and on all covered ones; a hand-computed plane must come out exactly rounded.
+// Perspective-correct colour (w != 1) is held to the bounds stated below. Flat shading
+// must give exactly the last vertex's colour.
 #include <gtest/gtest.h>
 
 #include <chrono>

@@ -1,11 +1,15 @@
 // test_texture_conformance.cpp — textures against the float oracle (tests/reference,
 // fxref_texture.h): the seed's wrap and bilinear numbers through the core and the oracle;
 // a textured cube and a checkerboard floor to the horizon through the vertex stage
-// (fx_draw_clip_triangle) vs the oracle's perspective-correct textured triangles, PSNR
-// >= 40 dB at persp_step 1 (8, 16 and affine printed); MIP level choice vs the oracle's
-// analytic lambda on planes tilted at known angles; trilinear vs nearest-MIP seam; alpha
-// test and alpha blending under modulate / replace / decal. (Palette blend-table
-// translucency is covered by test_palette_texture.cpp against double mixing.)
+// (fx_draw_clip_triangle) vs the oracle's perspective-correct textured triangles, at
+// persp_step 1, 8, 16 and affine, each figure bounded just beyond what it measured; MIP
+// level choice vs the oracle's analytic lambda on planes tilted at known angles; trilinear
+// vs nearest-MIP seam; alpha test and alpha blending under modulate / replace / decal, the
+// alpha test on vertex alpha (an opaque RGB565 texture on an RGB565 target) and on palette
+// alpha (an indexed target); every (wrap_u, wrap_v) pair through the sampler and through
+// every textured loop. Which pixels were drawn is compared as a set (the core's depth
+// writes against the oracle's passing fragments), colour where both drew. (Palette
+// blend-table translucency is covered by test_palette_texture.cpp against double mixing.)
 #include <gtest/gtest.h>
 
 #include <algorithm>
