@@ -14,13 +14,16 @@ unmutated (they must pass), then per mutant: apply the edits, rebuild only those
 (make rebuilds just what the edit touches), run them, restore the files.
 
 Updating the anchors (the core is being reorganised; expect to do this):
-  Each mutant in MUTANTS below is a list of edits (path, original, replacement[, count]).
+  Each mutant in MUTANTS below has, per layout of the core (LAYOUTS: the tree's is the one
+  whose marker file exists), a list of edits (path, original, replacement[, count]).
   `original` is exact text (whitespace included) that must occur exactly `count` times
   (default 1) in `path`; all those occurrences are replaced. When code moves or changes,
   run `scripts/mutants.py --check` (no build, a second) to list every anchor that no longer
   matches, find the new place with `grep -rn 'some words of it' firmware/core`, and update
   path and text (keep the bug the same: the description says what it is). An anchor that
-  matches nothing or too often is reported as "anchor missing" and fails the run.
+  matches nothing or too often is reported as "anchor missing" and fails the run. A mutant
+  with no edits for the tree's layout is listed as "n/a" and does not fail it (a bug only
+  one layout can have). When a layout is gone, delete its marker and its edits.
   `tests` names the binaries (tests/unit/NAME.cpp) that must kill the mutant.
 
 Not part of `make test` (it rebuilds the core once per run): `make mutants`.
@@ -37,105 +40,196 @@ import time
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CORE = "firmware/core/src/"
+C = CORE
 
-# id, description, edits [(path, original, replacement[, count])], tests (binaries)
+# The core's file layouts: the one whose marker file exists is the tree's. The rewrite
+# moves the core from one folder ("flat") into per-stage folders ("staged"); a mutant lists
+# its edits per layout. Once a layout is gone from the tree, delete its edits and marker.
+LAYOUTS = {
+    "flat": C + "fx_raster_tri.c",
+    "staged": C + "raster/fx_setup.c",
+}
+
+# id, what, edits {layout: [(path, original, replacement[, count])]}, tests (binaries)
 MUTANTS = [
     {
         "id": "alpha-test-half",
-        "what": "alpha test keeps fragments with alpha >= alpha_ref / 2 (generic textured loop)",
-        "edits": [(CORE + "fx_span_tex_generic.c",
-                   "if (st->alpha_test && c[3] < st->alpha_ref)",
-                   "if (st->alpha_test && c[3] < st->alpha_ref / 2)")],
+        "what": "the alpha test keeps fragments with alpha >= alpha_ref / 2 (RGBA texels)",
+        "edits": {
+            "flat": [(C + "fx_span_tex_generic.c", "if (st->alpha_test && c[3] < st->alpha_ref)",
+                      "if (st->alpha_test && c[3] < st->alpha_ref / 2)")],
+            "staged": [(C + "span/fx_span_body.h", "if ((key & FX_K_ATEST) && c[3] < ctx->state.alpha_ref)",
+                        "if ((key & FX_K_ATEST) && c[3] < ctx->state.alpha_ref / 2)")],
+        },
         "tests": ["test_texture_conformance", "test_texture_raster"],
     },
     {
         "id": "alpha-test-off",
-        "what": "alpha test switched off in the generic textured loop (RGBA textures)",
-        "edits": [(CORE + "fx_span_tex_generic.c",
-                   "if (st->alpha_test && c[3] < st->alpha_ref)",
-                   "if (0 && st->alpha_test && c[3] < st->alpha_ref)")],
+        "what": "the alpha test switched off (RGBA texels)",
+        "edits": {
+            "flat": [(C + "fx_span_tex_generic.c", "if (st->alpha_test && c[3] < st->alpha_ref)",
+                      "if (0 && st->alpha_test && c[3] < st->alpha_ref)")],
+            "staged": [(C + "span/fx_span_body.h", "if ((key & FX_K_ATEST) && c[3] < ctx->state.alpha_ref)",
+                        "if (0 && (key & FX_K_ATEST) && c[3] < ctx->state.alpha_ref)")],
+        },
         "tests": ["test_texture_conformance", "test_texture_raster"],
     },
     {
         "id": "alpha-test-fast-path",
-        "what": "alpha test not considered when choosing a specialised textured loop (which has none)",
-        "edits": [(CORE + "fx_span_tex.c",
-                   "if (ctx->sampler->reference || st->alpha_test || st->dither",
-                   "if (ctx->sampler->reference || st->dither")],
+        "what": "a faster path for an opaque RGB565 texture on RGB565 skips the alpha test on vertex alpha",
+        "edits": {
+            "flat": [(C + "fx_span_tex.c", "if (ctx->sampler->reference || st->alpha_test || st->dither",
+                      "if (ctx->sampler->reference || st->dither")],
+            "staged": [(C + "span/fx_span_body.h", "!(key & (FX_K_DITHER | FX_K_ATEST))", "!(key & FX_K_DITHER)")],
+        },
+        "tests": ["test_texture_conformance", "test_texture_raster"],
+    },
+    {
+        "id": "alpha-test-state-key",
+        "what": "the alpha test left out of the draw-state key (no loop applies it)",
+        "edits": {
+            "staged": [(C + "frame/fx_context.c", "if (st->alpha_test)\n            key |= FX_K_ATEST;",
+                        "if (0)\n            key |= FX_K_ATEST;")],
+        },
         "tests": ["test_texture_conformance", "test_texture_raster"],
     },
     {
         "id": "alpha-test-palette-half",
-        "what": "alpha test on palette alpha (I8 / I4 textures, colour-mapped I8 target) at alpha_ref / 2",
-        "edits": [(CORE + "fx_span_tex_generic.c",
-                   "tex->palette_alpha[idx] < st->alpha_ref",
-                   "tex->palette_alpha[idx] < st->alpha_ref / 2")],
+        "what": "the alpha test on palette alpha (texel indices on a colour-mapped I8 target) at alpha_ref / 2",
+        "edits": {
+            "flat": [(C + "fx_span_tex_generic.c", "tex->palette_alpha[idx] < st->alpha_ref",
+                      "tex->palette_alpha[idx] < st->alpha_ref / 2")],
+            "staged": [(C + "span/fx_span_body.h", "tex->palette_alpha[idx] < ctx->state.alpha_ref",
+                        "tex->palette_alpha[idx] < ctx->state.alpha_ref / 2")],
+        },
         "tests": ["test_texture_conformance", "test_texture_raster"],
     },
     {
         "id": "gouraud-truncate",
-        "what": "Gouraud colour planes truncated instead of rounded (no +1/2 bias on r, g, b)",
-        "edits": [(CORE + "fx_raster_tri.c", "(int64_t)prov->r * 65536, FX_BIAS);\n            plane",
-                   "(int64_t)prov->r * 65536, 0);\n            plane"),
-                  (CORE + "fx_raster_tri.c", "(int64_t)prov->g * 65536, FX_BIAS);\n            plane",
-                   "(int64_t)prov->g * 65536, 0);\n            plane"),
-                  (CORE + "fx_raster_tri.c", "(int64_t)v[2]->b * 65536, (int64_t)prov->b * 65536, FX_BIAS);",
-                   "(int64_t)v[2]->b * 65536, (int64_t)prov->b * 65536, 0);")],
+        "what": "Gouraud colour planes truncated instead of rounded (no +1/2 bias)",
+        "edits": {
+            "flat": [(C + "fx_raster_tri.c", "(int64_t)prov->r * 65536, FX_BIAS);\n            plane",
+                      "(int64_t)prov->r * 65536, 0);\n            plane"),
+                     (C + "fx_raster_tri.c", "(int64_t)prov->g * 65536, FX_BIAS);\n            plane",
+                      "(int64_t)prov->g * 65536, 0);\n            plane"),
+                     (C + "fx_raster_tri.c", "(int64_t)v[2]->b * 65536, (int64_t)prov->b * 65536, FX_BIAS);",
+                      "(int64_t)v[2]->b * 65536, (int64_t)prov->b * 65536, 0);")],
+            "staged": [(C + "raster/fx_setup.c", "plane(S, T, FX_AR + ch, c[0], c[1], c[2], 23, 1u << 22, pc);",
+                        "plane(S, T, FX_AR + ch, c[0], c[1], c[2], 23, 0, pc);")],
+        },
         "tests": ["test_conformance_gouraud", "test_conformance_depth"],
     },
     {
         "id": "bias-zero",
-        "what": "FX_BIAS (1/2 in Q16) = 0 in the triangle set-up: colour and depth truncated",
-        "edits": [(CORE + "fx_raster_tri.c", "#define FX_BIAS 0x8000u", "#define FX_BIAS 0u")],
+        "what": "no 1/2 bias in the triangle set-up: colour and depth planes truncated",
+        "edits": {
+            "flat": [(C + "fx_raster_tri.c", "#define FX_BIAS 0x8000u", "#define FX_BIAS 0u")],
+            "staged": [(C + "raster/fx_setup.c", "plane(S, T, FX_AR + ch, c[0], c[1], c[2], 23, 1u << 22, pc);",
+                        "plane(S, T, FX_AR + ch, c[0], c[1], c[2], 23, 0, pc);"),
+                       (C + "raster/fx_setup.c", "plane(&S, &T, FX_AZ, z[0], z[1], z[2], 0, 1u << 14,",
+                        "plane(&S, &T, FX_AZ, z[0], z[1], z[2], 0, 0,")],
+        },
         "tests": ["test_conformance_gouraud", "test_conformance_depth"],
     },
     {
         "id": "persp-colour-truncate",
-        "what": "perspective-correct colour truncated at each divide (no +1/2 after unq)",
-        "edits": [(CORE + "fx_raster_tri.c", "c.r = unq(pr, q) + FX_BIAS;", "c.r = unq(pr, q);"),
-                  (CORE + "fx_raster_tri.c", "c.g = unq(pg, q) + FX_BIAS;", "c.g = unq(pg, q);"),
-                  (CORE + "fx_raster_tri.c", "c.b = unq(pb, q) + FX_BIAS;", "c.b = unq(pb, q);")],
+        "what": "perspective-correct colour truncated at each divide (no +1/2 after it)",
+        "edits": {
+            "flat": [(C + "fx_raster_tri.c", "c.r = unq(pr, q) + FX_BIAS;", "c.r = unq(pr, q);"),
+                     (C + "fx_raster_tri.c", "c.g = unq(pg, q) + FX_BIAS;", "c.g = unq(pg, q);"),
+                     (C + "fx_raster_tri.c", "c.b = unq(pb, q) + FX_BIAS;", "c.b = unq(pb, q);")],
+            "staged": [(C + "span/fx_span_body.h", "return (c > (255u << 23) ? (255u << 23) : c) + (1u << 22);",
+                        "return c > (255u << 23) ? (255u << 23) : c;")],
+        },
         "tests": ["test_conformance_gouraud"],
     },
     {
         "id": "wrap-u-as-v-spans",
-        "what": "specialised textured loops wrap u with v's mode (fx_span_tex.inc)",
-        "edits": [(CORE + "fx_span_tex.inc", "ulo = sm->wrap_u == FX_WRAP_CLAMP", "ulo = sm->wrap_v == FX_WRAP_CLAMP"),
-                  (CORE + "fx_span_tex.inc", "uhi = sm->wrap_u == FX_WRAP_CLAMP", "uhi = sm->wrap_v == FX_WRAP_CLAMP"),
-                  (CORE + "fx_span_tex.inc", "umir = sm->wrap_u == FX_WRAP_MIRROR", "umir = sm->wrap_v == FX_WRAP_MIRROR")],
+        "what": "the specialised textured loops wrap u with v's mode",
+        "edits": {
+            "flat": [(C + "fx_span_tex.inc", "ulo = sm->wrap_u == FX_WRAP_CLAMP", "ulo = sm->wrap_v == FX_WRAP_CLAMP"),
+                     (C + "fx_span_tex.inc", "uhi = sm->wrap_u == FX_WRAP_CLAMP", "uhi = sm->wrap_v == FX_WRAP_CLAMP"),
+                     (C + "fx_span_tex.inc", "umir = sm->wrap_u == FX_WRAP_MIRROR", "umir = sm->wrap_v == FX_WRAP_MIRROR")],
+            "staged": [(C + "span/fx_span_body.h", "tx = fx__tex_wrap(tv->wrap_u, tx, lw);",
+                        "tx = fx__tex_wrap(tv->wrap_v, tx, lw);")],
+        },
+        "tests": ["test_texture_conformance"],
+    },
+    {
+        "id": "wrap-u-as-v-view",
+        "what": "the texture view loaded per trapezoid takes v's wrap mode for u",
+        "edits": {
+            "staged": [(C + "span/fx_span_body.h", "tv.wrap_u = S->ctx->sampler->wrap_u,",
+                        "tv.wrap_u = S->ctx->sampler->wrap_v,")],
+        },
+        "tests": ["test_texture_conformance"],
+    },
+    {
+        "id": "wrap-u-as-v-setup",
+        "what": "the set-up brings u into range by v's wrap mode (its period and clamping)",
+        "edits": {
+            "staged": [(C + "raster/fx_setup.c", "texel_coords(uc, tex->log2_w, ctx->sampler->wrap_u, tu);",
+                        "texel_coords(uc, tex->log2_w, ctx->sampler->wrap_v, tu);")],
+        },
         "tests": ["test_texture_conformance"],
     },
     {
         "id": "wrap-u-as-v-sampler",
-        "what": "reference sampler (generic loop, fx_texture_sample) wraps u with v's mode",
-        "edits": [(CORE + "fx_texture.c", "fx__tex_wrap(s->wrap_u,", "fx__tex_wrap(s->wrap_v,", 3)],
+        "what": "the reference sampler (generic loops, fx_texture_sample) wraps u with v's mode",
+        "edits": {
+            "flat": [(C + "fx_texture.c", "fx__tex_wrap(s->wrap_u,", "fx__tex_wrap(s->wrap_v,", 3)],
+            "staged": [(C + "texture/fx_texture.c", "fx__tex_wrap(s->wrap_u,", "fx__tex_wrap(s->wrap_v,", 3)],
+        },
         "tests": ["test_texture_conformance"],
     },
     {
         "id": "wrap-u-as-v-index",
-        "what": "palette-shaded generic loop (texel index look-up) wraps u with v's mode",
-        "edits": [(CORE + "fx_span_tex_generic.c", "fx__tex_wrap(sm->wrap_u,", "fx__tex_wrap(sm->wrap_v,")],
+        "what": "the palette-shaded loops (texel index look-up) wrap u with v's mode",
+        "edits": {
+            "flat": [(C + "fx_span_tex_generic.c", "fx__tex_wrap(sm->wrap_u,", "fx__tex_wrap(sm->wrap_v,")],
+            "staged": [(C + "span/fx_span_body.h", "fx__tex_wrap(ctx->sampler->wrap_u, (int32_t)v->u",
+                        "fx__tex_wrap(ctx->sampler->wrap_v, (int32_t)v->u")],
+        },
         "tests": ["test_texture_conformance"],
     },
     {
         "id": "blend-div256",
         "what": "alpha blending divides by 256 instead of 255 (fx__blend_alpha)",
-        "edits": [(CORE + "fx_pixel_pack.h", "return fx__div255(s * a + d * (255 - a));",
-                   "return (s * a + d * (255 - a) + 128) >> 8;")],
+        "edits": {
+            "flat": [(C + "fx_pixel_pack.h", "return fx__div255(s * a + d * (255 - a));",
+                      "return (s * a + d * (255 - a) + 128) >> 8;")],
+            "staged": [(C + "format/fx_pixel_pack.h", "return fx__div255(s * a + d * (255 - a));",
+                        "return (s * a + d * (255 - a) + 128) >> 8;")],
+        },
         "tests": ["test_raster_blend", "test_conformance_depth", "test_texture_conformance"],
     },
     {
         "id": "blend-div256-exact-ends",
         "what": "alpha blending by 256 with a' = a + (a >> 7) (exact at 0 and 255, off between)",
-        "edits": [(CORE + "fx_pixel_pack.h", "return fx__div255(s * a + d * (255 - a));",
-                   "a += a >> 7;\n    return (s * a + d * (256 - a) + 128) >> 8;")],
+        "edits": {
+            "flat": [(C + "fx_pixel_pack.h", "return fx__div255(s * a + d * (255 - a));",
+                      "a += a >> 7;\n    return (s * a + d * (256 - a) + 128) >> 8;")],
+            "staged": [(C + "format/fx_pixel_pack.h", "return fx__div255(s * a + d * (255 - a));",
+                        "a += a >> 7;\n    return (s * a + d * (256 - a) + 128) >> 8;")],
+        },
         "tests": ["test_raster_blend", "test_texture_conformance"],
     },
     {
         "id": "div255-by-256",
         "what": "fx__div255 divides by 256 (modulate, decal and blending all off by up to 1)",
-        "edits": [(CORE + "fx_pixel_pack.h", "return (x + (x >> 8)) >> 8;", "return x >> 8;")],
+        "edits": {
+            "flat": [(C + "fx_pixel_pack.h", "return (x + (x >> 8)) >> 8;", "return x >> 8;")],
+            "staged": [(C + "format/fx_pixel_pack.h", "return (x + (x >> 8)) >> 8;", "return x >> 8;")],
+        },
         "tests": ["test_raster_blend", "test_conformance_depth", "test_texture_conformance", "test_texture_raster"],
+    },
+    {
+        "id": "modulate-565-by-256",
+        "what": "the RGB565 MODULATE shortcut divides t c by 256 instead of 255",
+        "edits": {
+            "staged": [(C + "span/fx_span_body.h", "+ 128u) * 257u)", "+ 128u) * 256u)", 3)],
+        },
+        "tests": ["test_texture_raster", "test_texture_conformance"],
     },
 ]
 
@@ -163,10 +257,16 @@ def copy_tree(dst):
         os.symlink(shared, os.path.join(os.path.dirname(dst), "shared"))
 
 
-def check_anchors(root, m):
+def detect_layout(root):
+    """The name of the core's layout in the tree at root, or None (none or several match)."""
+    found = [name for name, marker in LAYOUTS.items() if os.path.isfile(os.path.join(root, marker))]
+    return found[0] if len(found) == 1 else None
+
+
+def check_anchors(root, m, layout):
     """Problems with the mutant's anchors in the tree at root (empty list: all fine)."""
     problems = []
-    for e in m["edits"]:
+    for e in m["edits"][layout]:
         path, orig, count = e[0], e[1], (e[3] if len(e) > 3 else 1)
         try:
             with open(os.path.join(root, path)) as fh:
@@ -179,9 +279,9 @@ def check_anchors(root, m):
     return problems
 
 
-def apply(root, m):
+def apply(root, m, layout):
     saved = {}
-    for e in m["edits"]:
+    for e in m["edits"][layout]:
         path, orig, new = e[0], e[1], e[2]
         full = os.path.join(root, path)
         with open(full) as fh:
@@ -240,7 +340,8 @@ def main():
 
     if args.list:
         for m in MUTANTS:
-            log(f"{m['id']:26s} {m['what']}\n{'':26s} tests: {', '.join(m['tests'])}")
+            log(f"{m['id']:26s} {m['what']}\n{'':26s} tests: {', '.join(m['tests'])}; "
+                f"layouts: {', '.join(m['edits'])}")
         return 0
     ids = {m["id"] for m in MUTANTS}
     unknown = [i for i in args.ids if i not in ids]
@@ -250,13 +351,23 @@ def main():
     chosen = [m for m in MUTANTS if not args.ids or m["id"] in args.ids]
     override = [t for t in (args.tests or "").split(",") if t]
 
+    layout = detect_layout(REPO)
+    if layout is None:
+        log("the core's layout is none of " + ", ".join(f"{k} ({v})" for k, v in LAYOUTS.items()) +
+            ": update LAYOUTS in scripts/mutants.py")
+        return 1
+    na = [m for m in chosen if layout not in m["edits"]]
+    for m in na:
+        log(f"n/a       {m['id']}: no edits for the {layout} layout")
+    chosen = [m for m in chosen if layout in m["edits"]]
+
     if args.check:
         missing = 0
         for m in chosen:
-            for p in check_anchors(REPO, m):
+            for p in check_anchors(REPO, m, layout):
                 log(f"anchor missing  {m['id']}: {p}")
                 missing += 1
-        log(f"{len(chosen)} mutants, {missing} anchor(s) missing")
+        log(f"{len(chosen)} mutants ({layout} layout), {missing} anchor(s) missing")
         return 1 if missing else 0
 
     base = tempfile.mkdtemp(prefix="fixel-mutants-")
@@ -265,10 +376,10 @@ def main():
     try:
         copy_tree(root)
         log(f"copy of the working tree: {root}")
-        todo = [m for m in chosen if not check_anchors(root, m)]
+        todo = [m for m in chosen if not check_anchors(root, m, layout)]
         for m in chosen:
             if m not in todo:
-                for p in check_anchors(root, m):
+                for p in check_anchors(root, m, layout):
                     log(f"anchor missing  {m['id']}: {p}")
                 results.append((m["id"], "anchor missing"))
         all_tests = sorted({t for m in todo for t in (override or m["tests"])})
@@ -289,7 +400,7 @@ def main():
         for m in todo:
             tests = override or m["tests"]
             t0 = time.monotonic()
-            saved = apply(root, m)
+            saved = apply(root, m, layout)
             try:
                 ok, out = build(root, args.profile, tests, args.jobs)
                 if not ok:
@@ -314,7 +425,8 @@ def main():
     missing = [i for i, s in results if s == "anchor missing"]
     if survived:
         log("survived: " + ", ".join(survived))
-    log(f"{len(results)} mutants: {killed} killed, {len(survived)} survived, {len(missing)} anchor(s) missing")
+    log(f"{len(results)} mutants ({layout} layout): {killed} killed, {len(survived)} survived, "
+        f"{len(missing)} anchor(s) missing" + (f"; {len(na)} not in this layout" if na else ""))
     return 1 if survived or missing else 0
 
 
