@@ -243,7 +243,7 @@ TEST(ExactMode, TexelCoordinatesWithinOneSixteenthOfATexel) {
                 e.worst);
     EXPECT_GT(e.pixels, 30000);
     EXPECT_EQ(e.wrong, 0);            // within 1/16 texel, as asked
-    EXPECT_LE(e.worst, 0.002);        // measured 0.0014
+    EXPECT_LE(e.worst, 0.0005);       // measured 0.0000 (below 1/65536 texel)
     TexelCheck e8 = texel_check(8, 33);
     std::printf("[ exact ] persp_step 8: %ld px beyond 1/16 texel\n", e8.wrong);
     EXPECT_GT(e8.wrong, 100);  // chunks are not exact: the measure can tell

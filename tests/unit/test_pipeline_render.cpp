@@ -306,11 +306,12 @@ TEST(PipelineRender, IndexedCubeMatchesOracle)
                 lit, differ, max_err, other_rgb, (unsigned long long)hash);
     EXPECT_GT(lit, 3000);    // measured 3066
     EXPECT_LE(differ, 2);    // snapped vertices within 1/16 px of GLM's (measured 0)
-    EXPECT_LE(max_err, 2);   // measured 1
-    EXPECT_LE(other_rgb, 8);     // measured 2 (a rounding on each side of a half)
+    EXPECT_LE(max_err, 1);   // measured 0
+    EXPECT_LE(other_rgb, 1);     // measured 0: every pixel the oracle's rounded colour
     // The same bytes in every build (host -O2, ASan/UBSan -O1, any band height): the core is
-    // integer only. A deliberate change of the rasteriser's output must update this value.
-    EXPECT_EQ(hash, 0x8cb55b32b60b6b6dull);
+    // integer only. A deliberate change of the rasteriser's output must update this value
+    // (the second core pass: planes rounded to nearest, every pixel the oracle's bytes).
+    EXPECT_EQ(hash, 0x2a42056f5643de49ull);
 }
 
 // A viewport inside the frame: a triangle much larger than it lights exactly the

@@ -453,12 +453,12 @@ TEST(TextureConformance, AlphaTestAndBlendingAgainstTheOracle) {
         double psnr_min;   // where both drew
         int max_err;
     } cases[] = {
-        {FX_TEXENV_MODULATE, true, 60.7, 2},   // measured 61.28 dB, max 1
-        {FX_TEXENV_MODULATE, false, 58.7, 7},  // measured 59.26 dB, max 6
-        {FX_TEXENV_REPLACE, true, 58.2, 18},   // measured 58.73 dB, max 17 (a texel boundary)
-        {FX_TEXENV_REPLACE, false, 60.0, 9},   // measured 60.53 dB, max 8
-        {FX_TEXENV_DECAL, true, 60.0, 9},      // measured 60.51 dB, max 8
-        {FX_TEXENV_DECAL, false, 57.5, 8},     // measured 58.06 dB, max 7
+        {FX_TEXENV_MODULATE, true, 60.7, 1},   // measured 61.28 dB, max 1
+        {FX_TEXENV_MODULATE, false, 58.9, 1},  // measured 59.45 dB, max 1
+        {FX_TEXENV_REPLACE, true, 99.0, 0},    // measured: equal (inf)
+        {FX_TEXENV_REPLACE, false, 60.6, 1},   // measured 61.12 dB, max 1
+        {FX_TEXENV_DECAL, true, 60.6, 1},      // measured 61.15 dB, max 1
+        {FX_TEXENV_DECAL, false, 57.8, 1},     // measured 58.28 dB, max 1
     };
     const char *names[] = {"modulate", "replace", "decal"};
     for (const Case &c : cases) {
@@ -749,12 +749,12 @@ TEST(TextureConformance, MipLevelOnTiltedPlanesMatchesTheOracleLambda) {
                     theta, n, lo, hi, maxdev, off_by_level, r.diff.psnr, r.diff.differing);
         EXPECT_GT(n, 1000);
         EXPECT_EQ(off_by_level, 0) << "tilt " << theta;
-        EXPECT_LE(maxdev, 0.51) << "tilt " << theta;  // measured 0.503 at most (0.115 facing the camera)
+        EXPECT_LE(maxdev, 0.505) << "tilt " << theta;  // measured 0.501 at most (0.115 facing the camera)
         EXPECT_GE(hi - lo, theta * 0.02) << "tilt " << theta;  // the tilt spreads lambda (measured 1.5 .. 4.4)
         // Pixels on another level than the oracle's (lambda within 1/16 of a half): measured
-        // 0, 12, 31, 15 of 9000 .. 17000; PSNR measured 330.6 (equal), 49.5, 44.5, 46.5 dB.
-        EXPECT_LE(r.diff.differing, 40) << "tilt " << theta;
-        EXPECT_GE(r.diff.psnr, 44.0) << "tilt " << theta;
+        // 0, 10, 9, 12 of 9000 .. 17000; PSNR measured 330.6 (equal), 50.3, 49.8, 47.4 dB.
+        EXPECT_LE(r.diff.differing, 14) << "tilt " << theta;
+        EXPECT_GE(r.diff.psnr, 47.0) << "tilt " << theta;
         EXPECT_LE(r.ref_only, 2) << "tilt " << theta;  // measured: equal sets
         EXPECT_LE(r.core_only, 2) << "tilt " << theta;
     }

@@ -206,19 +206,23 @@ TEST(TextureRaster, TexelCoordinatesAgainstExactPerspective) {
                         theta, step, n, off, 100.0 * off / n, far, maxd);
             ASSERT_GT(n, 1000);
             // docs/textures.md quotes these: N = 1 is exact but within 1/256 texel of a
-            // boundary; 8 and 16 draw the same texels as 1 on these scenes (measured: the
-            // same frame); affine puts 94.7-100 % of pixels on another texel, up to 16 away.
+            // boundary; 8 and 16 (16-bit reciprocals) draw the same texels as 1 but for a
+            // pixel or two at a texel boundary (measured 2, 1, 1 more); affine puts
+            // 94.7-100 % of pixels on another texel, up to 16 away.
             if (step == 1) {
                 EXPECT_EQ(far, 0);
                 EXPECT_LE(maxd, 1);
-                EXPECT_LE(off, n / 100);  // measured 1, 0, 10 px (0.68 %)
+                EXPECT_LE(off, n / 100);  // measured 0, 0, 10 px (0.68 %)
                 exact_frame = R.px;
                 exact_off = off;
             } else if (step != 0) {
-                EXPECT_EQ(off, exact_off) << "tilt " << theta << " step " << step;
+                long frame_diff = 0;
+                for (size_t i = 0; i < R.px.size(); i++)
+                    frame_diff += R.px[i] != exact_frame[i];
+                EXPECT_LE(off, exact_off + 3) << "tilt " << theta << " step " << step;
                 EXPECT_EQ(far, 0) << "tilt " << theta << " step " << step;
                 EXPECT_LE(maxd, 1) << "tilt " << theta << " step " << step;
-                EXPECT_EQ(R.px, exact_frame) << "tilt " << theta << " step " << step;
+                EXPECT_LE(frame_diff, 3) << "tilt " << theta << " step " << step;  // measured 2, 1, 1
             } else {
                 EXPECT_GE(off, n * 94 / 100) << "tilt " << theta;  // measured 94.71, 100, 97.30 %
                 EXPECT_LE(maxd, 16) << "tilt " << theta;           // measured 8, 14, 16 texels

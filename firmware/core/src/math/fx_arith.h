@@ -163,13 +163,19 @@ static FX_INLINE uint32_t fx__recip16(uint32_t q, int *s)
     return (y + 1) >> 1;
 }
 
-/* P 2^30 / q rounded, from fx__recip16 (m, s): P m 2^(s - 17), modulo 2^32. */
-static FX_INLINE uint32_t fx__div16(uint32_t P, uint32_t m, int s)
+/* P 2^30 / q / 2^k rounded, from fx__recip16 (m, s): P m 2^(s - 17 - k), modulo 2^32
+ * (0 <= k <= 28). */
+static FX_INLINE uint32_t fx__div16_k(uint32_t P, uint32_t m, int s, int k)
 {
     const uint64_t p = fx__umul16(P, m);
-    if (s >= 17)
-        return (uint32_t)p << (s - 17);
-    return fx__shr64_lo(p + ((uint64_t)1 << (16 - s)), 17 - s);
+    const int sh = 17 + k - s;
+    if (sh <= 0)
+        return (uint32_t)p << -sh;
+    return fx__shr64_lo(p + ((uint64_t)1 << (sh - 1)), sh);
+}
+static FX_INLINE uint32_t fx__div16(uint32_t P, uint32_t m, int s)
+{
+    return fx__div16_k(P, m, s, 0);
 }
 
 /* P 2^30 / v from the reciprocal of v in floating form (fx__recip_norm: 1/v =
@@ -179,6 +185,12 @@ static FX_INLINE uint32_t fx__div16(uint32_t P, uint32_t m, int s)
 static FX_INLINE uint32_t fx__div_recip(uint32_t P, uint32_t rn, int s)
 {
     const int sh = 33 - s; /* 2 .. 33 */
+    return fx__shr64_lo(fx__umul(P, rn) + ((uint64_t)1 << (sh - 1)), sh);
+}
+/* The same divided by 2^k more (0 <= k <= 28). */
+static FX_INLINE uint32_t fx__div_recip_k(uint32_t P, uint32_t rn, int s, int k)
+{
+    const int sh = 33 - s + k;
     return fx__shr64_lo(fx__umul(P, rn) + ((uint64_t)1 << (sh - 1)), sh);
 }
 

@@ -121,7 +121,7 @@ static void channel_planes(fx_span *S, fx_tri *T, uint32_t key, const fx_raster_
             c[k] = (&v[k]->r)[ch]; /* r, g, b, a are consecutive bytes */
         if (key & FX_K_PCOL) {
             for (k = 0; k < 3; k++)
-                c[k] = (int32_t)fx__shr64_lo(fx__umul((uint32_t)c[k] << 23, (uint32_t)q[k]), 30);
+                c[k] = (int32_t)fx__shr64_lo(fx__umul((uint32_t)c[k] << 23, (uint32_t)q[k]) + (1u << 29), 30);
             plane(S, T, FX_AR + ch, c[0], c[1], c[2], 0, 0, pc << 23);
         } else {
             plane(S, T, FX_AR + ch, c[0], c[1], c[2], 23, 1u << 22, pc);
@@ -150,6 +150,18 @@ static uint32_t qof(uint32_t key, fx32 wmin, fx32 w)
 #endif
 
 #if FX_CONFIG_TEXTURE
+/* The headroom of three values within +-2^30: the k (0..28) with |a| 2^k <= 2^30. */
+static int headroom(const int32_t a[3])
+{
+    uint32_t m = 0;
+    int i, k = 0;
+    for (i = 0; i < 3; i++)
+        m |= a[i] < 0 ? 0u - (uint32_t)a[i] : (uint32_t)a[i];
+    while (k < 28 && (m << (k + 1)) <= (1u << 30) && (m << (k + 1)) >> (k + 1) == m)
+        k++;
+    return k;
+}
+
 /* Level-0 texel coordinates of the three vertices on one axis (Q16.16, int64), brought
  * into the int32 range: for repeat and mirror a whole number of periods is subtracted
  * (the texels are the same), then each is clamped to +-2^30 (16384 texels), which only a
@@ -228,6 +240,7 @@ void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_rast
     S.ctx = ctx;
     S.lod = 0;
     S.wmin = 0;
+    S.uv_shift[0] = S.uv_shift[1] = 0;
     S.persp_shift = ctx->persp_shift;
 
     /* q = 2^30 wmin / w: perspective attributes and the w-buffer */
@@ -283,9 +296,14 @@ void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_rast
             texel_coords(uc, tex->log2_w, ctx->sampler->wrap_u, tu);
             texel_coords(vc, tex->log2_h, ctx->sampler->wrap_v, tv);
             if (key & FX_K_PUV) {
+                /* P = U q 2^k / 2^30 with the headroom k of the triangle's coordinates, so
+                 * the plane keeps 30 significant bits; rounded, so that no texel coordinate
+                 * is biased towards a boundary */
+                S.uv_shift[0] = headroom(tu);
+                S.uv_shift[1] = headroom(tv);
                 for (i = 0; i < 3; i++) {
-                    tu[i] = (int32_t)(fx__smul(tu[i], q[i]) >> 30);
-                    tv[i] = (int32_t)(fx__smul(tv[i], q[i]) >> 30);
+                    tu[i] = (int32_t)fx__round_shift64(fx__smul(tu[i], q[i]), 30 - S.uv_shift[0]);
+                    tv[i] = (int32_t)fx__round_shift64(fx__smul(tv[i], q[i]), 30 - S.uv_shift[1]);
                 }
             }
             plane(&S, &T, FX_AU, tu[0], tu[1], tu[2], 0, 0, tu[2]);

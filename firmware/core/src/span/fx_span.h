@@ -18,7 +18,9 @@
  *   z          depth Q16.15 plus 1/2 (so z >> 15 is the rounded 16-bit depth)
  *   r, g, b, a colour Q8.23 plus 1/2 (c >> 23 is the rounded channel; c >> 26 its top five
  *              bits), or with FX_K_PCOL the colour times q / 2^30 (no bias)
- *   u, v       level-0 texel coordinates Q16.16 (signed), or with FX_K_PUV times q / 2^30
+ *   u, v       level-0 texel coordinates Q16.16 (signed), or with FX_K_PUV times q 2^k / 2^30
+ *              (k = uv_shift: the headroom of the triangle's coordinates, so the plane keeps
+ *              30 significant bits whatever the texture's size)
  *   q          2^30 wmin / w, w the clip-space w (perspective and w-buffer only)
  */
 #ifndef FIXEL_FX_SPAN_H
@@ -108,6 +110,7 @@ typedef struct fx_span {
     int level;                        /* texture level (non-MIP filters: 0) */
     int32_t lod;                      /* lambda Q8.8 of an affine triangle */
     int32_t wmin;                     /* fx32: the smallest vertex w (q = 2^30 wmin / w) */
+    int uv_shift[2];                  /* FX_K_PUV: k of u and v (above) */
     const fx_context *ctx;
 } fx_span;
 

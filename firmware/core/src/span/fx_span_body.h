@@ -369,10 +369,12 @@ static FX_INLINE uint32_t fx__unpersp(uint32_t key, uint32_t P, uint32_t rn, int
 {
     return (key & FX_K_EXACT) ? fx__div_recip(P, rn, s) : fx__div16(P, rn, s);
 }
-static FX_INLINE uint32_t fx__unpersp_s(uint32_t key, uint32_t P, uint32_t rn, int s)
+/* The signed form, divided by 2^k more (the u, v headroom: fx_span.h). */
+static FX_INLINE uint32_t fx__unpersp_s(uint32_t key, uint32_t P, uint32_t rn, int s, int k)
 {
     const int neg = (int32_t)P < 0;
-    const uint32_t m = fx__unpersp(key, neg ? 0u - P : P, rn, s);
+    const uint32_t a = neg ? 0u - P : P;
+    const uint32_t m = (key & FX_K_EXACT) ? fx__div_recip_k(a, rn, s, k) : fx__div16_k(a, rn, s, k);
     return neg ? 0u - m : m;
 }
 
@@ -419,8 +421,9 @@ static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, uint32_t key, uint32_t 
     for (i = 0; i < 4; i++) {
         const uint32_t gp = i & 1 ? (i & 2 ? S->gy[FX_AV] : S->gx[FX_AV]) : (i & 2 ? S->gy[FX_AU] : S->gx[FX_AU]);
         const uint32_t gq = i & 2 ? S->gy[FX_AQ] : S->gx[FX_AQ];
-        const uint32_t t = gp - (uint32_t)(fx__smul((int32_t)(i & 1 ? V : U), (int32_t)gq) >> 30);
-        d[i] = (int32_t)fx__unpersp_s(key, t, rn, s);
+        const int k = S->uv_shift[i & 1];
+        const uint32_t t = gp - (uint32_t)(fx__smul((int32_t)((i & 1 ? V : U) << k), (int32_t)gq) >> 30);
+        d[i] = (int32_t)fx__unpersp_s(key, t, rn, s, k);
     }
     return fx__tex_lambda32(d[0], d[1], d[2], d[3]);
 }
@@ -448,8 +451,8 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
                 v.a = fx__uncol(key, P.a, rn, sh);
         }
         if (key & FX_K_PUV) {
-            v.u = fx__unpersp_s(key, P.u, rn, sh);
-            v.v = fx__unpersp_s(key, P.v, rn, sh);
+            v.u = fx__unpersp_s(key, P.u, rn, sh, S->uv_shift[0]);
+            v.v = fx__unpersp_s(key, P.v, rn, sh, S->uv_shift[1]);
         }
         if (key & FX_K_WBUF)
             v.z = fx__wdepth(S, key, rn, sh);
@@ -487,8 +490,8 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
                 }
                 if (key & FX_K_PUV) {
                     P.u += (uint32_t)k * g.u, P.v += (uint32_t)k * g.v;
-                    e.u = fx__unpersp_s(key, P.u, rn, sh);
-                    e.v = fx__unpersp_s(key, P.v, rn, sh);
+                    e.u = fx__unpersp_s(key, P.u, rn, sh, S->uv_shift[0]);
+                    e.v = fx__unpersp_s(key, P.v, rn, sh, S->uv_shift[1]);
                     s.u = fx__chunk_step(v.u, e.u, k, shift);
                     s.v = fx__chunk_step(v.v, e.v, k, shift);
                 }

@@ -137,7 +137,7 @@ static inline int32_t fx__tex_log2_frac(uint32_t m)
     const int i = (int)(m >> 8);
     const uint32_t f = m & 255u;
     const uint32_t t = fx__tex_log2_table[i] + (((fx__tex_log2_table[i + 1] - fx__tex_log2_table[i]) * f) >> 8);
-    return (int32_t)(t >> 8);
+    return (int32_t)((t + 128) >> 8); /* rounded: lambda is not biased towards a level */
 }
 
 /* log2(x / 65536) in Q8.8 for 32-bit x > 0 (x == 0 gives a very negative value). */
@@ -174,7 +174,7 @@ static inline int32_t fx__tex_lambda(uint64_t len2x, uint64_t len2y, int shift)
     uint64_t m = len2x > len2y ? len2x : len2y;
     /* log2 of m as Q32.32 (squared Q16.16), via the Q16.16 function: log2(m / 2^32) */
     int32_t l2 = fx__tex_log2_q8(m) - 16 * 256; /* fx__tex_log2_q8 assumes 2^16 = 1 */
-    return (l2 + 2 * shift * 256) >> 1;
+    return (l2 + 2 * shift * 256 + 1) >> 1;
 }
 
 /* The colour-map row for a light level 0..255: fx_colormap_row() of fx_palette.h,
@@ -214,7 +214,7 @@ static inline int32_t fx__tex_lambda32(int32_t dux, int32_t dvx, int32_t duy, in
     ly = a[2] * a[2] + a[3] * a[3];
     {
         const uint32_t m2 = lx > ly ? lx : ly;
-        return (fx__tex_log2_q8_32(m2) - 16 * 256 + 2 * shift * 256) >> 1;
+        return (fx__tex_log2_q8_32(m2) - 16 * 256 + 2 * shift * 256 + 1) >> 1;
     }
 }
 
