@@ -150,16 +150,15 @@ static uint32_t qof(uint32_t key, fx32 wmin, fx32 w)
 #endif
 
 #if FX_CONFIG_TEXTURE
-/* The headroom of three values within +-2^30: the k (0..28) with |a| 2^k <= 2^30. */
+/* The headroom of three values within +-2^30: the largest k <= 28 with |a| 2^k < 2^30. */
 static int headroom(const int32_t a[3])
 {
     uint32_t m = 0;
-    int i, k = 0;
+    int i, k;
     for (i = 0; i < 3; i++)
         m |= a[i] < 0 ? 0u - (uint32_t)a[i] : (uint32_t)a[i];
-    while (k < 28 && (m << (k + 1)) <= (1u << 30) && (m << (k + 1)) >> (k + 1) == m)
-        k++;
-    return k;
+    k = m ? fx__clz32(m) - 2 : 28; /* m < 2^(32 - clz) */
+    return k < 0 ? 0 : k > 28 ? 28 : k;
 }
 
 /* Level-0 texel coordinates of the three vertices on one axis (Q16.16, int64), brought

@@ -265,12 +265,9 @@ static FX_INLINE int fx__frag_tex(const fx_span *S, uint32_t key, uint8_t *p, in
 
 /* n pixels from (x, y) rightwards: p, d their colour and depth addresses, v the values at
  * the first, s the per-pixel steps. */
-/* n pixels from (x, y) rightwards: p, d their colour and depth addresses, v the values at
- * the first, s the per-pixel steps. Textured runs go in blocks of up to FX__TBLOCK pixels,
- * the texels of a block fetched first (u, v and the texture in registers), then shaded
- * (depth, colour and the stores in registers): two small loops instead of one whose state
- * does not fit the registers. */
-#define FX__TBLOCK 16
+/* n pixels from (x, y) rightwards: p, d their colour and depth addresses, *vp the values
+ * at the first (stepped to the pixel after the last), *sp the per-pixel steps. The texel is
+ * fetched only for a fragment that passed the depth test. */
 static FX_INLINE void fx__run(const fx_span *S, const fx_tview *tv, uint32_t key, uint8_t *p,
                               uint16_t *d, int n, int x, int y, fx_px *vp, const fx_px *sp, int32_t lod)
 {
@@ -279,51 +276,16 @@ static FX_INLINE void fx__run(const fx_span *S, const fx_tview *tv, uint32_t key
     fx_px v = *vp;
     int i;
     (void)lod, (void)S, (void)tv;
-#if FX_CONFIG_TEXTURE
-    if ((key & FX_K_TEX) && !(key & FX_K_INDEXED)) {
-        uint32_t tb[FX__TBLOCK];
-        while (n > 0) {
-            const int m = n < FX__TBLOCK ? n : FX__TBLOCK;
-            for (i = 0; i < m; i++) {
-                tb[i] = fx__texel(S, tv, key, v.u, v.v, lod);
-                v.u += s.u;
-                v.v += s.v;
-            }
-            for (i = 0; i < m; i++) {
-                if (key & FX_K_DEPTH) {
-                    const unsigned zz = v.z >> 15;
-                    if (fx__depth_pass(key, zz, d[i]) && fx__frag_tex(S, key, p, x + i, y, &v, tb[i], lod) &&
-                        (key & FX_K_DWRITE))
-                        d[i] = (uint16_t)zz;
-                    v.z += s.z;
-                } else {
-                    (void)fx__frag_tex(S, key, p, x + i, y, &v, tb[i], lod);
-                }
-                p += bpp;
-                if (FX__USE_RGB(key)) {
-                    v.r += s.r;
-                    v.g += s.g;
-                    v.b += s.b;
-                }
-                if (FX__USE_A(key))
-                    v.a += s.a;
-            }
-            if (FX__USE_Z(key))
-                d += m;
-            x += m;
-            n -= m;
-        }
-        *vp = v;
-        return;
-    }
-#endif
+
     for (i = 0; i < n; i++) {
         if (key & FX_K_DEPTH) {
             const unsigned zz = v.z >> 15;
             if (!fx__depth_pass(key, zz, d[i]))
                 goto next;
 #if FX_CONFIG_TEXTURE
-            if ((key & FX_K_TEX) && !fx__frag_tex(S, key, p, x + i, y, &v, 0, lod))
+            if ((key & FX_K_TEX) &&
+                !fx__frag_tex(S, key, p, x + i, y, &v,
+                              (key & FX_K_INDEXED) ? 0u : fx__texel(S, tv, key, v.u, v.v, lod), lod))
                 goto next;
 #endif
             if (!(key & FX_K_TEX))
@@ -333,7 +295,8 @@ static FX_INLINE void fx__run(const fx_span *S, const fx_tview *tv, uint32_t key
         } else {
 #if FX_CONFIG_TEXTURE
             if (key & FX_K_TEX)
-                (void)fx__frag_tex(S, key, p, x + i, y, &v, 0, lod);
+                (void)fx__frag_tex(S, key, p, x + i, y, &v,
+                                   (key & FX_K_INDEXED) ? 0u : fx__texel(S, tv, key, v.u, v.v, lod), lod);
             else
 #endif
                 fx__frag_plain(S->ctx, key, p, x + i, y, v.r, v.g, v.b, v.a);
