@@ -272,13 +272,14 @@ TEST_F(PipelineDraw, VertexCacheMatchesNoCache)
                 ASSERT_TRUE(same_vertex(runs[r][t].v[k], runs[0][t].v[k])) << "run " << r << " tri " << t;
     }
     // With a cache that holds the mesh, each used vertex was transformed into its own slot
-    // once (its tag), and unused slots stayed empty.
+    // once (its tag: the first draw call's generation 1 << 17 | index + 1), and unused slots
+    // stayed empty.
     init(200);
     const uint16_t few[] = {3, 17, 40, 3, 40, 99};
     ASSERT_EQ(fx_draw_triangles(&p, &va, few, 6), FX_OK);
     for (uint32_t i = 0; i < 144; i++) {
         bool used = i == 3 || i == 17 || i == 40 || i == 99;
-        EXPECT_EQ(scratch[i].tag, used ? i + 1 : 0u) << i;
+        EXPECT_EQ(scratch[i].tag, used ? (1u << 17 | (i + 1)) : 0u) << i;
     }
 }
 

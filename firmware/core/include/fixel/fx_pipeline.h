@@ -88,7 +88,7 @@ typedef struct fx_clip_vertex {
 typedef struct fx_pipeline_vertex {
     fx32 cx, cy, cz;         /* clip x, y, z (clip w is out.w) */
     fx_raster_vertex out;    /* projected vertex, valid when no clip bit is set */
-    uint32_t tag;            /* source index + 1; 0 = empty slot */
+    uint32_t tag;            /* draw-call generation << 17 | source index + 1; 0 = empty */
     uint32_t outcode;        /* FX_CLIP_* bits, see fx_clip.c */
 } fx_pipeline_vertex;
 
@@ -114,6 +114,7 @@ typedef struct fx_pipeline {
     uint8_t color[4];
     fx_pipeline_vertex *cache;
     uint32_t cache_slots;
+    uint32_t tag_gen;              /* the draw call's generation of cache tags, 1 .. 2^15 - 1 */
 } fx_pipeline;
 
 /* Binds the pipeline to ctx (already fx_context_init-ed). scratch may be NULL (no

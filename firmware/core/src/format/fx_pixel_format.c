@@ -54,12 +54,10 @@ uint32_t fx__pack_pixel(const fx_context *ctx, int x, int y, unsigned r, unsigne
     }
 }
 
-/* The widest store the target does well; may_alias because the buffers hold uint16 or
- * bytes. */
-#if defined(__GNUC__) && UINTPTR_MAX > 0xFFFFFFFFu
+/* The widest store the target does well (64 bits: one STRD on ARMv7-M, two STR on
+ * ARMv6-M); may_alias because the buffers hold uint16 or bytes. */
+#if defined(__GNUC__)
 typedef uint64_t __attribute__((__may_alias__)) fx_fill_word;
-#elif defined(__GNUC__)
-typedef uint32_t __attribute__((__may_alias__)) fx_fill_word;
 #else
 typedef uint32_t fx_fill_word;
 #endif

@@ -84,6 +84,11 @@ fx_status fx_pipeline_init(fx_pipeline *p, fx_context *ctx,
     p->color[0] = p->color[1] = p->color[2] = p->color[3] = 255;
     p->cache = scratch;
     p->cache_slots = scratch ? scratch_slots : 0;
+    {
+        uint32_t k; /* every slot empty: the draw calls' generations then start at 1 */
+        for (k = 0; k < p->cache_slots; k++)
+            p->cache[k].tag = 0;
+    }
     vp.x = 0;
     vp.y = 0;
     vp.width = p->frame_w;
@@ -200,7 +205,7 @@ static FXP_NOINLINE void transform(const fx_pipeline *p, const fx_vertex_arrays 
     fx_clip_vertex c;
     transform_clip(p, va, i, &c);
     fxp_entry_from_clip(p, &c, e);
-    e->tag = i + 1;
+    e->tag = FXP_TAG(p, i);
 }
 
 fx_status fx_pipeline_transform_vertex(const fx_pipeline *p, const fx_vertex_arrays *va,
@@ -253,8 +258,14 @@ static fx_status fetcher_begin(fetcher *f, fx_pipeline *p, const fx_vertex_array
             f->slot_mask = pow2 - 1;
             used = pow2;
         }
-        for (k = 0; k < used; k++)
-            p->cache[k].tag = 0;
+        /* a new generation of tags invalidates every slot at once; the slots are cleared
+         * only when the 15-bit generation wraps */
+        if (++p->tag_gen >= 0x8000u) {
+            p->tag_gen = 1;
+            for (k = 0; k < p->cache_slots; k++)
+                p->cache[k].tag = 0;
+        }
+        (void)used;
     }
     return FX_OK;
 }
@@ -270,7 +281,7 @@ static const fx_pipeline_vertex *fetch(fetcher *f, uint32_t k, int tmp_slot)
         return e;
     }
     e = &f->p->cache[f->direct ? i : (i & f->slot_mask)];
-    if (e->tag != i + 1)
+    if (e->tag != FXP_TAG(f->p, i))
         transform(f->p, f->va, i, e);
     return e;
 }
@@ -281,7 +292,7 @@ static const fx_pipeline_vertex *refetch(fetcher *f, const fx_pipeline_vertex *e
                                          int tmp_slot)
 {
     uint32_t i = f->indices ? f->indices[k] : k;
-    if (!f->p->cache || e->tag == i + 1)
+    if (!f->p->cache || e->tag == FXP_TAG(f->p, i))
         return e;
     transform(f->p, f->va, i, &f->tmp[tmp_slot]);
     return &f->tmp[tmp_slot];
@@ -291,7 +302,7 @@ static const fx_pipeline_vertex *refetch(fetcher *f, const fx_pipeline_vertex *e
 static const fx_pipeline_vertex *direct(fetcher *f, uint32_t i)
 {
     fx_pipeline_vertex *e = &f->p->cache[i];
-    if (e->tag != i + 1)
+    if (e->tag != FXP_TAG(f->p, i))
         transform(f->p, f->va, i, e);
     return e;
 }
@@ -333,15 +344,16 @@ static void draw_indexed_direct(fx_pipeline *p, const fx_vertex_arrays *va,
 {
     fx_pipeline_vertex *cache = p->cache;
     fx_context *ctx = p->ctx;
+    const uint32_t gen = p->tag_gen << 17;
     uint32_t k;
     for (k = 0; k + 2 < count; k += 3) {
         uint32_t ia = ix[k], ib = ix[k + 1], ic = ix[k + 2];
         fx_pipeline_vertex *a = &cache[ia], *b = &cache[ib], *c = &cache[ic];
-        if (a->tag != ia + 1)
+        if (a->tag != (gen | (ia + 1)))
             transform(p, va, ia, a);
-        if (b->tag != ib + 1)
+        if (b->tag != (gen | (ib + 1)))
             transform(p, va, ib, b);
-        if (c->tag != ic + 1)
+        if (c->tag != (gen | (ic + 1)))
             transform(p, va, ic, c);
         if (!((a->outcode | b->outcode | c->outcode) & (FX_CLIP_MASK | FX_VIEW_ALL)))
             fx_raster_triangle(ctx, &a->out, &b->out, &c->out);
