@@ -68,6 +68,9 @@ TEST(Arith, ProductsAndShiftsFromHalves)
         int s = (int)(rng() % 64);
         ASSERT_EQ(fx__shr64(v, s), v >> s) << s;
         ASSERT_EQ(fx__shr64_lo(v, s), (uint32_t)(v >> s)) << s;
+        int r = 1 + (int)(rng() % 64);
+        unsigned __int128 want = (((unsigned __int128)v + ((unsigned __int128)1 << (r - 1))) >> r);
+        ASSERT_EQ(fx__shr64_round(v, r), (uint64_t)want) << r;
     }
 }
 

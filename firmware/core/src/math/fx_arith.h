@@ -89,6 +89,25 @@ static FX_INLINE uint32_t fx__shr64_lo(uint64_t v, int s)
 #endif
 }
 
+/* v / 2^s rounded to nearest (halves up), 1 <= s <= 64, v unsigned: the floor plus the
+ * bit below the cut, in 32-bit pieces where the core is 32-bit (no carry out of 64 bits). */
+static FX_INLINE uint64_t fx__shr64_round(uint64_t v, int s)
+{
+#if UINTPTR_MAX > 0xFFFFFFFFu && !FX_MUL_HALVES /* (a host test runs the 32-bit form) */
+    return s == 64 ? v >> 63 : (v >> s) + ((v >> (s - 1)) & 1u);
+#else
+    const uint32_t hi = (uint32_t)(v >> 32), lo = (uint32_t)v;
+    if (s >= 32) {
+        const uint32_t r = s == 64 ? 0u : hi >> (s - 32);
+        return (uint64_t)r + (s == 32 ? lo >> 31 : (hi >> (s - 33)) & 1u);
+    } else {
+        const uint32_t bit = (lo >> (s - 1)) & 1u;
+        const uint32_t rlo = ((lo >> s) | (hi << (32 - s))) + bit;
+        return ((uint64_t)((hi >> s) + (rlo < bit)) << 32) | rlo;
+    }
+#endif
+}
+
 /* v >> s for a signed v, 0 <= s <= 63 (arithmetic: floor), composed of 32-bit shifts on
  * ARMv6-M (gcc would call __aeabi_lasr). */
 static FX_INLINE int64_t fx__sar64(int64_t v, int s)

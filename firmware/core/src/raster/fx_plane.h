@@ -48,7 +48,7 @@ static inline int fx__grad_finish(const fx_area_recip *r, uint32_t mant, int sh,
     uint64_t mag;
     if (sh < 2)
         return 0;
-    mag = sh >= 65 ? 0 : fx__shr64((fx__umul(mant, r->ra) >> 1) + ((uint64_t)1 << (sh - 2)), sh - 1);
+    mag = sh >= 65 ? 0 : fx__shr64_round(fx__umul(mant, r->ra), sh);
     if (mag >= ((uint64_t)1 << 40))
         return 0;
     *g = neg != r->negative ? -(int64_t)mag : (int64_t)mag;
