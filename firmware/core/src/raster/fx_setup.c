@@ -329,8 +329,8 @@ void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_rast
     S.y = ya;
     {
         int i;
-        for (i = 0; i < FX_NATTR; i++) /* the values at (0, ya) */
-            S.at[i] = T.c[i] + S.gy[i] * (uint32_t)ya;
+        for (i = 0; i < FX_NATTR; i++)
+            S.c[i] = T.c[i];
     }
     edge_init(&L, v[0], v[2], ya);
     if (area > 0) {
@@ -389,13 +389,13 @@ void fx__draw_point(fx_context *ctx, const fx_raster_vertex *v, int size)
     S.persp_shift = ctx->persp_shift;
     for (i = 0; i < FX_NATTR; i++)
         S.gx[i] = S.gy[i] = 0;
-    S.at[FX_AZ] = ((v->z > 0xFFFF0000u ? 0xFFFF0000u : v->z) >> 1) + (1u << 14);
-    S.at[FX_AR] = ((uint32_t)v->r << 23) + (1u << 22);
-    S.at[FX_AG] = ((uint32_t)v->g << 23) + (1u << 22);
-    S.at[FX_AB] = ((uint32_t)v->b << 23) + (1u << 22);
-    S.at[FX_AA] = ((uint32_t)v->a << 23) + (1u << 22);
-    S.at[FX_AU] = S.at[FX_AV] = 0;
-    S.at[FX_AQ] = 1u << 30;
+    S.c[FX_AZ] = ((v->z > 0xFFFF0000u ? 0xFFFF0000u : v->z) >> 1) + (1u << 14);
+    S.c[FX_AR] = ((uint32_t)v->r << 23) + (1u << 22);
+    S.c[FX_AG] = ((uint32_t)v->g << 23) + (1u << 22);
+    S.c[FX_AB] = ((uint32_t)v->b << 23) + (1u << 22);
+    S.c[FX_AA] = ((uint32_t)v->a << 23) + (1u << 22);
+    S.c[FX_AU] = S.c[FX_AV] = 0;
+    S.c[FX_AQ] = 1u << 30;
     S.l.x = x0, S.l.e = 0, S.l.q = 0, S.l.r = 0, S.l.d = 1;
     S.r.x = x1, S.r.e = 0, S.r.q = 0, S.r.r = 0, S.r.d = 1;
     ry = y0 - ctx->band_y0;

@@ -95,12 +95,12 @@ static inline void fx__edge_step(fx_edge *E)
 }
 
 /* The one span state: what a loop needs to draw a trapezoid. The set-up fills it; the
- * loop writes back the edges, the left-edge values and the row pointers where it stopped,
- * so a triangle's second half continues from there. */
+ * loop writes back the edges and the row pointers where it stopped, so a triangle's second
+ * half continues from there. */
 typedef struct fx_span {
     fx_edge l, r;
     int32_t y, yend;                  /* rows [y, yend), frame coordinates */
-    uint32_t at[FX_NATTR];            /* values at the pixel (0, y): plane C + gy y */
+    uint32_t c[FX_NATTR];             /* the planes: value at pixel (x, y) = c + gx x + gy y */
     uint32_t gx[FX_NATTR], gy[FX_NATTR]; /* per pixel and per row */
     uint8_t *row;                     /* colour row of y (MONO1: its page row) */
     uint16_t *drow;                   /* depth row of y (with FX_K_DEPTH) */

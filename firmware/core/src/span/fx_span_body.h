@@ -489,9 +489,8 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
 }
 
 /* The trapezoid: rows [S->y, S->yend) between S->l and S->r. A row's values come straight
- * from the planes, value = at + gx x0 with at = C + gy y stepped per row (the same bits as
- * any other path to that pixel: fx_setup.c), so neither the left edge's carries nor the
- * frame's left border cost anything. */
+ * from the planes, value = c + gx x0 + gy y (the same bits as any other path to that pixel:
+ * fx_setup.c), so the walk keeps no values from row to row: only the edges and pointers. */
 static FX_INLINE void fx__walk(fx_span *S, uint32_t key)
 {
     const int w = S->width, mono = FX__FMT(key) == FX_FMT_MONO1_PAGE;
@@ -499,8 +498,6 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key)
     const int bpp = mono ? 1 : fx__bpp(key);
     uint8_t *row = S->row;
     uint16_t *drow = S->drow;
-    fx_px v, g; /* values at (0, y), per-pixel gradients */
-    uint32_t q = S->at[FX_AQ];
     int y = S->y;
     const int yend = S->yend;
     fx_tview tv;
@@ -516,49 +513,34 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key)
         tv.texels = NULL;
         tv.lw = tv.lh = tv.wrap_u = tv.wrap_v = 0;
     }
-    v.z = S->at[FX_AZ], v.r = S->at[FX_AR], v.g = S->at[FX_AG], v.b = S->at[FX_AB];
-    v.a = S->at[FX_AA], v.u = S->at[FX_AU], v.v = S->at[FX_AV];
-    g.z = S->gx[FX_AZ], g.r = S->gx[FX_AR], g.g = S->gx[FX_AG], g.b = S->gx[FX_AB];
-    g.a = S->gx[FX_AA], g.u = S->gx[FX_AU], g.v = S->gx[FX_AV];
     for (; y < yend; y++) {
         const int xl = S->l.x, x0 = xl < 0 ? 0 : xl, x1 = S->r.x > w ? w : S->r.x;
         if (x0 < x1) {
-            const uint32_t ux = (uint32_t)x0;
-            fx_px pv;
-            pv.z = v.z + ux * g.z, pv.r = v.r + ux * g.r, pv.g = v.g + ux * g.g, pv.b = v.b + ux * g.b;
-            pv.a = v.a + ux * g.a, pv.u = v.u + ux * g.u, pv.v = v.v + ux * g.v;
+            const uint32_t ux = (uint32_t)x0, uy = (uint32_t)y;
+            fx_px pv, g;
+            g.z = S->gx[FX_AZ], g.r = S->gx[FX_AR], g.g = S->gx[FX_AG], g.b = S->gx[FX_AB];
+            g.a = S->gx[FX_AA], g.u = S->gx[FX_AU], g.v = S->gx[FX_AV];
+#define FX__AT(i) (S->c[i] + S->gx[i] * ux + S->gy[i] * uy)
+            pv.z = FX__USE_Z(key) ? FX__AT(FX_AZ) : S->c[FX_AZ];
+            pv.r = FX__USE_RGB(key) ? FX__AT(FX_AR) : S->c[FX_AR];
+            pv.g = FX__USE_RGB(key) ? FX__AT(FX_AG) : S->c[FX_AG];
+            pv.b = FX__USE_RGB(key) ? FX__AT(FX_AB) : S->c[FX_AB];
+            pv.a = FX__USE_A(key) ? FX__AT(FX_AA) : S->c[FX_AA];
+            pv.u = FX__USE_UV(key) ? FX__AT(FX_AU) : 0u;
+            pv.v = FX__USE_UV(key) ? FX__AT(FX_AV) : 0u;
             fx__row(S, &tv, key, row + (size_t)x0 * (size_t)bpp, FX__USE_Z(key) ? drow + x0 : NULL,
-                    x1 - x0, x0, y, pv, q + ux * S->gx[FX_AQ], g);
+                    x1 - x0, x0, y, pv, FX__USE_Q(key) ? FX__AT(FX_AQ) : 0u, g);
+#undef FX__AT
         }
-        /* one row down: both edges, and the values at x = 0 */
+        /* one row down */
         fx__edge_step(&S->l);
         fx__edge_step(&S->r);
-        if (FX__USE_Z(key))
-            v.z += S->gy[FX_AZ];
-        if (FX__USE_RGB(key))
-            v.r += S->gy[FX_AR], v.g += S->gy[FX_AG], v.b += S->gy[FX_AB];
-        if (FX__USE_A(key))
-            v.a += S->gy[FX_AA];
-        if (FX__USE_UV(key))
-            v.u += S->gy[FX_AU], v.v += S->gy[FX_AV];
-        if (FX__USE_Q(key))
-            q += S->gy[FX_AQ];
         if (!mono || ((y + 1 - S->band_y0) & 7) == 0)
             row += stride;
         if (FX__USE_Z(key))
             drow += w;
     }
     S->y = y;
-    if (FX__USE_Z(key))
-        S->at[FX_AZ] = v.z;
-    if (FX__USE_RGB(key))
-        S->at[FX_AR] = v.r, S->at[FX_AG] = v.g, S->at[FX_AB] = v.b;
-    if (FX__USE_A(key))
-        S->at[FX_AA] = v.a;
-    if (FX__USE_UV(key))
-        S->at[FX_AU] = v.u, S->at[FX_AV] = v.v;
-    if (FX__USE_Q(key))
-        S->at[FX_AQ] = q;
     S->row = row;
     S->drow = drow;
 }
