@@ -276,32 +276,21 @@ static FX_INLINE void fx__run(const fx_span *S, const fx_tview *tv, uint32_t key
     fx_px v = *vp;
     int i;
     (void)lod, (void)S, (void)tv;
-
     for (i = 0; i < n; i++) {
-        if (key & FX_K_DEPTH) {
-            const unsigned zz = v.z >> 15;
-            if (!fx__depth_pass(key, zz, d[i]))
-                goto next;
-#if FX_CONFIG_TEXTURE
-            if ((key & FX_K_TEX) &&
-                !fx__frag_tex(S, key, p, x + i, y, &v,
-                              (key & FX_K_INDEXED) ? 0u : fx__texel(S, tv, key, v.u, v.v, lod), lod))
-                goto next;
-#endif
-            if (!(key & FX_K_TEX))
-                fx__frag_plain(S->ctx, key, p, x + i, y, v.r, v.g, v.b, v.a);
-            if (key & FX_K_DWRITE)
-                d[i] = (uint16_t)zz;
-        } else {
+        const unsigned zz = v.z >> 15;
+        /* one fragment site (the generic loops stay compact): depth test, then colour */
+        if (!(key & FX_K_DEPTH) || fx__depth_pass(key, zz, d[i])) {
+            int kept = 1;
 #if FX_CONFIG_TEXTURE
             if (key & FX_K_TEX)
-                (void)fx__frag_tex(S, key, p, x + i, y, &v,
-                                   (key & FX_K_INDEXED) ? 0u : fx__texel(S, tv, key, v.u, v.v, lod), lod);
+                kept = fx__frag_tex(S, key, p, x + i, y, &v,
+                                    (key & FX_K_INDEXED) ? 0u : fx__texel(S, tv, key, v.u, v.v, lod), lod);
             else
 #endif
                 fx__frag_plain(S->ctx, key, p, x + i, y, v.r, v.g, v.b, v.a);
+            if ((key & FX_K_DEPTH) && (key & FX_K_DWRITE) && kept)
+                d[i] = (uint16_t)zz;
         }
-    next:
         p += bpp;
         if (FX__USE_Z(key))
             v.z += s.z;
@@ -397,14 +386,18 @@ static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, uint32_t key, uint32_t 
 static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key, uint8_t *p,
                               uint16_t *d, int n, int x, int y, fx_px v, uint32_t q, const fx_px g)
 {
+    /* An affine span is one chunk of n pixels: one call site of the pixel loop. */
+    const int chunked = (FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE) && (key & FX_K_CHUNK);
+    const int shift = S->persp_shift, bpp = fx__bpp(key);
+    const uint32_t gq = S->gx[FX_AQ];
+    fx_px P = v, s = g; /* the premultiplied values at the current pixel; the run's steps */
+    int32_t lod = S->lod;
+    int sh = 0;
+    uint32_t rn = 0;
+    (void)gq, (void)P, (void)q, (void)shift;
 #if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
-    if (key & FX_K_CHUNK) {
-        const int shift = S->persp_shift, bpp = fx__bpp(key);
-        const uint32_t gq = S->gx[FX_AQ];
-        fx_px P = v, s = g; /* the premultiplied values at the current pixel; the run's steps */
-        int32_t lod = S->lod;
-        int sh;
-        uint32_t rn = FX__PRECIP(q ? q : 1u, &sh);
+    if (chunked) {
+        rn = FX__PRECIP(q ? q : 1u, &sh);
         /* v: the values the runs step; the perspective ones exact at the first pixel */
         if (key & FX_K_PCOL) {
             v.r = fx__uncol(key, P.r, rn, sh);
@@ -419,9 +412,15 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
         }
         if (key & FX_K_WBUF)
             v.z = fx__wdepth(S, key, rn, sh);
-        for (;;) {
-            int len = n > (1 << shift) ? 1 << shift : n, k;
-            fx_px e = v; /* the end sample of the chunk */
+    }
+#endif
+    for (;;) {
+        int len = n;
+        fx_px e = v; /* the end sample of the chunk */
+#if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
+        if (chunked) {
+            int k;
+            len = n > (1 << shift) ? 1 << shift : n;
             if (key & FX_K_WBUF) {
                 /* shorter runs while 1/w changes fast: bounds the linear depth's error */
                 while (len > 1) {
@@ -463,29 +462,27 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
                     s.z = fx__chunk_step(v.z, e.z, k, shift);
                 }
             }
-            fx__run(S, tv, key, p, d, len, x, y, &v, &s, lod); /* steps v by len pixels */
-            if (len == n)
-                return;
-            /* k == len: the next chunk starts at this one's end sample */
-            if (key & FX_K_PCOL) {
-                v.r = e.r, v.g = e.g, v.b = e.b;
-                if (FX__USE_A(key))
-                    v.a = e.a;
-            }
-            if (key & FX_K_PUV)
-                v.u = e.u, v.v = e.v;
-            if (key & FX_K_WBUF)
-                v.z = e.z;
-            p += len * bpp;
-            if (FX__USE_Z(key))
-                d += len;
-            x += len;
-            n -= len;
         }
-    }
 #endif
-    (void)q;
-    fx__run(S, tv, key, p, d, n, x, y, &v, &g, S->lod);
+        fx__run(S, tv, key, p, d, len, x, y, &v, &s, lod); /* steps v by len pixels */
+        if (len == n)
+            return;
+        /* chunked, k == len: the next chunk starts at this one's end sample */
+        if (key & FX_K_PCOL) {
+            v.r = e.r, v.g = e.g, v.b = e.b;
+            if (FX__USE_A(key))
+                v.a = e.a;
+        }
+        if (key & FX_K_PUV)
+            v.u = e.u, v.v = e.v;
+        if (key & FX_K_WBUF)
+            v.z = e.z;
+        p += len * bpp;
+        if (FX__USE_Z(key))
+            d += len;
+        x += len;
+        n -= len;
+    }
 }
 
 /* The trapezoid: rows [S->y, S->yend) between S->l and S->r. A row's values come straight

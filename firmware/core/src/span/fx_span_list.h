@@ -50,9 +50,15 @@ typedef struct fx_span_entry {
     static void name(fx_span *s) { fx__walk(s, (key)); }
 #define FX__SPAN_ENTRY(name, key) {(key), name},
 
+/* The generic loops take the key at run time, but for the bits their family fixes: the
+ * untextured loop's key has no texture bits, the textured one's has FX_K_TEX (so neither
+ * carries the other's code). */
+#define FX__FAMILY_KEY_plain(k) ((k) & ~(uint32_t)(FX_K_TEX | FX_K_REPEAT | FX_K_PUV | FX_K_INDEXED | FX_K_REF | FX_K_ATEST | \
+                                                   (7u << FX_K_TFMT_SHIFT) | (7u << FX_K_FILTER_SHIFT) | (3u << FX_K_ENV_SHIFT)))
+#define FX__FAMILY_KEY_tex(k) ((k) | FX_K_TEX)
 #if FX_CONFIG_GENERIC
 #define FX__SPAN_GENERIC(family) \
-    static void fx__span_generic_##family(fx_span *s) { fx__walk(s, s->key); }
+    static void fx__span_generic_##family(fx_span *s) { fx__walk(s, FX__FAMILY_KEY_##family(s->key)); }
 #define FX__SPAN_GENERIC_LOOP(family) fx__span_generic_##family
 #else
 #define FX__SPAN_GENERIC(family)
