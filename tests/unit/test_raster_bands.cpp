@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "raster_util.h"
+#include "fixel/fx_texture.h"
 
 using rt::Target;
 using rt::V;
@@ -111,6 +112,24 @@ TEST(RasterBands, FullArenaFallsBackToThePictureLoop) {
     }
 }
 
+// An arena too small even for its tables, in a frame that draws nothing: the bands are
+// cleared and flushed, nothing is read or written outside the arena (found by the fuzzer).
+TEST(RasterBands, TinyArenaEmptyFrame) {
+    Scene none(1, 0);
+    none.lines.clear();
+    none.points.clear();
+    std::vector<uint8_t> ref = render(none, H, 0, false, FX_FMT_RGB565_LE);
+    for (size_t arena : {4u, 64u, 300u}) {
+        fx_status st;
+        int passes;
+        bool guards;
+        EXPECT_EQ(render(none, 16, arena, true, FX_FMT_RGB565_LE, &st, &passes, &guards), ref);
+        EXPECT_EQ(st, FX_OK);
+        EXPECT_EQ(passes, 1);
+        EXPECT_TRUE(guards);
+    }
+}
+
 TEST(RasterBands, ArenaUseIsBoundedAndReported) {
     Scene sc(78, 30);
     Target t(W, H, 20, FX_FMT_RGB565_LE, false, 1 << 16);
@@ -129,6 +148,95 @@ TEST(RasterBands, ArenaUseIsBoundedAndReported) {
     EXPECT_EQ(fx_frame_status(&t3.ctx), FX_ERR_ARENA_FULL);
     EXPECT_EQ(t3.frame, t.frame);
     EXPECT_TRUE(t3.guards_ok());
+}
+
+// Bin mode keeps the set-up of a triangle that goes on below its band in the arena's free
+// space (one set-up per triangle however many bands it crosses); with less free space it
+// sets the rest up again per band. Every amount of free space, from none (the arena the
+// frame reports as used) to ample, gives the same frame, in every band height.
+TEST(RasterBands, SetUpSlotsNeverChangeTheFrame) {
+    Scene sc(91, 160);  // triangles up to ~75 px tall: many cross several bands
+    std::vector<uint8_t> ref = render(sc, H, 0, false, FX_FMT_RGB565_LE);
+    for (int bh : {1, 3, 8, 16}) {
+        Target t(W, H, bh, FX_FMT_RGB565_LE, true, 1 << 17);
+        fx_set_clear_color(&t.ctx, 10, 20, 30);  // as render() does
+        t.run([&](fx_context *ctx) { sc.draw(ctx); });
+        ASSERT_EQ(fx_frame_status(&t.ctx), FX_OK);
+        ASSERT_EQ(t.frame, ref) << bh;
+        const size_t used = fx_context_arena_used(&t.ctx);
+        for (size_t extra : {0, 4, 100, 300, 700, 1500, 4000, 16000}) {
+            fx_status st;
+            int passes;
+            bool guards;
+            EXPECT_EQ(render(sc, bh, used + extra, true, FX_FMT_RGB565_LE, &st, &passes, &guards), ref)
+                << "band " << bh << " free " << extra;
+            EXPECT_EQ(st, FX_OK) << bh << " " << extra;
+            EXPECT_EQ(passes, 1) << bh << " " << extra;
+            EXPECT_TRUE(guards);
+        }
+    }
+}
+
+// The compact store: a primitive record is 12 bytes and a vertex shared by several
+// triangles is stored once, 16 bytes (28 when the state reads w, u, v); the band lists
+// and the table the replay needs come on top. A grid mesh of 2 x 30 x 20 triangles on
+// 31 x 21 vertices must need little more than that; the same triangles with their own
+// vertices need three per triangle.
+TEST(RasterBands, BinModeStoresASharedVertexOnce) {
+    const int NX = 30, NY = 20;
+    std::vector<fx_raster_vertex> grid;
+    for (int j = 0; j <= NY; j++)
+        for (int i = 0; i <= NX; i++)
+            grid.push_back(V(16 * (4 + i * 5) + 3, 16 * (6 + j * 5) + 5, (uint8_t)(i * 8), (uint8_t)(j * 12),
+                             (uint8_t)(i ^ j), 255, (uint32_t)(i + j) << 20));
+    auto at = [&](int i, int j) { return &grid[(size_t)j * (NX + 1) + (size_t)i]; };
+    const size_t T = 2 * NX * NY, NV = grid.size();
+    uint16_t tex565[8 * 8];
+    for (int i = 0; i < 64; i++)
+        tex565[i] = (uint16_t)(i * 1021);
+    fx_texture tex{};
+    ASSERT_EQ(fx_texture_init(&tex, FX_TEX_RGB565, 8, 8, tex565, nullptr), FX_OK);
+    fx_sampler smp{};
+    auto draw = [&](fx_context *ctx, bool shared, bool textured) {
+        fx_state st;
+        fx_state_default(&st);
+        st.cull = FX_CULL_NONE;
+        fx_set_state(ctx, &st);
+        if (textured) {
+            ASSERT_EQ(fx_bind_texture(ctx, &tex, &smp), FX_OK);
+        }
+        for (int j = 0; j < NY; j++)
+            for (int i = 0; i < NX; i++) {
+                fx_raster_vertex q[4] = {*at(i, j), *at(i + 1, j), *at(i + 1, j + 1), *at(i, j + 1)};
+                if (shared) {
+                    fx_raster_triangle(ctx, at(i, j), at(i + 1, j), at(i + 1, j + 1));
+                    fx_raster_triangle(ctx, at(i, j), at(i + 1, j + 1), at(i, j + 1));
+                } else {  // each triangle its own copies, a little apart
+                    for (auto &v : q)
+                        v.z += (uint32_t)(i + j * NX) * 2u;
+                    fx_raster_triangle(ctx, &q[0], &q[1], &q[2]);
+                    for (auto &v : q)
+                        v.z += 1;
+                    fx_raster_triangle(ctx, &q[0], &q[2], &q[3]);
+                }
+            }
+    };
+    for (bool textured : {false, true}) {
+        const size_t vbytes = textured ? 28 : 16;
+        Target ref(W, H, H, FX_FMT_RGB565_LE, false);
+        ref.run([&](fx_context *ctx) { draw(ctx, true, textured); });
+        Target t(W, H, 8, FX_FMT_RGB565_LE, true, 1 << 16);
+        t.run([&](fx_context *ctx) { draw(ctx, true, textured); });
+        ASSERT_EQ(fx_frame_status(&t.ctx), FX_OK);
+        EXPECT_EQ(t.frame, ref.frame) << textured;
+        const size_t used = fx_context_arena_used(&t.ctx);
+        EXPECT_GE(used, 12 * T + vbytes * NV) << textured;
+        EXPECT_LE(used, 12 * T + vbytes * NV + vbytes * NV / 8 + 2048) << textured;
+        Target u(W, H, 8, FX_FMT_RGB565_LE, true, 1 << 17);
+        u.run([&](fx_context *ctx) { draw(ctx, false, textured); });
+        ASSERT_EQ(fx_frame_status(&u.ctx), FX_OK);
+        EXPECT_GE(fx_context_arena_used(&u.ctx), 12 * T + vbytes * 3 * T) << textured;
+    }
 }
 
 TEST(RasterBands, PingPongWaitsBeforeReuseAndFlushesEachBand) {

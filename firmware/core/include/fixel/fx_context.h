@@ -48,7 +48,10 @@ struct fx_context {
     fx_wait_fn wait;
     void *user;
     uint8_t *arena;
-    size_t arena_bytes, arena_used;
+    size_t arena_bytes;
+    size_t arena_used, arena_pool; /* bin mode: end of the records, start of the vertex pool */
+    uint16_t bin_bands, bin_max_active;       /* bin mode (frame/fx_bin.c) */
+    uint16_t bin_first_state, bin_last_state;
     /* draw state and what is derived from it once per state or binding change */
     fx_state state;
     uint32_t key;               /* the state as span-key bits (span/fx_span.h) */
@@ -77,7 +80,6 @@ struct fx_context {
     const uint8_t *colormap;    /* I8 targets: rows x 256 */
     const uint8_t *blend_table; /* I8 targets: 256 x 256 */
     int colormap_rows;
-    const struct fx_texture *bin_tex; /* bin mode: the binding the last record holds */
 };
 
 /* Number of primitives rejected so far because a vertex was outside the guard band. */

@@ -2,107 +2,255 @@
  * fx_bin.c — bin mode: record primitives (screen vertices, after culling and the guard-band
  * check) with the rows they touch into the caller's arena, replay them band by band.
  *
- * Records are 4-byte aligned: an 8-byte header (kind, point size, row range, length), then
- * the payload. A state record is written before the first primitive after each state change.
- * Vertices rather than set-up data are recorded: 28 bytes a vertex is smaller than a set-up
- * triangle, and the set-up is re-run only for the bands a triangle touches.
- * Nothing is written unless the whole record fits.
+ * The arena, all references in 4-byte units from its start (so 16 bits reach 256 KB):
+ *
+ *   [ dedupe table | band arrays | records, growing up ->  free  <- vertex pool, growing down ]
+ *
+ * - A primitive record is 12 bytes: kind, point size, the row after its last, three
+ *   16-bit references to its vertices in the pool, and the link to the next primitive of
+ *   its bucket: the primitives whose first row is in band b, in record order.
+ * - A pool vertex is 16 bytes (x, y, z, rgba) when the draw state reads nothing else, 28
+ *   with w, u, v (perspective, w-buffer or texture). A vertex shared by several triangles
+ *   (the usual mesh) is stored once: the dedupe table remembers, by the address it was
+ *   passed at, the last vertex stored in each of its slots, and a hit is only taken when
+ *   the words are equal, so a miss costs space, never a wrong vertex.
+ * - A state record (the draw state and the texture binding) precedes the first primitive
+ *   after each state change; the state records are chained in order.
+ * - The band arrays: each bucket's head and tail, and how many primitives each band holds
+ *   (the replay's lists need 8 bytes for each in the fullest band; that much is kept free).
+ * So the Gouraud anchor frame needs about 21 bytes a triangle (12 + about 9 of vertices).
+ * When the two ends meet the arena is full: the frame falls back to the picture loop
+ * (fx_frame.c), so a partly written arena is never replayed and nothing needs undoing.
+ *
+ * The replay: band by band, the primitives the band holds are walked in record order,
+ * those of the band before that reach into it merged with the band's bucket. The free
+ * space holds the two lists and, in what is left, set-up slots: a triangle that goes on
+ * below its band keeps its set-up (planes and edges) there and the next band only walks on
+ * (with no slot free it is set up again: the same pixels, only slower). So each triangle
+ * is set up once however many bands it crosses.
  */
+#include <stddef.h>
 #include <string.h>
 
 #include "frame/fx_frame_internal.h"
 #include "raster/fx_raster_internal.h"
+#include "span/fx_span.h"
 
 #if FX_CONFIG_BIN
 
-enum { REC_STATE = 1, REC_TRI, REC_LINE, REC_POINT, REC_TEX };
+enum { REC_STATE = 1, REC_TRI, REC_LINE, REC_POINT };
+#define REC_WIDE 0x80u /* the primitive's vertices carry w, u, v */
 
-/* The texture binding (fx_bind_texture, fx_bind_colormap) as a record: written with a
- * state record only in frames that bind a texture, so untextured frames cost nothing. */
-typedef struct rec_tex {
+#define DEDUPE_SLOTS 128 /* a power of two */
+#define BANDS_AT (DEDUPE_SLOTS * 4)
+#define UNIT_MAX ((size_t)0xFFFF * 4) /* the farthest a 16-bit reference reaches */
+#define NO_SLOT 0xFFFFu
+#define ACTIVE_BYTES(n) ((size_t)(n) * 8u) /* the replay's two lists, 4 bytes an entry */
+
+typedef struct rec_prim {
+    uint8_t kind;      /* REC_TRI, REC_LINE, REC_POINT, | REC_WIDE */
+    uint8_t size;      /* point size */
+    uint16_t next;     /* the next primitive of the same bucket (0: none) */
+    uint16_t row1;     /* the rows are [first row, row1) */
+    uint16_t v[3];     /* pool references */
+} rec_prim;
+
+/* The draw state and the texture binding, as the replay restores them (copied in and
+ * out: it holds pointers, the arena only promises 4-byte alignment). */
+typedef struct rec_state {
+    uint8_t kind; /* REC_STATE */
+    uint8_t pad;
+    uint16_t next; /* the next state record (0: none) */
+    fx_state state;
     const struct fx_texture *tex;
     const struct fx_sampler *sampler;
     const uint8_t *colormap, *blend_table;
     int colormap_rows;
-} rec_tex;
-
-static void tex_save(const fx_context *ctx, rec_tex *t)
-{
-    t->tex = ctx->tex;
-    t->sampler = ctx->sampler;
-    t->colormap = ctx->colormap;
-    t->blend_table = ctx->blend_table;
-    t->colormap_rows = ctx->colormap_rows;
-}
-
-static void tex_restore(fx_context *ctx, const rec_tex *t)
-{
-    ctx->tex = t->tex;
-    ctx->sampler = t->sampler;
-    ctx->colormap = t->colormap;
-    ctx->blend_table = t->blend_table;
-    ctx->colormap_rows = t->colormap_rows;
-}
-
-typedef struct rec_header {
-    uint8_t kind;
-    uint8_t size;      /* point size */
-    int16_t row0, row1; /* rows [row0, row1) the primitive can touch */
-    uint16_t bytes;    /* whole record, header included */
-} rec_header;
+} rec_state;
 
 #define REC_ALIGN(n) (((n) + 3u) & ~(size_t)3u)
+#define STATE_BYTES REC_ALIGN(sizeof(rec_state))
 
-static int append(fx_context *ctx, int kind, int size, int row0, int row1,
-                  const void *payload, size_t payload_bytes)
+static uint32_t *dedupe(const fx_context *ctx)
 {
-    size_t need = REC_ALIGN(sizeof(rec_header) + payload_bytes);
-    rec_header h;
-    if (need > ctx->arena_bytes - ctx->arena_used)
+    return (uint32_t *)(void *)ctx->arena;
+}
+/* which: 0 bucket heads, 1 bucket tails, 2 primitives per band */
+static uint16_t *band_array(const fx_context *ctx, int which)
+{
+    return (uint16_t *)(void *)(ctx->arena + BANDS_AT) + (size_t)which * ctx->bin_bands;
+}
+static uint8_t *at_ref(const fx_context *ctx, unsigned ref)
+{
+    return ctx->arena + (size_t)ref * 4u;
+}
+
+static size_t arena_top(const fx_context *ctx)
+{
+    return ctx->arena_bytes < UNIT_MAX ? ctx->arena_bytes & ~(size_t)3u : UNIT_MAX;
+}
+
+static void binding_save(const fx_context *ctx, rec_state *s)
+{
+    s->tex = ctx->tex;
+    s->sampler = ctx->sampler;
+    s->colormap = ctx->colormap;
+    s->blend_table = ctx->blend_table;
+    s->colormap_rows = ctx->colormap_rows;
+}
+
+static void binding_restore(fx_context *ctx, const rec_state *s)
+{
+    ctx->tex = s->tex;
+    ctx->sampler = s->sampler;
+    ctx->colormap = s->colormap;
+    ctx->blend_table = s->blend_table;
+    ctx->colormap_rows = s->colormap_rows;
+}
+
+void fx__bin_begin(fx_context *ctx)
+{
+    const size_t top = arena_top(ctx);
+    const int bands = (ctx->height + ctx->band_height - 1) / ctx->band_height;
+    const size_t start = BANDS_AT + REC_ALIGN((size_t)bands * 6u);
+    ctx->arena_used = ctx->arena_pool = 0; /* too small: full at the first primitive */
+    ctx->bin_bands = (uint16_t)bands;
+    ctx->bin_max_active = ctx->bin_first_state = ctx->bin_last_state = 0;
+    if (top < start)
+        return;
+    memset(ctx->arena, 0, start);
+    ctx->arena_used = start;
+    ctx->arena_pool = top;
+}
+
+/* Room for n more bytes of records or pool, keeping the replay's lists free. */
+static int room(const fx_context *ctx, size_t n, unsigned max_active)
+{
+    return n + ACTIVE_BYTES(max_active) <= ctx->arena_pool - ctx->arena_used;
+}
+
+static int append_state(fx_context *ctx)
+{
+    rec_state s;
+    const uint16_t ref = (uint16_t)(ctx->arena_used / 4);
+    if (!room(ctx, STATE_BYTES, ctx->bin_max_active))
         return 0;
-    h.kind = (uint8_t)kind;
-    h.size = (uint8_t)size;
-    h.row0 = (int16_t)row0;
-    h.row1 = (int16_t)row1;
-    h.bytes = (uint16_t)need;
-    memcpy(ctx->arena + ctx->arena_used, &h, sizeof h);
-    memcpy(ctx->arena + ctx->arena_used + sizeof h, payload, payload_bytes);
-    ctx->arena_used += need;
+    memset(&s, 0, sizeof s);
+    s.kind = REC_STATE;
+    s.state = ctx->state;
+    binding_save(ctx, &s);
+    memcpy(ctx->arena + ctx->arena_used, &s, sizeof s);
+    if (ctx->bin_last_state)
+        memcpy(at_ref(ctx, ctx->bin_last_state) + offsetof(rec_state, next), &ref, 2);
+    else
+        ctx->bin_first_state = ref;
+    ctx->bin_last_state = ref;
+    ctx->arena_used += STATE_BYTES;
+    ctx->bin_state_dirty = 0;
     return 1;
 }
 
-/* Appends a state record first when the state changed; both or neither are kept. */
-static int append_prim(fx_context *ctx, int kind, int size, int row0, int row1,
-                       const fx_raster_vertex *v, int nv)
+/* The pool reference of a vertex equal to *v (stored now if it is not there), 0 if full. */
+static unsigned pool_vertex(fx_context *ctx, const fx_raster_vertex *v, int wide, unsigned max_active)
 {
-    size_t mark = ctx->arena_used;
+    uint32_t w[7], *slot, *p;
+    const unsigned n = wide ? 7u : 4u;
+    unsigned ref, k;
+    w[0] = (uint32_t)v->x;
+    w[1] = (uint32_t)v->y;
+    w[2] = v->z;
+    w[3] = (uint32_t)v->r | (uint32_t)v->g << 8 | (uint32_t)v->b << 16 | (uint32_t)v->a << 24;
+    /* the slot by the vertex's address: callers pass the same vertex (the vertex stage's
+     * cache entry, an app's array element) at the same address, and 16 bytes or more apart
+     * consecutive ones fall in different slots */
+    slot = dedupe(ctx) + (((uintptr_t)v >> 4) & (DEDUPE_SLOTS - 1));
+    if (wide) {
+        w[4] = (uint32_t)v->w;
+        w[5] = (uint32_t)v->u;
+        w[6] = (uint32_t)v->v;
+    }
+    if ((*slot >> 16) == (uint32_t)wide + 1u) {
+        p = (uint32_t *)(void *)at_ref(ctx, *slot & 0xFFFFu);
+        if (p[0] == w[0] && p[1] == w[1] && p[2] == w[2] && p[3] == w[3] &&
+            (!wide || (p[4] == w[4] && p[5] == w[5] && p[6] == w[6])))
+            return *slot & 0xFFFFu;
+    }
+    if (!room(ctx, n * 4u, max_active))
+        return 0;
+    ctx->arena_pool -= n * 4u;
+    p = (uint32_t *)(void *)(ctx->arena + ctx->arena_pool);
+    for (k = 0; k < n; k++)
+        p[k] = w[k];
+    ref = (unsigned)(ctx->arena_pool / 4);
+    *slot = (uint32_t)ref | ((uint32_t)wide + 1u) << 16; /* 0: empty */
+    return ref;
+}
+
+static void pool_load(const fx_context *ctx, unsigned ref, int wide, fx_raster_vertex *v)
+{
+    const uint32_t *p = (const uint32_t *)(const void *)at_ref(ctx, ref);
+    const uint32_t c = p[3];
+    v->x = (int32_t)p[0];
+    v->y = (int32_t)p[1];
+    v->z = p[2];
+    v->r = (uint8_t)c, v->g = (uint8_t)(c >> 8), v->b = (uint8_t)(c >> 16), v->a = (uint8_t)(c >> 24);
+    if (wide) {
+        v->w = (fx32)p[4];
+        v->u = (fx32)p[5];
+        v->v = (fx32)p[6];
+    } else {
+        v->w = v->u = v->v = 0; /* the state reads none of them */
+    }
+}
+
+/* A state record first when the state changed, the vertices, then the primitive record
+ * at the tail of its first band's bucket. */
+static int append_prim(fx_context *ctx, int kind, int size, int row0, int row1,
+                       const fx_raster_vertex *const *v, int nv)
+{
+    rec_prim *r;
+    uint16_t *counts, *tails;
+    unsigned max_active = ctx->bin_max_active, vref[3] = {0, 0, 0}, ref;
+    int i, b, b0, b1;
+    const int wide = (ctx->key & (FX_K_CHUNK | FX_K_TEX)) != 0;
     if (row0 < 0)
         row0 = 0;
     if (row1 > ctx->height)
         row1 = ctx->height;
     if (row0 >= row1)
         return 1; /* touches no row of the frame: nothing to keep */
-    if (mark == 0)
-        ctx->bin_tex = NULL; /* a new frame: replay starts untextured */
-    if (ctx->bin_state_dirty) {
-        if (!append(ctx, REC_STATE, 0, 0, 0, &ctx->state, sizeof ctx->state))
-            return 0;
-        if (ctx->tex || ctx->bin_tex) {
-            rec_tex t;
-            tex_save(ctx, &t);
-            if (!append(ctx, REC_TEX, 0, 0, 0, &t, sizeof t)) {
-                ctx->arena_used = mark;
-                return 0;
-            }
-        }
-    }
-    if (!append(ctx, kind, size, row0, row1, v, sizeof *v * (size_t)nv)) {
-        ctx->arena_used = mark;
+    if (!ctx->arena_pool || (ctx->bin_state_dirty && !append_state(ctx)))
         return 0;
-    }
-    if (ctx->bin_state_dirty)
-        ctx->bin_tex = ctx->tex;
-    ctx->bin_state_dirty = 0;
+    b0 = row0 / ctx->band_height;
+    b1 = (row1 - 1) / ctx->band_height;
+    counts = band_array(ctx, 2);
+    for (b = b0; b <= b1; b++)
+        if (counts[b] >= max_active)
+            max_active = counts[b] + 1u;
+    if (max_active > 0xFFFFu)
+        return 0;
+    for (i = 0; i < nv; i++)
+        if ((vref[i] = pool_vertex(ctx, v[i], wide, max_active)) == 0)
+            return 0;
+    if (!room(ctx, sizeof *r, max_active))
+        return 0;
+    ref = (unsigned)(ctx->arena_used / 4);
+    r = (rec_prim *)(void *)(ctx->arena + ctx->arena_used);
+    r->kind = (uint8_t)(kind | (wide ? REC_WIDE : 0u));
+    r->size = (uint8_t)size;
+    r->next = 0;
+    r->row1 = (uint16_t)row1;
+    r->v[0] = (uint16_t)vref[0], r->v[1] = (uint16_t)vref[1], r->v[2] = (uint16_t)vref[2];
+    ctx->arena_used += sizeof *r;
+    tails = band_array(ctx, 1);
+    if (tails[b0])
+        ((rec_prim *)(void *)at_ref(ctx, tails[b0]))->next = (uint16_t)ref;
+    else
+        band_array(ctx, 0)[b0] = (uint16_t)ref;
+    tails[b0] = (uint16_t)ref;
+    for (b = b0; b <= b1; b++)
+        counts[b]++;
+    ctx->bin_max_active = (uint16_t)max_active;
     return 1;
 }
 
@@ -120,62 +268,164 @@ static int32_t max3(int32_t a, int32_t b, int32_t c)
 int fx__bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
                      const fx_raster_vertex *v2)
 {
-    fx_raster_vertex v[3];
-    v[0] = *v0, v[1] = *v1, v[2] = *v2;
+    const fx_raster_vertex *v[3];
+    v[0] = v0, v[1] = v1, v[2] = v2;
     return append_prim(ctx, REC_TRI, 0, fx__ceil16(min3(v0->y, v1->y, v2->y) - 8),
                        fx__ceil16(max3(v0->y, v1->y, v2->y) - 8), v, 3);
 }
 
 int fx__bin_line(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1)
 {
-    fx_raster_vertex v[2];
+    const fx_raster_vertex *v[2];
     int32_t y0 = v0->y < v1->y ? v0->y : v1->y, y1 = v0->y < v1->y ? v1->y : v0->y;
-    v[0] = *v0, v[1] = *v1;
+    v[0] = v0, v[1] = v1;
     return append_prim(ctx, REC_LINE, 0, y0 >> 4, (y1 >> 4) + 1, v, 2);
 }
 
 int fx__bin_point(fx_context *ctx, const fx_raster_vertex *v, int size)
 {
     int half = size * 8;
-    return append_prim(ctx, REC_POINT, size, fx__ceil16(v->y - half - 8),
-                       fx__ceil16(v->y + half - 8), v, 1);
+    return append_prim(ctx, REC_POINT, size, fx__ceil16(v->y - half - 8), fx__ceil16(v->y + half - 8), &v, 1);
 }
 
-void fx__bin_replay(fx_context *ctx)
+size_t fx__bin_used(const fx_context *ctx)
 {
-    fx_state app_state = ctx->state;
-    size_t at = 0;
-    rec_tex app_tex, none;
-    tex_save(ctx, &app_tex);
-    memset(&none, 0, sizeof none);
-    tex_restore(ctx, &none);
-    (void)fx__state_changed(ctx);
-    while (at < ctx->arena_used) {
-        rec_header h;
-        const uint8_t *payload = ctx->arena + at + sizeof h;
-        memcpy(&h, ctx->arena + at, sizeof h);
-        if (h.kind == REC_STATE) {
-            fx_state st;
-            memcpy(&st, payload, sizeof st);
-            (void)fx_set_state(ctx, &st);
-        } else if (h.kind == REC_TEX) {
-            rec_tex t;
-            memcpy(&t, payload, sizeof t);
-            tex_restore(ctx, &t);
-            (void)fx__state_changed(ctx);
-        } else if (h.row0 < ctx->band_y1 && h.row1 > ctx->band_y0) {
-            fx_raster_vertex v[3];
-            memcpy(v, payload, h.kind == REC_TRI ? sizeof v : h.kind == REC_LINE ? 2 * sizeof *v : sizeof *v);
-            if (h.kind == REC_TRI)
-                fx__draw_triangle(ctx, &v[0], &v[1], &v[2], fx__area2(&v[0], &v[1], &v[2]));
-            else if (h.kind == REC_LINE)
-                fx__draw_line(ctx, &v[0], &v[1]);
-            else
-                fx__draw_point(ctx, &v[0], h.size);
-        }
-        at += h.bytes;
+    if (!ctx->arena_pool)
+        return 0;
+    return ctx->arena_used + (arena_top(ctx) - ctx->arena_pool) + ACTIVE_BYTES(ctx->bin_max_active);
+}
+
+/* The replay's lists: a primitive reference and its set-up slot (or NO_SLOT). */
+typedef struct active {
+    uint16_t rec, slot;
+} active;
+
+typedef struct replay {
+    fx_context *ctx;
+    fx_tri_walk *slots;
+    unsigned free_slot;      /* free slots are chained through S.y */
+    unsigned state_at;       /* position in the state chain, the next record in it (or */
+    unsigned state_next;     /* NO_SLOT) and the record applied */
+    unsigned state_applied;
+} replay;
+
+/* Makes the state record in force at primitive `ref` the context's. */
+static void state_for(replay *R, unsigned ref)
+{
+    fx_context *ctx = R->ctx;
+    unsigned at = R->state_at;
+    uint16_t nx16;
+    for (;;) {
+        uint16_t nx;
+        memcpy(&nx, at_ref(ctx, at) + offsetof(rec_state, next), 2);
+        if (!nx || nx > ref)
+            break;
+        at = nx;
     }
-    tex_restore(ctx, &app_tex);
+    R->state_at = at;
+    memcpy(&nx16, at_ref(ctx, at) + offsetof(rec_state, next), 2);
+    R->state_next = nx16 ? nx16 : NO_SLOT;
+    if (at != R->state_applied) {
+        rec_state s;
+        memcpy(&s, at_ref(ctx, at), sizeof s);
+        binding_restore(ctx, &s);
+        (void)fx_set_state(ctx, &s.state);
+        R->state_applied = at;
+    }
+}
+
+/* Draws primitive e in the current band. Returns whether it has rows in the next band;
+ * e->slot then holds its set-up, if a slot was free. */
+static int draw(replay *R, active *e)
+{
+    fx_context *ctx = R->ctx;
+    const rec_prim *r = (const rec_prim *)(const void *)at_ref(ctx, e->rec);
+    const int keep = r->row1 > ctx->band_y1, wide = (r->kind & REC_WIDE) != 0;
+    fx_raster_vertex v[3];
+    if (e->rec > R->state_next || R->state_at != R->state_applied) /* only at a change */
+        state_for(R, e->rec);
+    if ((r->kind & ~REC_WIDE) == REC_TRI) {
+        fx_tri_walk local, *W;
+        unsigned slot = e->slot;
+        if (slot == NO_SLOT) {
+            pool_load(ctx, r->v[0], wide, &v[0]);
+            pool_load(ctx, r->v[1], wide, &v[1]);
+            pool_load(ctx, r->v[2], wide, &v[2]);
+            slot = keep ? R->free_slot : NO_SLOT;
+            W = slot == NO_SLOT ? &local : &R->slots[slot];
+            if (!fx__tri_setup(ctx, &v[0], &v[1], &v[2], fx__area2(&v[0], &v[1], &v[2]), W))
+                return 0; /* off the target's columns: no band draws it */
+            if (slot != NO_SLOT)
+                R->free_slot = (unsigned)R->slots[slot].S.yend;
+        } else {
+            W = &R->slots[slot];
+        }
+        fx__tri_walk(ctx, W);
+        if (!keep && slot != NO_SLOT) {
+            W->S.yend = (int32_t)R->free_slot; /* done: the slot is free again */
+            R->free_slot = slot;
+            slot = NO_SLOT;
+        }
+        e->slot = (uint16_t)slot;
+        return keep;
+    }
+    pool_load(ctx, r->v[0], wide, &v[0]);
+    if ((r->kind & ~REC_WIDE) == REC_LINE) {
+        pool_load(ctx, r->v[1], wide, &v[1]);
+        fx__draw_line(ctx, &v[0], &v[1]);
+    } else {
+        fx__draw_point(ctx, &v[0], r->size);
+    }
+    return keep;
+}
+
+void fx__bin_render(fx_context *ctx)
+{
+    const fx_state app_state = ctx->state;
+    const uint16_t *heads = ctx->arena_pool ? band_array(ctx, 0) : NULL; /* NULL: no records */
+    const unsigned bands = ctx->bin_bands;
+    uint8_t *free_end = ctx->arena + ctx->arena_pool;
+    active *cur = (active *)(void *)(ctx->arena + ctx->arena_used), *next = cur + ctx->bin_max_active, *t;
+    rec_state app;
+    replay R;
+    unsigned ncur = 0, b, nslots;
+    uintptr_t p;
+    binding_save(ctx, &app);
+    R.ctx = ctx;
+    /* the slots, aligned for their pointers, in what the lists leave */
+    p = (uintptr_t)(next + ctx->bin_max_active);
+    p = (p + sizeof(void *) * 2 - 1) & ~(uintptr_t)(sizeof(void *) * 2 - 1);
+    R.slots = (fx_tri_walk *)p;
+    nslots = p < (uintptr_t)free_end ? (unsigned)(((uintptr_t)free_end - p) / sizeof(fx_tri_walk)) : 0;
+    if (nslots > NO_SLOT)
+        nslots = NO_SLOT;
+    R.free_slot = NO_SLOT;
+    while (nslots-- > 0) {
+        R.slots[nslots].S.yend = (int32_t)R.free_slot;
+        R.free_slot = nslots;
+    }
+    R.state_applied = 0;
+    for (b = 0; b < bands; b++) {
+        unsigned bucket = heads ? heads[b] : 0u, i = 0, n = 0;
+        fx__band_start(ctx, (int)b);
+        R.state_at = ctx->bin_first_state;
+        R.state_next = 0; /* look the chain up at the first primitive */
+        while (i < ncur || bucket) {
+            active e;
+            if (bucket && (i == ncur || bucket < cur[i].rec)) {
+                e.rec = (uint16_t)bucket, e.slot = NO_SLOT;
+                bucket = ((const rec_prim *)(const void *)at_ref(ctx, bucket))->next;
+            } else {
+                e = cur[i++];
+            }
+            if (draw(&R, &e))
+                next[n++] = e;
+        }
+        fx__band_finish(ctx);
+        t = cur, cur = next, next = t;
+        ncur = n;
+    }
+    binding_restore(ctx, &app);
     (void)fx_set_state(ctx, &app_state);
 }
 

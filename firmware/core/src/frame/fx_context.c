@@ -237,7 +237,12 @@ uint32_t fx_context_rejected(const fx_context *ctx)
 
 size_t fx_context_arena_used(const fx_context *ctx)
 {
-    return ctx->arena_used;
+#if FX_CONFIG_BIN
+    return fx__bin_used(ctx);
+#else
+    (void)ctx;
+    return 0;
+#endif
 }
 
 #if FX_CONFIG_TEXTURE

@@ -66,6 +66,7 @@ void fx_frame_begin(fx_context *ctx)
     ctx->bin_state_dirty = 1;
 #if FX_CONFIG_BIN
     if (ctx->arena) {
+        fx__bin_begin(ctx);
         ctx->mode = FX_MODE_RECORD;
         ctx->band = 0;
         ctx->band_y0 = 0;
@@ -97,17 +98,7 @@ int fx_frame_next(fx_context *ctx)
             return 1;
         }
         ctx->mode = FX_MODE_REPLAY;
-        {
-            int band = 0;
-            for (;;) {
-                fx__band_start(ctx, band);
-                fx__bin_replay(ctx);
-                fx__band_finish(ctx);
-                if (ctx->band_y1 >= ctx->height)
-                    break;
-                band++;
-            }
-        }
+        fx__bin_render(ctx);
         ctx->mode = FX_MODE_IDLE;
         return 0;
 #endif

@@ -23,6 +23,11 @@ int fx__bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raste
                      const fx_raster_vertex *v2);
 int fx__bin_line(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1);
 int fx__bin_point(fx_context *ctx, const fx_raster_vertex *v, int size);
-void fx__bin_replay(fx_context *ctx);
+/* Every band drawn from the arena and flushed. */
+void fx__bin_render(fx_context *ctx);
+/* A new frame: empty records, pool and dedupe table. */
+void fx__bin_begin(fx_context *ctx);
+/* Bytes of the arena the frame needs (records, vertex pool, the replay's lists). */
+size_t fx__bin_used(const fx_context *ctx);
 
 #endif

@@ -10,6 +10,24 @@
 
 #include "fixel/fx_context.h"
 #include "math/fx_arith.h"
+#include "span/fx_span.h"
+
+/* A triangle set up once and walked band after band (bin mode keeps it for the next band
+ * instead of setting it up again). */
+typedef struct fx_tri_walk {
+    fx_span S;                   /* the planes, and the edges at row S.y */
+    int32_t ymid, bottom;        /* first row of the lower half; the row after the last */
+    int32_t mx, my, bx, by;      /* middle and bottom vertex (1/16 px): the lower short edge */
+    uint8_t lower;               /* the short edge is the lower one already */
+    uint8_t long_left;           /* the long edge (top to bottom vertex) is on the left */
+} fx_tri_walk;
+
+/* Sets W up at the current band's first row the triangle covers; 0 when it draws nothing
+ * in this band (or, off the target's columns or without a loop, anywhere). */
+int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
+                  const fx_raster_vertex *v2, int64_t area2, fx_tri_walk *W);
+/* Draws W's rows in the current band from row W->S.y on; W is left at the band's end. */
+void fx__tri_walk(fx_context *ctx, fx_tri_walk *W);
 
 /* Draw into the current band without culling or recording (either winding). Vertices
  * inside the guard band; area2 = fx__area2(v0, v1, v2). */

@@ -87,12 +87,12 @@ static void plane(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t 
 }
 
 
-/* The edge from a to b (a->y < b->y) on row `row`. */
-static void edge_init(fx_edge *E, const fx_raster_vertex *a, const fx_raster_vertex *b, int row)
+/* The edge from (ax, ay) to (bx, by), ay < by, on row `row`. */
+static void edge_init(fx_edge *E, int32_t ax, int32_t ay, int32_t bx, int32_t by, int row)
 {
-    const int32_t dy = b->y - a->y, dx = b->x - a->x;
+    const int32_t dy = by - ay, dx = bx - ax;
     const int32_t d = 16 * dy, step = 16 * dx; /* |16 dx|, 16 dy <= 2^22 */
-    const int64_t m = fx__smul(a->x - 8, dy) + fx__smul(16 * row + 8 - a->y, dx);
+    const int64_t m = fx__smul(ax - 8, dy) + fx__smul(16 * row + 8 - ay, dx);
     const int32_t q = fx__floor_div32(step, d);
     int32_t x;
     /* a 32-bit divide where the numerator allows (cheaper where there is no 64-bit one) */
@@ -187,22 +187,20 @@ static void texel_coords(const fx32 c[3], int log2n, int wrap, int32_t out[3])
 
 #endif
 
-void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_vertex *b,
-                       const fx_raster_vertex *c, int64_t area)
+int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_vertex *b,
+                  const fx_raster_vertex *c, int64_t area, fx_tri_walk *W)
 {
-    const fx_span_loop loop = ctx->loop;
     const uint32_t key = ctx->key;
     const fx_raster_vertex *v[3], *t;
     const fx_raster_vertex *prov = c; /* GL: the last vertex provokes flat colour */
     const int flat = ctx->state.shade == FX_SHADE_FLAT;
-    int top, ymid, bottom, ya, yb, ry;
+    int top, ymid, bottom, ya, yb;
     int32_t xmin, xmax;
     fx_tri T;
-    fx_span S;
-    fx_edge L;
+    fx_span *const S = &W->S;
 
-    if (!loop || area == 0)
-        return;
+    if (!ctx->loop || area == 0)
+        return 0;
     /* sort by y (each swap reverses the winding) */
     v[0] = a, v[1] = b, v[2] = c;
     if (v[1]->y < v[0]->y)
@@ -217,13 +215,13 @@ void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_rast
     ya = top > ctx->band_y0 ? top : ctx->band_y0;
     yb = bottom < ctx->band_y1 ? bottom : ctx->band_y1;
     if (ya >= yb)
-        return;
+        return 0;
     xmin = a->x < b->x ? a->x : b->x;
     xmin = c->x < xmin ? c->x : xmin;
     xmax = a->x > b->x ? a->x : b->x;
     xmax = c->x > xmax ? c->x : xmax;
     if (xmax <= 8 || xmin > 16 * ctx->width - 8)
-        return;
+        return 0;
 
     fx__area_recip_init(&T.rc, area);
     T.dx1 = v[1]->x - v[0]->x;
@@ -235,12 +233,12 @@ void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_rast
     T.ex = 8 - (v[0]->x & 15);
     T.ey = 8 - (v[0]->y & 15);
 
-    S.key = key;
-    S.ctx = ctx;
-    S.lod = 0;
-    S.wmin = 0;
-    S.uv_shift[0] = S.uv_shift[1] = 0;
-    S.persp_shift = ctx->persp_shift;
+    S->key = key;
+    S->ctx = ctx;
+    S->lod = 0;
+    S->wmin = 0;
+    S->uv_shift[0] = S->uv_shift[1] = 0;
+    S->persp_shift = ctx->persp_shift;
 
     /* q = 2^30 wmin / w: perspective attributes and the w-buffer */
     {
@@ -253,13 +251,13 @@ void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_rast
             wmin = v[2]->w < wmin ? v[2]->w : wmin;
             if (wmin < 1)
                 wmin = 1;
-            S.wmin = wmin;
+            S->wmin = wmin;
             for (i = 0; i < 3; i++)
                 q[i] = (int32_t)qof(key, wmin, v[i]->w < wmin ? wmin : v[i]->w);
-            plane(&S, &T, FX_AQ, q[0], q[1], q[2], 0, 0, q[2]);
+            plane(S, &T, FX_AQ, q[0], q[1], q[2], 0, 0, q[2]);
         } else
 #endif
-            constant(&S, &T, FX_AQ, 0);
+            constant(S, &T, FX_AQ, 0);
 
         /* depth: Q16.15 */
         if (FX__USE_Z(key) && !(key & FX_K_WBUF)) {
@@ -267,20 +265,20 @@ void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_rast
             int i;
             for (i = 0; i < 3; i++)
                 z[i] = (int32_t)((v[i]->z > 0xFFFF0000u ? 0xFFFF0000u : v[i]->z) >> 1);
-            plane(&S, &T, FX_AZ, z[0], z[1], z[2], 0, 1u << 14,
+            plane(S, &T, FX_AZ, z[0], z[1], z[2], 0, 1u << 14,
                   (int32_t)((prov->z > 0xFFFF0000u ? 0xFFFF0000u : prov->z) >> 1));
         } else {
-            constant(&S, &T, FX_AZ, 1u << 14);
+            constant(S, &T, FX_AZ, 1u << 14);
         }
 
         /* colour: Q8.23, or times q / 2^30 when perspective-correct */
         if (flat || !FX__USE_RGB(key)) {
-            constant(&S, &T, FX_AR, ((uint32_t)prov->r << 23) + (1u << 22));
-            constant(&S, &T, FX_AG, ((uint32_t)prov->g << 23) + (1u << 22));
-            constant(&S, &T, FX_AB, ((uint32_t)prov->b << 23) + (1u << 22));
-            constant(&S, &T, FX_AA, ((uint32_t)prov->a << 23) + (1u << 22));
+            constant(S, &T, FX_AR, ((uint32_t)prov->r << 23) + (1u << 22));
+            constant(S, &T, FX_AG, ((uint32_t)prov->g << 23) + (1u << 22));
+            constant(S, &T, FX_AB, ((uint32_t)prov->b << 23) + (1u << 22));
+            constant(S, &T, FX_AA, ((uint32_t)prov->a << 23) + (1u << 22));
         } else {
-            channel_planes(&S, &T, key, v, q, prov);
+            channel_planes(S, &T, key, v, q, prov);
         }
 
         /* texel coordinates: level-0 texels Q16.16, or times q / 2^30 */
@@ -298,66 +296,82 @@ void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_rast
                 /* P = U q 2^k / 2^30 with the headroom k of the triangle's coordinates, so
                  * the plane keeps 30 significant bits; rounded, so that no texel coordinate
                  * is biased towards a boundary */
-                S.uv_shift[0] = headroom(tu);
-                S.uv_shift[1] = headroom(tv);
+                S->uv_shift[0] = headroom(tu);
+                S->uv_shift[1] = headroom(tv);
                 for (i = 0; i < 3; i++) {
-                    tu[i] = (int32_t)fx__round_shift64(fx__smul(tu[i], q[i]), 30 - S.uv_shift[0]);
-                    tv[i] = (int32_t)fx__round_shift64(fx__smul(tv[i], q[i]), 30 - S.uv_shift[1]);
+                    tu[i] = (int32_t)fx__round_shift64(fx__smul(tu[i], q[i]), 30 - S->uv_shift[0]);
+                    tv[i] = (int32_t)fx__round_shift64(fx__smul(tv[i], q[i]), 30 - S->uv_shift[1]);
                 }
             }
-            plane(&S, &T, FX_AU, tu[0], tu[1], tu[2], 0, 0, tu[2]);
-            plane(&S, &T, FX_AV, tv[0], tv[1], tv[2], 0, 0, tv[2]);
+            plane(S, &T, FX_AU, tu[0], tu[1], tu[2], 0, 0, tu[2]);
+            plane(S, &T, FX_AV, tv[0], tv[1], tv[2], 0, 0, tv[2]);
             if (!(key & FX_K_PUV) && FX_K_GET(key, FX_K_FILTER_SHIFT, 3) >= FX_FILTER_NEAREST_MIPMAP_NEAREST)
-                S.lod = fx__tex_lambda32((int32_t)S.gx[FX_AU], (int32_t)S.gx[FX_AV], (int32_t)S.gy[FX_AU],
-                                         (int32_t)S.gy[FX_AV]);
+                S->lod = fx__tex_lambda32((int32_t)S->gx[FX_AU], (int32_t)S->gx[FX_AV], (int32_t)S->gy[FX_AU],
+                                         (int32_t)S->gy[FX_AV]);
         } else
 #endif
         {
-            constant(&S, &T, FX_AU, 0);
-            constant(&S, &T, FX_AV, 0);
+            constant(S, &T, FX_AU, 0);
+            constant(S, &T, FX_AV, 0);
         }
     }
 
     /* the walk: the long edge v0 -> v2 runs through both halves; area > 0: on the left */
-    ry = ya - ctx->band_y0;
-    S.width = ctx->width;
-    S.stride = ctx->stride;
-    S.band_y0 = ctx->band_y0;
-    S.row = (uint8_t *)ctx->color[ctx->cur_buf] +
-            (size_t)(ctx->format == FX_FMT_MONO1_PAGE ? ry >> 3 : ry) * (size_t)ctx->stride;
-    S.drow = ctx->depth ? ctx->depth + (size_t)ry * (size_t)ctx->width : NULL;
-    S.y = ya;
+    S->width = ctx->width;
+    S->stride = ctx->stride;
+    S->y = ya;
     {
         int i;
         for (i = 0; i < FX_NATTR; i++)
-            S.c[i] = T.c[i];
+            S->c[i] = T.c[i];
     }
-    edge_init(&L, v[0], v[2], ya);
-    if (area > 0) {
-        S.l = L;
-        if (ya < ymid) {
-            edge_init(&S.r, v[0], v[1], ya);
-            S.yend = ymid < yb ? ymid : yb;
-            loop(&S);
+    W->long_left = area > 0;
+    W->lower = 0;
+    W->ymid = ymid;
+    W->bottom = bottom;
+    W->mx = v[1]->x, W->my = v[1]->y, W->bx = v[2]->x, W->by = v[2]->y;
+    edge_init(W->long_left ? &S->l : &S->r, v[0]->x, v[0]->y, v[2]->x, v[2]->y, ya);
+    if (ya < ymid)
+        edge_init(W->long_left ? &S->r : &S->l, v[0]->x, v[0]->y, v[1]->x, v[1]->y, ya);
+    return 1;
+}
+
+static FX_INLINE void walk(fx_context *ctx, fx_tri_walk *W)
+{
+    fx_span *S = &W->S;
+    const int yb = W->bottom < ctx->band_y1 ? W->bottom : ctx->band_y1;
+    const int ry = S->y - ctx->band_y0;
+    S->band_y0 = ctx->band_y0;
+    S->row = (uint8_t *)ctx->color[ctx->cur_buf] +
+             (size_t)(ctx->format == FX_FMT_MONO1_PAGE ? ry >> 3 : ry) * (size_t)ctx->stride;
+    S->drow = ctx->depth ? ctx->depth + (size_t)ry * (size_t)ctx->width : NULL;
+    if (!W->lower) {
+        if (S->y < W->ymid) {
+            S->yend = W->ymid < yb ? W->ymid : yb;
+            ctx->loop(S);
         }
-        if (S.y < yb) {
-            edge_init(&S.r, v[1], v[2], S.y);
-            S.yend = yb;
-            loop(&S);
-        }
-    } else {
-        S.r = L;
-        if (ya < ymid) {
-            edge_init(&S.l, v[0], v[1], ya);
-            S.yend = ymid < yb ? ymid : yb;
-            loop(&S);
-        }
-        if (S.y < yb) {
-            edge_init(&S.l, v[1], v[2], S.y);
-            S.yend = yb;
-            loop(&S);
+        if (S->y < yb) {
+            edge_init(W->long_left ? &S->r : &S->l, W->mx, W->my, W->bx, W->by, S->y);
+            W->lower = 1;
         }
     }
+    if (S->y < yb) {
+        S->yend = yb;
+        ctx->loop(S);
+    }
+}
+
+void fx__tri_walk(fx_context *ctx, fx_tri_walk *W)
+{
+    walk(ctx, W);
+}
+
+void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_vertex *b,
+                       const fx_raster_vertex *c, int64_t area)
+{
+    fx_tri_walk W;
+    if (fx__tri_setup(ctx, a, b, c, area, &W))
+        walk(ctx, &W);
 }
 
 #if FX_CONFIG_LINES

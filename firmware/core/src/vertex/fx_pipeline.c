@@ -338,24 +338,30 @@ static void emit_line(fetcher *f, uint32_t ka, uint32_t kb)
     fxp_line(f->p, a, b);
 }
 
-/* The hot loop of an indexed list whose mesh fits the cache: everything in registers. */
-static void draw_indexed_direct(fx_pipeline *p, const fx_vertex_arrays *va,
-                                const uint16_t *ix, uint32_t count)
+/* The hot loop of an indexed list: everything in registers. Vertex i lives in slot
+ * i & mask (mask all ones when the whole mesh fits); a triangle whose third vertex evicted
+ * one of the first two (only possible with a smaller cache) takes the general path. */
+static FX_INLINE void draw_indexed(fetcher *f, const uint16_t *ix, uint32_t count, uint32_t mask,
+                                   const int may_evict)
 {
+    fx_pipeline *p = f->p;
+    const fx_vertex_arrays *va = f->va;
     fx_pipeline_vertex *cache = p->cache;
     fx_context *ctx = p->ctx;
     const uint32_t gen = p->tag_gen << 17;
     uint32_t k;
     for (k = 0; k + 2 < count; k += 3) {
-        uint32_t ia = ix[k], ib = ix[k + 1], ic = ix[k + 2];
-        fx_pipeline_vertex *a = &cache[ia], *b = &cache[ib], *c = &cache[ic];
+        const uint32_t ia = ix[k], ib = ix[k + 1], ic = ix[k + 2];
+        fx_pipeline_vertex *a = &cache[ia & mask], *b = &cache[ib & mask], *c = &cache[ic & mask];
         if (a->tag != (gen | (ia + 1)))
             transform(p, va, ia, a);
         if (b->tag != (gen | (ib + 1)))
             transform(p, va, ib, b);
         if (c->tag != (gen | (ic + 1)))
             transform(p, va, ic, c);
-        if (!((a->outcode | b->outcode | c->outcode) & (FX_CLIP_MASK | FX_VIEW_ALL)))
+        if (may_evict && (a->tag != (gen | (ia + 1)) || b->tag != (gen | (ib + 1))))
+            emit_triangle(f, k, k + 1, k + 2);
+        else if (!((a->outcode | b->outcode | c->outcode) & (FX_CLIP_MASK | FX_VIEW_ALL)))
             fx_raster_triangle(ctx, &a->out, &b->out, &c->out);
         else
             fxp_triangle(p, a, b, c);
@@ -370,8 +376,12 @@ fx_status fx_draw_triangles(fx_pipeline *p, const fx_vertex_arrays *va,
     fx_status s = fetcher_begin(&f, p, va, indices, count);
     if (s != FX_OK)
         return s;
-    if (f.direct && indices) {
-        draw_indexed_direct(p, va, indices, count);
+    if (indices && f.direct) {
+        draw_indexed(&f, indices, count, 0xFFFFu, 0);
+        return FX_OK;
+    }
+    if (indices && p->cache) {
+        draw_indexed(&f, indices, count, f.slot_mask, 1);
         return FX_OK;
     }
     for (k = 0; k + 2 < count; k += 3)
