@@ -59,15 +59,20 @@ $(B)/m4f-Os/anchor_link.elf: ARM_LINK_FLAGS := $(M4F_FLAGS)
 $(B)/%-Os/anchor_link.elf: firmware/apps/scenes/link_probe/anchor_link_main.c $(B)/%-Os/libfxapps.a $(B)/%-Os/libfixel.a
 	$(ARM_PREFIX)gcc $(ARM_LINK_FLAGS) $(ARM_OS) $(C99_STRICT) $(CORE_INC) $(APPS_INC) --specs=nosys.specs \
 	  -Wl,--gc-sections -Wl,-Map=$(@:.elf=.map) -o $@ $^
-# The minimal configuration the page asks about (Gouraud + depth, RGB565 LE only).
-FX_MINIMAL_CONFIG := -DFX_CONFIG_SPAN_FLAT=0 -DFX_CONFIG_SPAN_BLEND=0 -DFX_CONFIG_SPAN_NODEPTH=0 \
-  -DFX_CONFIG_SPAN_LESS=0 -DFX_CONFIG_RGB565_BE=0 -DFX_CONFIG_GENERIC=0 -DFX_CONFIG_PERSPECTIVE=0 \
-  -DFX_CONFIG_BIN=0 -DFX_CONFIG_LINES=0 -DFX_CONFIG_TEXTURE=0
+# The minimal configuration the page asks about: only the specialised RGB565 LE Gouraud +
+# depth LEQUAL loop and the vertex stage (every other FX_CONFIG_* switch of fx_config.h at 0;
+# tests/python/test_core_structure.py checks that it names every switch and compiles).
+FX_MINIMAL_CONFIG := -DFX_CONFIG_SPECIALISED=1 -DFX_CONFIG_RGB565_BE=0 -DFX_CONFIG_GENERIC=0 \
+  -DFX_CONFIG_PERSPECTIVE=0 -DFX_CONFIG_TEXTURE=0 -DFX_CONFIG_BIN=0 -DFX_CONFIG_LINES=0
 $(eval $(call core_profile,m0plus-min,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OS) $(FX_MINIMAL_CONFIG),$(ARM_PREFIX)ar))
 $(eval $(call apps_profile,m0plus-min,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OS) $(FX_MINIMAL_CONFIG),$(ARM_PREFIX)ar))
 $(B)/m0plus-min/anchor_link.elf: firmware/apps/scenes/link_probe/anchor_link_main.c $(B)/m0plus-min/libfxapps.a $(B)/m0plus-min/libfixel.a
 	$(ARM_PREFIX)gcc $(M0PLUS_FLAGS) $(ARM_OS) $(FX_MINIMAL_CONFIG) $(C99_STRICT) $(CORE_INC) $(APPS_INC) \
 	  --specs=nosys.specs -Wl,--gc-sections -Wl,-Map=$(@:.elf=.map) -o $@ $^
+# The cost of each switch: the core for Cortex-M0+ at -Os with that one FX_CONFIG_* switch of
+# fx_config.h at 0, $(B)/size/no-<SWITCH>/libfixel.a (scripts/code_size.py compares them).
+FX_SWITCHES := $(shell sed -n 's/^\#ifndef FX_CONFIG_\([A-Z0-9_]*\).*/\1/p' firmware/core/include/fixel/fx_config.h)
+$(foreach s,$(FX_SWITCHES),$(eval $(call core_profile,size/no-$(s),$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OS) -DFX_CONFIG_$(s)=0,$(ARM_PREFIX)ar)))
 BENCH_SIZE_BUILDS := $(B)/m0plus/libfixel.a $(B)/m4f/libfixel.a $(B)/host-Os/libfixel.a \
                      $(B)/m0plus-Os/libfixel.a $(B)/m4f-Os/libfixel.a \
                      $(B)/m0plus-Os/anchor_link.elf $(B)/m4f-Os/anchor_link.elf
@@ -81,7 +86,7 @@ $(B)/san/tests/test_scene_anchor: LDLIBS_test_scene_anchor := $(B)/san/libfxapps
 APPS_BUILDS := $(B)/host/libfxapps.a $(B)/m0plus/libfxapps.a $(B)/bin/fixel-bench $(B)/bin/fixel-demo
 ALL_BUILDS += $(APPS_BUILDS)
 
-.PHONY: run bench apps
+.PHONY: run bench bench-size apps
 apps: $(APPS_BUILDS)
 
 run: ## render the demo headless: $(B)/out/demo.png (+ a few frames) and frame statistics
@@ -90,10 +95,27 @@ run: ## render the demo headless: $(B)/out/demo.png (+ a few frames) and frame s
 	@mkdir -p $(B)/out
 	$(B)/bin/fixel-demo --out $(B)/out
 
+# The builds of the code-size part that may fail (a switch that breaks the build is reported,
+# not fatal): each switch at 0, then the minimal configuration's link. A failed build leaves
+# no archive or map behind, so no stale figure is read.
+define bench_size_optional
+	@mkdir -p $(B)/size && rm -f $(B)/m0plus-min/anchor_link.map
+	@for s in $(FX_SWITCHES); do rm -f $(B)/size/no-$$s/libfixel.a; \
+	  $(MAKE) --no-print-directory -j$(JOBS) $(B)/size/no-$$s/libfixel.a >$(B)/size/no-$$s.log 2>&1 || \
+	  echo "bench: the core does not build with FX_CONFIG_$$s=0 (see $(B)/size/no-$$s.log); its cost is left out"; \
+	done
+	@$(MAKE) --no-print-directory -j$(JOBS) $(B)/m0plus-min/anchor_link.elf >$(B)/bench-minimal.log 2>&1 || \
+	  echo "bench: the minimal configuration does not build (see $(B)/bench-minimal.log); its size is left out"
+endef
+
 bench: ## instructions per frame of the anchor scene: x86-64 (callgrind), Cortex-M0+/M4F (QEMU): $(B)/bench/results.json
 	@bash scripts/bootstrap.sh
 	@$(MAKE) --no-print-directory -j$(JOBS) $(B)/bin/fixel-bench $(BENCH_SIZE_BUILDS) $(BENCH_QEMU_BUILDS)
-	@mkdir -p $(B) && rm -f $(B)/m0plus-min/anchor_link.map
-	@$(MAKE) --no-print-directory -j$(JOBS) $(B)/m0plus-min/anchor_link.elf >$(B)/bench-minimal.log 2>&1 || \
-	  echo "bench: the minimal configuration does not build (see $(B)/bench-minimal.log); its size is left out"
+	$(bench_size_optional)
 	@$(PY) scripts/bench_report.py --build $(B)
+
+bench-size: ## only the code-size part of make bench: per stage folder, per FX_CONFIG_* switch, minimal link
+	@bash scripts/bootstrap.sh
+	@$(MAKE) --no-print-directory -j$(JOBS) $(B)/m0plus-Os/libfixel.a $(B)/m0plus-Os/anchor_link.elf
+	$(bench_size_optional)
+	@$(PY) scripts/code_size.py --build $(B) --json $(B)/bench/code_size.json

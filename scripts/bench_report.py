@@ -23,6 +23,8 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bench_qemu  # noqa: E402
+import code_size  # noqa: E402
+from code_size import linked_size  # noqa: E402
 
 # shared/BENCH-SCENE.md's table (re-measured 2026-12-17): instructions per frame in millions on
 # x86-64, Cortex-M4F, Cortex-M0+, and covered pixels. The page withdrew its earlier figures
@@ -164,51 +166,6 @@ def size_of(tool, archive):
             text, data, bss = (int(v) for v in line.split()[:3])
             return {"text": text, "data": data, "bss": bss, "archive": archive}
     return None
-
-
-def linked_size(mapfile):
-    """Bytes of code + const data each archive contributes to a --gc-sections link (GNU ld map)."""
-    if not os.path.exists(mapfile):
-        return None
-    with open(mapfile) as fh:
-        text = fh.read()
-    start = text.find("Linker script and memory map")
-    if start < 0:
-        return None
-    sizes = {"core": 0, "app": 0, "libc_libgcc": 0}
-    pattern = re.compile(r"^ (\.(?:text|rodata)\S*)\s+0x[0-9a-f]+\s+0x([0-9a-f]+)\s+(\S+)", re.M)
-    for m in pattern.finditer(text, start):
-        owner = m.group(3)
-        size = int(m.group(2), 16)
-        if "libfixel.a" in owner:
-            sizes["core"] += size
-        elif "libfxapps.a" in owner or owner.endswith(".o"):
-            sizes["app"] += size
-        else:
-            sizes["libc_libgcc"] += size
-    sizes["map"] = mapfile
-    sizes["helper_calls"] = helper_calls(mapfile[:-4] + ".elf")
-    return sizes
-
-
-def helper_calls(elf):
-    """Which functions of the link call a libgcc arithmetic helper (soft divide, 64-bit
-    shifts, soft float): {function: [helpers]}. Divides are slow on cores without one."""
-    try:
-        text = subprocess.run(["arm-none-eabi-objdump", "-d", elf], check=True,
-                              stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True).stdout
-    except (OSError, subprocess.CalledProcessError):
-        return None
-    calls, fn = {}, None
-    for line in text.splitlines():
-        m = re.match(r"^[0-9a-f]+ <(.+)>:$", line)
-        if m:
-            fn = m.group(1)
-            continue
-        m = re.search(r"\sbl\s+[0-9a-f]+ <(__aeabi_\w+|__\w+[sd]f\d?)>", line)
-        if m and fn and not fn.startswith("__"):
-            calls.setdefault(fn, set()).add(m.group(1))
-    return {k: sorted(v) for k, v in sorted(calls.items())}
 
 
 def reference_table():
@@ -590,6 +547,9 @@ def report(args):
             "host_Os": size_of("size", os.path.join(args.build, "host-Os", "libfixel.a")),
             "m0plus_Os": size_of("arm-none-eabi-size", os.path.join(args.build, "m0plus-Os", "libfixel.a")),
             "m4f_Os": size_of("arm-none-eabi-size", os.path.join(args.build, "m4f-Os", "libfixel.a")),
+            # by stage folder, raster + span + texture against 32 KB, each switch's cost, the
+            # minimal configuration's link (scripts/code_size.py; docs/bench.md)
+            **code_size.measure(args.build),
         },
         # What the anchor scene's link really pulls in (-Os, --gc-sections): core = libfixel
         # code + const data, app = the scene (its meshes are const tables), libc_libgcc.
@@ -623,9 +583,11 @@ def report(args):
         print("  x86-64 pose 0 by stage:")
         for name, n in sorted(results["stages_pose0"].items(), key=lambda kv: -kv[1]):
             print(f"    {n:>9,}  {100.0 * n / total0:5.1f}%  {name}")
-    for key, s in results["code_size"].items():
+    for key in ("m0plus_O2", "m4f_O2", "host_Os", "m0plus_Os", "m4f_Os"):
+        s = results["code_size"][key]
         if s:
             print(f"  core code {key}: text {s['text']:,} B, data {s['data']:,} B, bss {s['bss']:,} B")
+    code_size.print_report(results["code_size"])
     for key, s in results["linked_size"].items():
         if s:
             print(f"  anchor scene link {key} (--gc-sections): core {s['core']:,} B, "

@@ -68,11 +68,15 @@ def test_asset_loader_code_size_matches_the_asset_format_doc(tmp_path):
     assert_figure(os_total, 10.8, "loader at -Os")  # measured 10823
 
 
-def test_texture_code_sizes_match_the_textures_doc():
-    quoted("textures.md", "Code size at -O2 on Cortex-M0+: specialised loops 29.5 KB")
-    quoted("textures.md", "generic loop 1.3 KB, set-up 6.4 KB, sampler and builder 3.3 KB")
+def test_texture_code_sizes_match_the_textures_doc(tmp_path):
+    quoted("textures.md", "Code size at -O2 on Cortex-M0+: textured span loops 18.3 KB, of which the generic loop 13.3 KB")
+    quoted("textures.md", "set-up 6.7 KB (shared with untextured triangles), sampler and builder 3.3 KB")
     lib = lib_sizes()
-    assert_figure(lib["fx_span_tex.o"], 29.5, "specialised textured loops")  # measured 29460
-    assert_figure(lib["fx_span_tex_generic.o"], 1.3, "generic textured loop")  # measured 1308
-    assert_figure(lib["fx_raster_tex.o"], 6.4, "textured set-up")              # measured 6360
-    assert_figure(lib["fx_texture.o"], 3.3, "sampler and MIP builder")         # measured 3272
+    assert_figure(lib["fx_span_tex.o"], 18.3, "textured span loops")       # measured 18320
+    # the generic loop alone: the same file without the specialised loops
+    obj = tmp_path / "fx_span_tex_generic.o"
+    subprocess.run([PREFIX + "gcc", *M0_FLAGS, "-O2", "-I", str(ROOT / "firmware" / "core" / "src"),
+                    "-DFX_CONFIG_SPECIALISED=0", "-c", str(source("fx_span_tex.c")), "-o", str(obj)], check=True)
+    assert_figure(sum(sizes(obj).values()), 13.3, "generic textured loop")  # measured 13320
+    assert_figure(lib["fx_setup.o"], 6.7, "triangle set-up")                # measured 6652
+    assert_figure(lib["fx_texture.o"], 3.3, "sampler and MIP builder")      # measured 3344

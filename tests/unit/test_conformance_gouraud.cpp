@@ -52,7 +52,7 @@ struct ColourRun {
     std::string worst;  // where the largest interior error is, to reproduce it
 };
 
-// fixel's documented approximation (FX_CONFIG_PERSP_STEP = 8): along each span, starting at
+// fixel's documented approximation (state.persp_step = 8): along each span, starting at
 // its first pixel, exact perspective-correct values every 8 pixels (the last sample at the
 // span's last pixel) and linear interpolation between. Comparing with this model separates
 // arithmetic mistakes (which it would show) from the cost of the approximation itself.
@@ -178,7 +178,7 @@ TEST(ConformanceGouraud, MatchesOracleOnInteriorPixels) {
 }
 
 TEST(ConformanceGouraud, PerspectiveCorrectMatchesOracle) {
-    // fixel divides every FX_CONFIG_PERSP_STEP (8) pixels and interpolates linearly between,
+    // fixel divides every state.persp_step (8) pixels and interpolates linearly between,
     // so a thin triangle with a steep colour gradient and a large w ratio can be off by
     // tens of levels on a few pixels (the worst one is printed): the bounds are on PSNR, on
     // the share of pixels more than 2 and 8 levels off, and on the worst pixel as measured.

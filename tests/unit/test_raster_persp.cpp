@@ -1,4 +1,4 @@
-// Perspective-correct colour (a/w, 1/w interpolated, divided every FX_CONFIG_PERSP_STEP
+// Perspective-correct colour (a/w, 1/w interpolated, divided every state.persp_step
 // pixels) and the w-buffer (depth linear in view distance), against double-precision
 // formulas; the w-buffer's gain over the z-buffer on distant near-coplanar surfaces.
 #include <gtest/gtest.h>
