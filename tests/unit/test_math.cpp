@@ -13,7 +13,7 @@ using namespace mc;
 
 // Internal to the core (src/fx_math_internal.h), tested directly because every length,
 // normalisation and square root goes through it.
-extern "C" uint64_t fx_isqrt64(uint64_t n);
+extern "C" uint64_t fx__isqrt64(uint64_t n);
 
 namespace {
 
@@ -92,7 +92,7 @@ TEST(FxScalar, IntegerSqrtIsExactFloor)
 {
     Gen g(22);
     auto ok = [](uint64_t n) {
-        uint64_t r = fx_isqrt64(n);
+        uint64_t r = fx__isqrt64(n);
         unsigned __int128 r2 = (unsigned __int128)r * r, r12 = (unsigned __int128)(r + 1) * (r + 1);
         return r2 <= n && r12 > n;
     };
@@ -106,8 +106,8 @@ TEST(FxScalar, IntegerSqrtIsExactFloor)
         ASSERT_TRUE(ok(r * r + 1)) << r;
     }
     ASSERT_TRUE(ok(UINT64_MAX));
-    EXPECT_EQ(fx_isqrt64(UINT64_MAX), 0xFFFFFFFFull);
-    EXPECT_EQ(fx_isqrt64((uint64_t)0xFFFFFFFF * 0xFFFFFFFF), 0xFFFFFFFFull);
+    EXPECT_EQ(fx__isqrt64(UINT64_MAX), 0xFFFFFFFFull);
+    EXPECT_EQ(fx__isqrt64((uint64_t)0xFFFFFFFF * 0xFFFFFFFF), 0xFFFFFFFFull);
 }
 
 TEST(FxScalar, SqrtAndRsqrt)

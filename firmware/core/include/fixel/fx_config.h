@@ -93,12 +93,27 @@
 #define FX_HAVE_INT128 0
 #endif
 
+/* Compiler features: forced inlining (the span template relies on it), count leading
+ * zeros, and a type attribute for word-wide stores into buffers of narrower types. */
 #if defined(__GNUC__)
 #define FX_INLINE __attribute__((__always_inline__)) inline
 #define FX_NOINLINE __attribute__((__noinline__))
+#define FX_HAVE_BUILTIN_CLZ 1
+#define FX_HAVE_MAY_ALIAS 1
+#define FX_MAY_ALIAS __attribute__((__may_alias__))
 #else
 #define FX_INLINE inline
 #define FX_NOINLINE
+#define FX_HAVE_BUILTIN_CLZ 0
+#define FX_HAVE_MAY_ALIAS 0
+#define FX_MAY_ALIAS
+#endif
+
+/* Byte order: 16-bit texels are read with one load where the target is little-endian. */
+#if defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+#define FX_LITTLE_ENDIAN 1
+#else
+#define FX_LITTLE_ENDIAN 0
 #endif
 
 #endif

@@ -41,12 +41,17 @@
  * - Attributes are planes through the three vertices, evaluated at pixel centres:
  *   colour with 16 fraction bits (rounded to 8 bits per pixel; drift < 1/256 over 300 px),
  *   depth z (Q16.16 buffer units, rounded to 16 bits). Flat shading takes the last vertex.
- *   With state.perspective, colour (and u, v later) is interpolated as c/w and 1/w, exact
- *   every FX_CONFIG_PERSP_STEP (8) pixels from each span's first pixel (the last sample at
- *   its last pixel), linear between: within 6 of the exact value for w ratios up to 4 in
- *   the tests. With state.wbuffer the stored depth is (w - near) / (far - near) * 65535
- *   (fx_set_wbuffer_range), from runs that are also cut where 1/w changes by more than
- *   1/32: within 24 units of 65535 in the tests.
+ *   state.persp_step governs every perspective-correct value: colour with
+ *   state.perspective, texel coordinates, w-buffer depth. They are interpolated as c q and
+ *   q (q = wmin / w of the triangle) and exact where the span divides: every persp_step
+ *   pixels from each span's first pixel (the last sample at its last pixel), linear
+ *   between, with a 16-bit reciprocal (fx_arith.h, the same bits on every core). persp_step
+ *   1 is exact mode: a divide per pixel with the exact reciprocal (colour within half an
+ *   8-bit step, texel coordinates within 1/500 texel of a double reference in the tests).
+ *   persp_step 0 is affine (colour too, even with state.perspective; the w-buffer then
+ *   divides every 8 pixels). With state.wbuffer the stored depth is (w - near) / (far -
+ *   near) * 65535 (fx_set_wbuffer_range), from runs that are also cut where 1/w changes
+ *   by more than 1/32: within 24 units of 65535 in the tests.
  * - Blending reads the destination back in the target format: alpha
  *   round((s a + d (255 - a)) / 255) (a = 255 gives s, a = 0 gives d), additive
  *   min(255, s + d).
@@ -127,8 +132,8 @@ typedef enum fx_blend { FX_BLEND_OFF = 0, FX_BLEND_ALPHA, FX_BLEND_ADD } fx_blen
 typedef enum fx_cull { FX_CULL_NONE = 0, FX_CULL_BACK, FX_CULL_FRONT } fx_cull;
 typedef enum fx_shade { FX_SHADE_GOURAUD = 0, FX_SHADE_FLAT } fx_shade;
 
-/* Which specialised span loop draws a state is chosen once per fx_set_state() (see
- * fixel/fx_context.h for the FX_CONFIG_* switches that leave loops out). */
+/* Which span loop draws a state is chosen once per fx_set_state() (see fixel/fx_config.h
+ * for the FX_CONFIG_* switches that leave loops out). */
 typedef struct fx_state {
     uint8_t depth_test;      /* 0: no test, no write */
     uint8_t depth_func;      /* fx_depth_func, default FX_DEPTH_LEQUAL (the seed's x <= D) */
@@ -143,8 +148,9 @@ typedef struct fx_state {
     uint8_t texenv;          /* fx_texenv: MODULATE (default), REPLACE, DECAL */
     uint8_t alpha_test;      /* 1: keep a fragment only when its alpha >= alpha_ref (glTF MASK) */
     uint8_t alpha_ref;       /* 0..255 (glTF alphaCutoff x 255; 128 for the default 0.5) */
-    uint8_t persp_step;      /* textures: 0 affine, 1 exact, 2..16 (power of two) pixels
-                                between perspective divides; fx_state_default: 8 */
+    uint8_t persp_step;      /* pixels between perspective divides, for every perspective-
+                                correct value (above): 0 affine, 1 exact, 2..16 (a power
+                                of two; others round down); fx_state_default: 8 */
 } fx_state;
 
 /* A vertex after projection: what the rasteriser consumes. */

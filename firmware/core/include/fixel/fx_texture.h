@@ -53,15 +53,17 @@
  * per affine triangle, and at the start of every run of persp_step pixels otherwise (so
  * per pixel at 1). Vertex colour in the textured path is interpolated affinely.
  *
- * Limits: texel coordinates are carried in int32 Q16.16, so |u| * width must stay below
- * 2^15 (repeat and mirror stay exact beyond that, modulo 2^16 texels; clamp does not).
- * Bin mode records the binding (texture, sampler, colour map, blend table: 8 + 5 words)
- * with every state record of a frame that binds a texture, and replays it in order.
+ * Limits: per triangle the vertices' level-0 texel coordinates (u * width, Q16.16) are
+ * reduced by whole periods (repeat, mirror: exact for any u) and clamped to +-2^14 texels,
+ * so clamp-to-edge is exact while |u| * width <= 2^14 (a triangle spanning more texels
+ * than that is the only one that notices). Bin mode records the binding (texture,
+ * sampler, colour map, blend table) with every state record and replays it in order.
  *
- * Build switches: FX_CONFIG_TEXTURE (default 1): 0 leaves all texturing out (binding is
- * then a no-op returning FX_ERR_FORMAT). FX_CONFIG_TEXTURE_SPANS (default 1): 0 leaves the
- * specialised textured loops out (about 22 KB at -O2 on Cortex-M0+; fx_span_tex.c lists
- * them) and draws everything through the generic textured loop (same pixels, slower).
+ * Build switches (fixel/fx_config.h): FX_CONFIG_TEXTURE (default 1): 0 leaves all
+ * texturing out (fx_bind_texture then returns FX_ERR_FORMAT). FX_CONFIG_SPECIALISED
+ * (default 1): 0 leaves the specialised loops out of every family and draws everything
+ * through the family's generic loop (the same pixels, slower); `make bench` lists what each
+ * switch saves.
  */
 #ifndef FIXEL_FX_TEXTURE_H
 #define FIXEL_FX_TEXTURE_H

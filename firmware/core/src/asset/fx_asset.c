@@ -12,7 +12,7 @@
 #include "fixel/fx_crc32.h"
 #include "fx_asset_internal.h"
 
-const fxa_kind_info fxa_kinds[FX_ASSET_KIND_COUNT] = {
+const fxa_kind_info fx__asset_kinds[FX_ASSET_KIND_COUNT] = {
     {{'S', 'T', 'R', 'S'}, 1},  {{'V', 'T', 'X', 'D'}, 1},  {{'I', 'M', 'G', 'D'}, 1},
     {{'A', 'N', 'M', 'D'}, 1},  {{'M', 'E', 'S', 'H'}, 80}, {{'P', 'R', 'I', 'M'}, 48},
     {{'M', 'R', 'P', 'H'}, 28}, {{'M', 'A', 'T', 'L'}, 48}, {{'T', 'E', 'X', 'R'}, 56},
@@ -37,7 +37,7 @@ static int kind_of(const uint8_t *fourcc)
 {
     int k;
     for (k = 0; k < FX_ASSET_KIND_COUNT; k++)
-        if (memcmp(fxa_kinds[k].fourcc, fourcc, 4) == 0)
+        if (memcmp(fx__asset_kinds[k].fourcc, fourcc, 4) == 0)
             return k;
     return -1;
 }
@@ -98,7 +98,7 @@ static fx_asset_status check_entry(const uint8_t *p, const uint8_t *e, uint32_t 
         return (flags & SECTION_FLAG_REQUIRED) ? FX_ASSET_ERR_UNSUPPORTED : FX_ASSET_OK;
     if (a->section[kind].data != NULL)
         return FX_ASSET_ERR_DUPLICATE;
-    if (fxa_is_blob(kind) ? item != 1u : (item < fxa_kinds[kind].record_size || (item & 3u)))
+    if (fxa_is_blob(kind) ? item != 1u : (item < fx__asset_kinds[kind].record_size || (item & 3u)))
         return FX_ASSET_ERR_SECTION_SIZE;
     a->section[kind].data = p + offset;
     a->section[kind].count = count;
@@ -170,7 +170,7 @@ fx_asset_status fx_asset_open_flags(const void *bytes, size_t size, unsigned fla
     }
     st = check_table(p, table_end, &a);
     if (st == FX_ASSET_OK)
-        st = fxa_check_records(&a);
+        st = fx__asset_check_records(&a);
     if (st == FX_ASSET_OK)
         *asset = a;
     return st;

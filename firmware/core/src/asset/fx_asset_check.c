@@ -579,7 +579,7 @@ static fx_asset_status check_animations(const fx_asset *a)
     return FX_ASSET_OK;
 }
 
-fx_asset_status fxa_check_records(const fx_asset *a)
+fx_asset_status fx__asset_check_records(const fx_asset *a)
 {
     TRY(check_strings(a));
     TRY(check_palettes(a));

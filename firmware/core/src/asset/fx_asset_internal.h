@@ -31,7 +31,7 @@ typedef struct fxa_kind_info {
     char fourcc[4];
     uint16_t record_size;
 } fxa_kind_info;
-extern const fxa_kind_info fxa_kinds[FX_ASSET_KIND_COUNT];
+extern const fxa_kind_info fx__asset_kinds[FX_ASSET_KIND_COUNT];
 
 static inline int fxa_is_blob(int kind) { return kind <= FX_ASSET_ANIM_DATA; }
 
@@ -42,7 +42,7 @@ static inline const uint8_t *fxa_record(const fx_asset *a, fx_asset_kind kind, u
 }
 
 /* Record validation (fx_asset_check.c): every record of every section, then cross checks. */
-fx_asset_status fxa_check_records(const fx_asset *a);
+fx_asset_status fx__asset_check_records(const fx_asset *a);
 
 /* A pointer into blob `kind` at offset off (validated), or NULL for NONE. */
 static inline const uint8_t *fxa_blob_ptr(const fx_asset *a, fx_asset_kind kind, uint32_t off)

@@ -56,8 +56,8 @@ uint32_t fx__pack_pixel(const fx_context *ctx, int x, int y, unsigned r, unsigne
 
 /* The widest store the target does well (64 bits: one STRD on ARMv7-M, two STR on
  * ARMv6-M); may_alias because the buffers hold uint16 or bytes. */
-#if defined(__GNUC__)
-typedef uint64_t __attribute__((__may_alias__)) fx_fill_word;
+#if FX_HAVE_MAY_ALIAS
+typedef uint64_t FX_MAY_ALIAS fx_fill_word;
 #else
 typedef uint32_t fx_fill_word;
 #endif

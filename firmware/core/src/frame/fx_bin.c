@@ -288,26 +288,8 @@ int fx__bin_point(fx_context *ctx, const fx_raster_vertex *v, int size)
     return append_prim(ctx, REC_POINT, size, fx__ceil16(v->y - half - 8), fx__ceil16(v->y + half - 8), &v, 1);
 }
 
-size_t fx__bin_used(const fx_context *ctx)
-{
-    if (!ctx->arena_pool)
-        return 0;
-    return ctx->arena_used + (arena_top(ctx) - ctx->arena_pool) + ACTIVE_BYTES(ctx->bin_max_active);
-}
-
-/* The replay's lists: a primitive reference and its set-up slot (or NO_SLOT). */
-typedef struct active {
-    uint16_t rec, slot;
-} active;
-
-typedef struct replay {
-    fx_context *ctx;
-    fx_tri_walk *slots;
-    unsigned free_slot;      /* free slots are chained through S.y */
-    unsigned state_at;       /* position in the state chain, the next record in it (or */
-    unsigned state_next;     /* NO_SLOT) and the record applied */
-    unsigned state_applied;
-} replay;
+typedef fx_bin_active active;
+typedef fx_bin_replay replay;
 
 /* Makes the state record in force at primitive `ref` the context's. */
 static void state_for(replay *R, unsigned ref)
@@ -379,54 +361,83 @@ static int draw(replay *R, active *e)
     return keep;
 }
 
-void fx__bin_render(fx_context *ctx)
+void fx__bin_replay_begin(fx_context *ctx, fx_bin_replay *R)
 {
-    const fx_state app_state = ctx->state;
-    const uint16_t *heads = ctx->arena_pool ? band_array(ctx, 0) : NULL; /* NULL: no records */
-    const unsigned bands = ctx->bin_bands;
     uint8_t *free_end = ctx->arena + ctx->arena_pool;
-    active *cur = (active *)(void *)(ctx->arena + ctx->arena_used), *next = cur + ctx->bin_max_active, *t;
-    rec_state app;
-    replay R;
-    unsigned ncur = 0, b, nslots;
+    unsigned nslots;
     uintptr_t p;
-    binding_save(ctx, &app);
-    R.ctx = ctx;
+    R->ctx = ctx;
+    R->app_state = ctx->state;
+    R->app_tex = ctx->tex;
+    R->app_sampler = ctx->sampler;
+    R->app_colormap = ctx->colormap;
+    R->app_blend_table = ctx->blend_table;
+    R->app_colormap_rows = ctx->colormap_rows;
+    R->heads = ctx->arena_pool ? band_array(ctx, 0) : NULL; /* NULL: no records */
+    R->cur = (active *)(void *)(ctx->arena + ctx->arena_used);
+    R->next = R->cur + ctx->bin_max_active;
+    R->ncur = 0;
     /* the slots, aligned for their pointers, in what the lists leave */
-    p = (uintptr_t)(next + ctx->bin_max_active);
+    p = (uintptr_t)(R->next + ctx->bin_max_active);
     p = (p + sizeof(void *) * 2 - 1) & ~(uintptr_t)(sizeof(void *) * 2 - 1);
-    R.slots = (fx_tri_walk *)p;
+    R->slots = (fx_tri_walk *)p;
     nslots = p < (uintptr_t)free_end ? (unsigned)(((uintptr_t)free_end - p) / sizeof(fx_tri_walk)) : 0;
     if (nslots > NO_SLOT)
         nslots = NO_SLOT;
-    R.free_slot = NO_SLOT;
+    R->free_slot = NO_SLOT;
     while (nslots-- > 0) {
-        R.slots[nslots].S.yend = (int32_t)R.free_slot;
-        R.free_slot = nslots;
+        R->slots[nslots].S.yend = (int32_t)R->free_slot;
+        R->free_slot = nslots;
     }
-    R.state_applied = 0;
-    for (b = 0; b < bands; b++) {
-        unsigned bucket = heads ? heads[b] : 0u, i = 0, n = 0;
-        fx__band_start(ctx, (int)b);
-        R.state_at = ctx->bin_first_state;
-        R.state_next = 0; /* look the chain up at the first primitive */
-        while (i < ncur || bucket) {
-            active e;
-            if (bucket && (i == ncur || bucket < cur[i].rec)) {
-                e.rec = (uint16_t)bucket, e.slot = NO_SLOT;
-                bucket = ((const rec_prim *)(const void *)at_ref(ctx, bucket))->next;
-            } else {
-                e = cur[i++];
-            }
-            if (draw(&R, &e))
-                next[n++] = e;
+    R->state_applied = 0;
+}
+
+void fx__bin_replay_band(fx_bin_replay *R)
+{
+    fx_context *ctx = R->ctx;
+    unsigned bucket = R->heads ? R->heads[ctx->band] : 0u, i = 0, n = 0;
+    active *t;
+    R->state_at = ctx->bin_first_state;
+    R->state_next = 0; /* look the chain up at the first primitive */
+    while (i < R->ncur || bucket) {
+        active e;
+        if (bucket && (i == R->ncur || bucket < R->cur[i].rec)) {
+            e.rec = (uint16_t)bucket, e.slot = NO_SLOT;
+            bucket = ((const rec_prim *)(const void *)at_ref(ctx, bucket))->next;
+        } else {
+            e = R->cur[i++];
         }
-        fx__band_finish(ctx);
-        t = cur, cur = next, next = t;
-        ncur = n;
+        if (draw(R, &e))
+            R->next[n++] = e;
     }
-    binding_restore(ctx, &app);
-    (void)fx_set_state(ctx, &app_state);
+    t = R->cur, R->cur = R->next, R->next = t;
+    R->ncur = n;
+}
+
+void fx__bin_replay_end(fx_bin_replay *R)
+{
+    fx_context *ctx = R->ctx;
+    ctx->tex = R->app_tex;
+    ctx->sampler = R->app_sampler;
+    ctx->colormap = R->app_colormap;
+    ctx->blend_table = R->app_blend_table;
+    ctx->colormap_rows = R->app_colormap_rows;
+    (void)fx_set_state(ctx, &R->app_state);
+}
+
+size_t fx_context_arena_used(const fx_context *ctx)
+{
+    if (!ctx->arena_pool)
+        return 0;
+    return ctx->arena_used + (arena_top(ctx) - ctx->arena_pool) + ACTIVE_BYTES(ctx->bin_max_active);
+}
+
+#else
+
+size_t fx_context_arena_used(const fx_context *ctx)
+{
+    (void)ctx;
+    return 0;
 }
 
 #endif

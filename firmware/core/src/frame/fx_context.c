@@ -7,9 +7,7 @@
 #include "format/fx_pixel_pack.h"
 #include "frame/fx_frame_internal.h"
 #include "span/fx_span.h"
-#if FX_CONFIG_TEXTURE
 #include "fixel/fx_texture.h"
-#endif
 
 const char *fx_status_str(fx_status status)
 {
@@ -233,16 +231,6 @@ fx_status fx_frame_status(const fx_context *ctx)
 uint32_t fx_context_rejected(const fx_context *ctx)
 {
     return ctx->rejected;
-}
-
-size_t fx_context_arena_used(const fx_context *ctx)
-{
-#if FX_CONFIG_BIN
-    return fx__bin_used(ctx);
-#else
-    (void)ctx;
-    return 0;
-#endif
 }
 
 #if FX_CONFIG_TEXTURE

@@ -98,7 +98,19 @@ int fx_frame_next(fx_context *ctx)
             return 1;
         }
         ctx->mode = FX_MODE_REPLAY;
-        fx__bin_render(ctx);
+        {
+            fx_bin_replay R;
+            int band;
+            fx__bin_replay_begin(ctx, &R);
+            for (band = 0;; band++) {
+                fx__band_start(ctx, band);
+                fx__bin_replay_band(&R);
+                fx__band_finish(ctx);
+                if (ctx->band_y1 >= ctx->height)
+                    break;
+            }
+            fx__bin_replay_end(&R);
+        }
         ctx->mode = FX_MODE_IDLE;
         return 0;
 #endif

@@ -23,11 +23,32 @@ int fx__bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raste
                      const fx_raster_vertex *v2);
 int fx__bin_line(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1);
 int fx__bin_point(fx_context *ctx, const fx_raster_vertex *v, int size);
-/* Every band drawn from the arena and flushed. */
-void fx__bin_render(fx_context *ctx);
 /* A new frame: empty records, pool and dedupe table. */
 void fx__bin_begin(fx_context *ctx);
-/* Bytes of the arena the frame needs (records, vertex pool, the replay's lists). */
-size_t fx__bin_used(const fx_context *ctx);
+
+/* The replay, band by band (fx_frame.c runs the bands): begin, then each band's draw
+ * after fx__band_start, then end (the app's state and binding back). */
+typedef struct fx_bin_active {
+    uint16_t rec, slot; /* primitive reference; its set-up slot (0xFFFF: none) */
+} fx_bin_active;
+
+typedef struct fx_bin_replay {
+    fx_context *ctx;
+    const uint16_t *heads;      /* each band's bucket */
+    fx_bin_active *cur, *next;  /* the primitives of this band, and of the next */
+    unsigned ncur;
+    struct fx_tri_walk *slots;  /* set-ups kept for the next band */
+    unsigned free_slot;         /* free slots are chained through their S.yend */
+    unsigned state_at, state_next, state_applied; /* state chain position, next, applied */
+    fx_state app_state;         /* the app's state and binding, restored at the end */
+    const struct fx_texture *app_tex;
+    const struct fx_sampler *app_sampler;
+    const uint8_t *app_colormap, *app_blend_table;
+    int app_colormap_rows;
+} fx_bin_replay;
+
+void fx__bin_replay_begin(fx_context *ctx, fx_bin_replay *R);
+void fx__bin_replay_band(fx_bin_replay *R);
+void fx__bin_replay_end(fx_bin_replay *R);
 
 #endif

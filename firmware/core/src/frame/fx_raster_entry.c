@@ -6,12 +6,14 @@
 #include "frame/fx_frame_internal.h"
 #include "raster/fx_raster_internal.h"
 
+#if FX_CONFIG_BIN
 /* The arena is full: this frame falls back to the picture loop (fx_render.h). */
 static void arena_full(fx_context *ctx)
 {
     ctx->arena_full = 1;
     ctx->status = FX_ERR_ARENA_FULL;
 }
+#endif
 
 void fx_raster_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
                         const fx_raster_vertex *v2)

@@ -33,7 +33,7 @@ static FX_INLINE int fx__clz32(uint32_t x)
     if (x < 0x1000000u)
         n += 8, x <<= 8;
     return n + fx__clz8[x >> 24];
-#elif defined(__GNUC__)
+#elif FX_HAVE_BUILTIN_CLZ
     return __builtin_clz(x);
 #else
     int n = 0;

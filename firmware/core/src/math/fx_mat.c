@@ -162,7 +162,7 @@ static int inverse3_q32(const fx_mat4 *m, int64_t inv[3][3])
         return 0;
     for (r = 0; r < 3; r++)
         for (c = 0; c < 3; c++)
-            inv[r][c] = fx_ratio_q32(cof[c][r], det, 16 + p);
+            inv[r][c] = fx__ratio_q32(cof[c][r], det, 16 + p);
     return 1;
 }
 
@@ -250,7 +250,7 @@ static int inverse_general(fx_mat4 *out, const fx_mat4 *m)
         return 0;
     for (r = 0; r < 4; r++)
         for (c = 0; c < 4; c++)
-            AT(&t, r, c) = fx_q32_to_fx(fx_ratio_q32(cof[c][r], det, 16 + p - 22));
+            AT(&t, r, c) = fx_q32_to_fx(fx__ratio_q32(cof[c][r], det, 16 + p - 22));
     *out = t;
     return 1;
 }

@@ -13,7 +13,7 @@ fx32 fx_mul(fx32 a, fx32 b)
     return fx_sat64((fx_mul64(a, b) + 0x8000) >> FX_SHIFT);
 }
 
-int64_t fx_div64_round(int64_t num, int64_t den)
+int64_t fx__div64_round(int64_t num, int64_t den)
 {
     uint64_t un = num < 0 ? 0u - (uint64_t)num : (uint64_t)num;
     uint64_t ud = den < 0 ? 0u - (uint64_t)den : (uint64_t)den;
@@ -84,7 +84,7 @@ static int64_t shift_by(int64_t v, int k)
 
 /* For u != 0: shifts u left by *s to m in [2^31, 2^32) and returns 2^62 / m in Q30
  * (a value in (2^30, 2^31]), relative error < 2^-29. Table seed, two Newton steps. */
-uint32_t fx_recip_q30(uint32_t u, int *s)
+uint32_t fx__recip_q30(uint32_t u, int *s)
 {
     uint32_t m, r;
     int i;
@@ -104,7 +104,7 @@ void fx_recip_prepare(fx32 b, fx_recip_t *rc)
     rc->ub = b < 0 ? 0u - (uint32_t)b : (uint32_t)b;
     rc->neg = b < 0;
     rc->s = 0;
-    rc->r = rc->ub ? fx_recip_q30(rc->ub, &rc->s) : 0;
+    rc->r = rc->ub ? fx__recip_q30(rc->ub, &rc->s) : 0;
 }
 
 fx32 fx_div_prepared(fx32 a, const fx_recip_t *rc)
@@ -176,7 +176,7 @@ static uint32_t rsqrt_q30(uint32_t m32)
 
 /* floor(sqrt(n)) without a divide: an inverse square root by table and three Newton
  * steps (multiplies only), then an exact integer correction of the last few units. */
-uint64_t fx_isqrt64(uint64_t n)
+uint64_t fx__isqrt64(uint64_t n)
 {
     uint32_t hi = (uint32_t)(n >> 32), m32, y;
     int e;
@@ -198,9 +198,9 @@ uint64_t fx_isqrt64(uint64_t n)
     return r;
 }
 
-uint64_t fx_isqrt64_round(uint64_t n)
+uint64_t fx__isqrt64_round(uint64_t n)
 {
-    uint64_t r = fx_isqrt64(n);
+    uint64_t r = fx__isqrt64(n);
     /* (r + 1/2)^2 = r^2 + r + 1/4: round up when n > r^2 + r. */
     return (n - fx_umul64((uint32_t)r, (uint32_t)r) > r) ? r + 1 : r;
 }
@@ -209,7 +209,7 @@ fx32 fx_sqrt(fx32 a)
 {
     if (a <= 0)
         return 0;
-    return (fx32)fx_isqrt64_round((uint64_t)a << 16);
+    return (fx32)fx__isqrt64_round((uint64_t)a << 16);
 }
 
 fx32 fx_rsqrt(fx32 a)
@@ -254,7 +254,7 @@ static const int32_t sin_q30[65] = {
 #define HALF_PI_Q29 843314857      /* pi/2 * 2^29 (rounded) */
 #define TWO_OVER_PI_Q32 2734261102u /* 2/pi * 2^32: Q30 radians to 2^-32 turns */
 
-void fx_sincos_phase(uint32_t phase, int32_t *s_q30, int32_t *c_q30)
+void fx__sincos_phase(uint32_t phase, int32_t *s_q30, int32_t *c_q30)
 {
     uint32_t quad = phase >> 30, p = phase & 0x3FFFFFFFu;
     uint32_t i = (p + (1u << 23)) >> 24;               /* nearest node, 0..64 */
@@ -274,23 +274,23 @@ void fx_sincos_phase(uint32_t phase, int32_t *s_q30, int32_t *c_q30)
     }
 }
 
-void fx_sincos_q30(int32_t angle_q30, int32_t *s_q30, int32_t *c_q30)
+void fx__sincos_q30(int32_t angle_q30, int32_t *s_q30, int32_t *c_q30)
 {
     /* |angle| < 2^31 and the constant < 2^32, so the product fits; floor is fine. */
     int64_t phase = ((int64_t)angle_q30 * TWO_OVER_PI_Q32) >> 32;
-    fx_sincos_phase((uint32_t)phase, s_q30, c_q30);
+    fx__sincos_phase((uint32_t)phase, s_q30, c_q30);
 }
 
 /* The angle x / 2^16 rad in 2^-32 turns, mod 2^32: x * 2^16 / (2 pi) = x * 10430.378...
  * The integer part wraps in uint32 arithmetic; the fraction (Q32) is accurate to 2^-33. */
-uint32_t fx_angle_phase(fx32 x)
+uint32_t fx__angle_phase(fx32 x)
 {
     uint32_t whole = (uint32_t)x * 10430u;
     int64_t frac = fx_mul64(x, 1625002897) >> 32;
     return whole + (uint32_t)frac;
 }
 
-uint32_t fx_half_angle_phase(fx32 x)
+uint32_t fx__half_angle_phase(fx32 x)
 {
     uint32_t whole = (uint32_t)x * 5215u;   /* x * 2^15 / (2 pi) = x * 5215.189... */
     int64_t frac = fx_mul64(x, 812501449) >> 32;
@@ -305,7 +305,7 @@ static fx32 q30_to_fx(int32_t v)
 void fx_sincos(fx32 radians, fx32 *s, fx32 *c)
 {
     int32_t sq, cq;
-    fx_sincos_phase(fx_angle_phase(radians), &sq, &cq);
+    fx__sincos_phase(fx__angle_phase(radians), &sq, &cq);
     *s = q30_to_fx(sq);
     *c = q30_to_fx(cq);
 }
@@ -331,7 +331,7 @@ static const int32_t atan_q29[30] = {
     1024, 512, 256, 128, 64, 32, 16, 8, 4, 2, 1,
 };
 
-int32_t fx_atan2_q29(int64_t y, int64_t x)
+int32_t fx__atan2_q29(int64_t y, int64_t x)
 {
     uint64_t ux = x < 0 ? 0u - (uint64_t)x : (uint64_t)x;
     uint64_t uy = y < 0 ? 0u - (uint64_t)y : (uint64_t)y;
@@ -370,10 +370,10 @@ static fx32 q29_to_fx(int32_t v)
 
 fx32 fx_atan2(fx32 y, fx32 x)
 {
-    return q29_to_fx(fx_atan2_q29(y, x));
+    return q29_to_fx(fx__atan2_q29(y, x));
 }
 
-int32_t fx_acos_q30_q29(int64_t c)
+int32_t fx__acos_q30_q29(int64_t c)
 {
     const int64_t one = (int64_t)1 << 30;
     uint64_t sq;
@@ -381,8 +381,8 @@ int32_t fx_acos_q30_q29(int64_t c)
         c = one;
     if (c < -one)
         c = -one;
-    sq = fx_isqrt64((uint64_t)(one * one - c * c));   /* sin in Q30 */
-    return fx_atan2_q29((int64_t)sq, c);
+    sq = fx__isqrt64((uint64_t)(one * one - c * c));   /* sin in Q30 */
+    return fx__atan2_q29((int64_t)sq, c);
 }
 
 fx32 fx_acos(fx32 x)
@@ -391,7 +391,7 @@ fx32 fx_acos(fx32 x)
         x = FX_ONE;
     if (x < -FX_ONE)
         x = -FX_ONE;
-    return q29_to_fx(fx_acos_q30_q29((int64_t)x * 16384));
+    return q29_to_fx(fx__acos_q30_q29((int64_t)x * 16384));
 }
 
 fx32 fx_asin(fx32 x)
@@ -404,8 +404,8 @@ fx32 fx_asin(fx32 x)
     if (x < -FX_ONE)
         x = -FX_ONE;
     c = (int64_t)x * 16384;
-    cq = fx_isqrt64((uint64_t)(one * one - c * c));
-    return q29_to_fx(fx_atan2_q29(c, (int64_t)cq));
+    cq = fx__isqrt64((uint64_t)(one * one - c * c));
+    return q29_to_fx(fx__atan2_q29(c, (int64_t)cq));
 }
 
 fx32 fx_lerp(fx32 a, fx32 b, fx32 t)
@@ -416,7 +416,7 @@ fx32 fx_lerp(fx32 a, fx32 b, fx32 t)
 
 /* ---- shared helpers ------------------------------------------------------------------ */
 
-int fx_normalize_n(const int64_t *v, int n, int32_t *out, int frac_bits)
+int fx__normalize_n(const int64_t *v, int n, int32_t *out, int frac_bits)
 {
     int32_t c[4];
     uint64_t m = 0, sum = 0, r;
@@ -440,13 +440,13 @@ int fx_normalize_n(const int64_t *v, int n, int32_t *out, int frac_bits)
         uint32_t mag = c[i] < 0 ? 0u - (uint32_t)c[i] : (uint32_t)c[i];
         sum += fx_umul64(mag, mag);
     }
-    r = fx_isqrt64_round(sum);
+    r = fx__isqrt64_round(sum);
     /* c / R * 2^frac with 1/R from the reciprocal table (no 64-bit divide):
      * rq = 2^62 / (R * 2^s), so c / R * 2^frac = c * rq / 2^(62 - frac - s). R has its
      * top bit at 29, 30 or (rounded up to exactly 2^31) 31: s = 2, 1 or 0. */
     {
         int s, osh;
-        uint32_t rq = fx_recip_q30((uint32_t)r, &s);
+        uint32_t rq = fx__recip_q30((uint32_t)r, &s);
         osh = 62 - frac_bits - s;
         for (i = 0; i < n; i++) {
             uint32_t mag = c[i] < 0 ? 0u - (uint32_t)c[i] : (uint32_t)c[i];   /* < 2^30 */
@@ -457,7 +457,7 @@ int fx_normalize_n(const int64_t *v, int n, int32_t *out, int frac_bits)
     return 1;
 }
 
-int64_t fx_ratio_q32(int64_t n, int64_t d, int e)
+int64_t fx__ratio_q32(int64_t n, int64_t d, int e)
 {
     uint64_t un = n < 0 ? 0u - (uint64_t)n : (uint64_t)n;
     uint64_t ud = d < 0 ? 0u - (uint64_t)d : (uint64_t)d;

@@ -33,7 +33,7 @@ static int unit_q30(fx_quat q, int32_t u[4])
     v[1] = q.y;
     v[2] = q.z;
     v[3] = q.w;
-    return fx_normalize_n(v, 4, u, 30);
+    return fx__normalize_n(v, 4, u, 30);
 }
 
 fx_quat fx_quat_identity(void)
@@ -48,9 +48,9 @@ fx_quat fx_quat_from_axis_angle(fx_vec3 axis, fx32 radians)
     v[0] = axis.x;
     v[1] = axis.y;
     v[2] = axis.z;
-    if (!fx_normalize_n(v, 3, a, 30))
+    if (!fx__normalize_n(v, 3, a, 30))
         return fx_quat_identity();
-    fx_sincos_phase(fx_half_angle_phase(radians), &s, &c);
+    fx__sincos_phase(fx__half_angle_phase(radians), &s, &c);
     return quat_make(fx_sat64(((int64_t)a[0] * s + ((int64_t)1 << 43)) >> 44),
                      fx_sat64(((int64_t)a[1] * s + ((int64_t)1 << 43)) >> 44),
                      fx_sat64(((int64_t)a[2] * s + ((int64_t)1 << 43)) >> 44), q30_to_fx(c));
@@ -83,7 +83,7 @@ fx_quat fx_quat_normalize(fx_quat q)
     v[1] = q.y;
     v[2] = q.z;
     v[3] = q.w;
-    fx_normalize_n(v, 4, o, 16);
+    fx__normalize_n(v, 4, o, 16);
     return quat_make(o[0], o[1], o[2], o[3]);
 }
 
@@ -180,7 +180,7 @@ static fx_quat nlerp_q30(const int32_t ua[4], const int32_t ub[4], fx32 t)
     int i;
     for (i = 0; i < 4; i++)
         v[i] = (int64_t)ua[i] * 65536 + ((int64_t)ub[i] - ua[i]) * t;   /* Q46 */
-    if (!fx_normalize_n(v, 4, o, 16))
+    if (!fx__normalize_n(v, 4, o, 16))
         return fx_quat_identity();
     return quat_make(o[0], o[1], o[2], o[3]);
 }
@@ -201,12 +201,12 @@ fx_quat fx_quat_slerp(fx_quat a, fx_quat b, fx32 t)
     /* Below about 2^-8 rad nlerp is within 2^-26 of slerp and better conditioned. */
     if (cosq > Q30_ONE - (1 << 13))
         return nlerp_q30(ua, ub, t);
-    theta = (int64_t)fx_acos_q30_q29(cosq) * 2;   /* Q30, in (0, pi/2] */
-    fx_sincos_q30((int32_t)theta, &s, &c);
-    fx_sincos_q30((int32_t)((theta * (65536 - (int64_t)t)) >> 16), &s0, &c);
-    fx_sincos_q30((int32_t)((theta * t) >> 16), &s1, &c);
-    ka = fx_div64_round((int64_t)s0 * Q30_ONE, s);   /* Q30 weights */
-    kb = fx_div64_round((int64_t)s1 * Q30_ONE, s);
+    theta = (int64_t)fx__acos_q30_q29(cosq) * 2;   /* Q30, in (0, pi/2] */
+    fx__sincos_q30((int32_t)theta, &s, &c);
+    fx__sincos_q30((int32_t)((theta * (65536 - (int64_t)t)) >> 16), &s0, &c);
+    fx__sincos_q30((int32_t)((theta * t) >> 16), &s1, &c);
+    ka = fx__div64_round((int64_t)s0 * Q30_ONE, s);   /* Q30 weights */
+    kb = fx__div64_round((int64_t)s1 * Q30_ONE, s);
     for (i = 0; i < 4; i++)
         o[i] = fx_sat64((ka * ua[i] + kb * ub[i] + ((int64_t)1 << 43)) >> 44);
     return quat_make(o[0], o[1], o[2], o[3]);

@@ -63,9 +63,9 @@ void fx_mat4_rotate(fx_mat4 *out, fx32 radians, fx_vec3 axis)
     v[1] = axis.y;
     v[2] = axis.z;
     fx_mat4_identity(out);
-    if (!fx_normalize_n(v, 3, a, 30))
+    if (!fx__normalize_n(v, 3, a, 30))
         return;
-    fx_sincos_phase(fx_angle_phase(radians), &s, &c);
+    fx__sincos_phase(fx__angle_phase(radians), &s, &c);
     omc = ((int64_t)1 << 30) - c;   /* 1 - cos, Q30 */
     for (r = 0; r < 3; r++) {
         for (k = 0; k < 3; k++) {
@@ -94,12 +94,12 @@ void fx_mat4_frustum(fx_mat4 *out, fx32 l, fx32 r, fx32 b, fx32 t, fx32 n, fx32 
 {
     int64_t w = (int64_t)r - l, h = (int64_t)t - b, d = (int64_t)f - n;
     zero(out);
-    AT(out, 0, 0) = fx_sat64(fx_div64_round((int64_t)n * 2 * 65536, w));
-    AT(out, 1, 1) = fx_sat64(fx_div64_round((int64_t)n * 2 * 65536, h));
-    AT(out, 0, 2) = fx_sat64(fx_div64_round(((int64_t)r + l) * 65536, w));
-    AT(out, 1, 2) = fx_sat64(fx_div64_round(((int64_t)t + b) * 65536, h));
-    AT(out, 2, 2) = fx_sat64(fx_div64_round(-((int64_t)f + n) * 65536, d));
-    AT(out, 2, 3) = fx_sat64(fx_div64_round(-two_nf(n, f), d));
+    AT(out, 0, 0) = fx_sat64(fx__div64_round((int64_t)n * 2 * 65536, w));
+    AT(out, 1, 1) = fx_sat64(fx__div64_round((int64_t)n * 2 * 65536, h));
+    AT(out, 0, 2) = fx_sat64(fx__div64_round(((int64_t)r + l) * 65536, w));
+    AT(out, 1, 2) = fx_sat64(fx__div64_round(((int64_t)t + b) * 65536, h));
+    AT(out, 2, 2) = fx_sat64(fx__div64_round(-((int64_t)f + n) * 65536, d));
+    AT(out, 2, 3) = fx_sat64(fx__div64_round(-two_nf(n, f), d));
     AT(out, 3, 2) = -FX_ONE;
 }
 
@@ -107,13 +107,13 @@ void fx_mat4_perspective(fx_mat4 *out, fx32 fovy_radians, fx32 aspect, fx32 n, f
 {
     int32_t s, c;
     int64_t d = (int64_t)n - f;
-    fx_sincos_phase(fx_half_angle_phase(fovy_radians), &s, &c);
+    fx__sincos_phase(fx__half_angle_phase(fovy_radians), &s, &c);
     zero(out);
     /* f = cos/sin of fov/2: x scale f/aspect = c * 2^32 / (s * aspect) in Q16 */
-    AT(out, 0, 0) = fx_sat64(fx_div64_round((int64_t)c * ((int64_t)1 << 32), (int64_t)s * aspect));
-    AT(out, 1, 1) = fx_sat64(fx_div64_round((int64_t)c * 65536, s));
-    AT(out, 2, 2) = fx_sat64(fx_div64_round(((int64_t)n + f) * 65536, d));
-    AT(out, 2, 3) = fx_sat64(fx_div64_round(two_nf(n, f), d));
+    AT(out, 0, 0) = fx_sat64(fx__div64_round((int64_t)c * ((int64_t)1 << 32), (int64_t)s * aspect));
+    AT(out, 1, 1) = fx_sat64(fx__div64_round((int64_t)c * 65536, s));
+    AT(out, 2, 2) = fx_sat64(fx__div64_round(((int64_t)n + f) * 65536, d));
+    AT(out, 2, 3) = fx_sat64(fx__div64_round(two_nf(n, f), d));
     AT(out, 3, 2) = -FX_ONE;
 }
 
@@ -122,12 +122,12 @@ static void ortho_common(fx_mat4 *out, fx32 l, fx32 r, fx32 b, fx32 t, fx32 n, f
     int64_t w = (int64_t)r - l, h = (int64_t)t - b, d = (int64_t)f - n;
     const int64_t two = (int64_t)1 << 33;   /* 2.0 in Q16 times 2^16 */
     zero(out);
-    AT(out, 0, 0) = fx_sat64(fx_div64_round(two, w));
-    AT(out, 1, 1) = fx_sat64(fx_div64_round(two, h));
-    AT(out, 2, 2) = fx_sat64(fx_div64_round(zsign * two, d));
-    AT(out, 0, 3) = fx_sat64(fx_div64_round(-((int64_t)r + l) * 65536, w));
-    AT(out, 1, 3) = fx_sat64(fx_div64_round(-((int64_t)t + b) * 65536, h));
-    AT(out, 2, 3) = fx_sat64(fx_div64_round(-((int64_t)f + n) * 65536, d));
+    AT(out, 0, 0) = fx_sat64(fx__div64_round(two, w));
+    AT(out, 1, 1) = fx_sat64(fx__div64_round(two, h));
+    AT(out, 2, 2) = fx_sat64(fx__div64_round(zsign * two, d));
+    AT(out, 0, 3) = fx_sat64(fx__div64_round(-((int64_t)r + l) * 65536, w));
+    AT(out, 1, 3) = fx_sat64(fx__div64_round(-((int64_t)t + b) * 65536, h));
+    AT(out, 2, 3) = fx_sat64(fx__div64_round(-((int64_t)f + n) * 65536, d));
     AT(out, 3, 3) = FX_ONE;
 }
 
@@ -155,11 +155,11 @@ void fx_mat4_look_at(fx_mat4 *out, fx_vec3 eye, fx_vec3 center, fx_vec3 up)
     d[0] = (int64_t)center.x - eye.x;
     d[1] = (int64_t)center.y - eye.y;
     d[2] = (int64_t)center.z - eye.z;
-    fx_normalize_n(d, 3, f, 30);                     /* forward, Q30 */
+    fx__normalize_n(d, 3, f, 30);                     /* forward, Q30 */
     sc[0] = (int64_t)f[1] * up.z - (int64_t)f[2] * up.y;   /* f x up, Q46 */
     sc[1] = (int64_t)f[2] * up.x - (int64_t)f[0] * up.z;
     sc[2] = (int64_t)f[0] * up.y - (int64_t)f[1] * up.x;
-    fx_normalize_n(sc, 3, s, 30);                    /* side, Q30 */
+    fx__normalize_n(sc, 3, s, 30);                    /* side, Q30 */
     u[0] = (int32_t)(((int64_t)s[1] * f[2] - (int64_t)s[2] * f[1] + (1 << 29)) >> 30);
     u[1] = (int32_t)(((int64_t)s[2] * f[0] - (int64_t)s[0] * f[2] + (1 << 29)) >> 30);
     u[2] = (int32_t)(((int64_t)s[0] * f[1] - (int64_t)s[1] * f[0] + (1 << 29)) >> 30);

@@ -25,7 +25,7 @@ static fx32 length_n(const fx32 *v, int n)
         if (sum >= ((uint64_t)1 << 62))
             return FX32_MAX;
     }
-    return fx_sat64((int64_t)fx_isqrt64_round(sum));
+    return fx_sat64((int64_t)fx__isqrt64_round(sum));
 }
 
 static void normalize_n(const fx32 *v, fx32 *out, int n)
@@ -34,7 +34,7 @@ static void normalize_n(const fx32 *v, fx32 *out, int n)
     int i;
     for (i = 0; i < n; i++)
         w[i] = v[i];
-    fx_normalize_n(w, n, out, 16);
+    fx__normalize_n(w, n, out, 16);
 }
 
 static fx32 cross_term(fx32 a, fx32 b, fx32 c, fx32 d)   /* a*b - c*d */

@@ -363,6 +363,7 @@ static FX_INLINE uint32_t fx__chunk_step(uint32_t a, uint32_t b, int k, int shif
     return (uint32_t)fx__div_small(diff == INT32_MIN ? INT32_MIN + 1 : diff, k);
 }
 
+#if FX_CONFIG_TEXTURE
 /* lambda (Q8.8) at the start of a chunk of a perspective triangle, from the exact
  * derivatives dU/dx = (Pu_x - U q_x / 2^30) 2^30 / q (and y, V), 32-bit products. */
 static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, uint32_t key, uint32_t U, uint32_t V, uint32_t rn,
@@ -380,6 +381,7 @@ static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, uint32_t key, uint32_t 
     return fx__tex_lambda32(d[0], d[1], d[2], d[3]);
 }
 #endif
+#endif
 
 /* One row's span [x, x + n) with the values v at its first pixel: straight to the pixel
  * loop, or in perspective chunks. */
@@ -394,7 +396,7 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
     int32_t lod = S->lod;
     int sh = 0;
     uint32_t rn = 0;
-    (void)gq, (void)P, (void)q, (void)shift;
+    (void)gq, (void)P, (void)q, (void)shift, (void)chunked, (void)sh, (void)rn;
 #if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
     if (chunked) {
         rn = FX__PRECIP(q ? q : 1u, &sh);
@@ -431,8 +433,10 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
                 }
             }
             k = len < n ? len : len - 1; /* the last sample stays inside the span */
+#if FX_CONFIG_TEXTURE
             if ((key & FX_K_PUV) && FX__FILTER(key) >= FX_FILTER_NEAREST_MIPMAP_NEAREST)
                 lod = fx__chunk_lod(S, key, v.u, v.v, rn, sh);
+#endif
             if (k) {
                 q += (uint32_t)k * gq;
                 rn = FX__PRECIP(q ? q : 1u, &sh);

@@ -37,7 +37,7 @@ static inline int fx__tex_wrap(int wrap, int i, int n)
 /* A 16-bit texel: little-endian, 2-aligned (fx_texture_init checks). */
 static inline unsigned fx__tex_u16(const uint8_t *p)
 {
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+#if FX_LITTLE_ENDIAN
     return *(const uint16_t *)(const void *)p;
 #else
     return (unsigned)p[0] | ((unsigned)p[1] << 8);
