@@ -9,7 +9,7 @@ Cortex-M0+ and M4F: the bare-metal images BUILD/<profile>/anchor-bench.elf run u
 fixel's TCG plugin (scripts/bench_qemu.py), which counts the Thumb instructions of each frame
 exactly and profiles them per function, libgcc helpers and their callers included. Every
 figure is counted at -O2 (the headline) and -Os; the Cortex-M frames must be byte-identical to
-the host's. It adds the provisional 32 KB banded configuration (RAM included), code sizes and
+the host's. It adds the 32 KB banded configuration (RAM included, its cost beside the full frame's), code sizes and
 the RAM of a frame, prints a table beside the page's figures and writes everything to
 BUILD/bench/results.json (keys documented in docs/bench.md).
 """
@@ -98,9 +98,16 @@ BAND_MODES = {
 }
 
 
-def callgrind_count(bench, pose, function, outfile, extra=()):
-    """Instructions executed inside `function` (callees included) for one pose's frame."""
+# The host runner's flush callback copies each band into its frame buffer; on a board (and
+# in the Cortex-M harness: a semihosting write) it starts a DMA. Its copy is not counted.
+HOST_FLUSH = "flush_band"
+
+
+def callgrind_count(bench, pose, function, outfile, extra=(), exclude=()):
+    """Instructions executed inside `function` (callees included, those of `exclude` not)
+    for one pose's frame."""
     cmd = ["valgrind", "--tool=callgrind", f"--toggle-collect={function}",
+           *[f"--toggle-collect={x}" for x in exclude],
            f"--callgrind-out-file={outfile}", bench, "--pose", str(pose), *extra]
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     with open(outfile) as fh:
@@ -339,7 +346,7 @@ def x86_banded(bench, function, outdir, info, config):
         used.append(stats["bin_arena_used"])
         stack.append(stats["stack_bytes"])
         counts.append(callgrind_count(bench, k, function, os.path.join(outdir, f"callgrind.banded_32k.pose{k}.out"),
-                                      ["--config", "banded_32k"]))
+                                      ["--config", "banded_32k"], exclude=[HOST_FLUSH]))
     ram = {"color_bytes": config["color_bytes"], "depth_bytes": config["depth_bytes"],
            "bin_arena_bytes": config["bin_arena_bytes"], "vertex_cache_bytes": config["vertex_cache_bytes"],
            "context_bytes": info["ram"]["context_bytes"], "pipeline_bytes": info["ram"]["pipeline_bytes"],
@@ -400,14 +407,15 @@ def print_report(results, log):
                 print("    called from: " + ", ".join(
                     f"{r['caller']}->{r['helper']} {100 * r['share']:.1f}% ({r['calls']:,.0f} calls)"
                     for r in p["helper_calls"][:5]))
-    print("  gouraud banded_32k (PROVISIONAL configuration: " + ", ".join(
+    print("  gouraud banded_32k (configuration: " + ", ".join(
         f"{k} {v}" for k, v in results["anchor_scene"]["banded_32k_config"].items()
         if k in ("band_height", "color_buffers", "bin_arena_bytes", "vertex_cache_slots")) + "):")
     for c in CORES:
         b = scene["gouraud"].get(c, {}) and scene["gouraud"][c].get("banded_32k")
         if b:
             os_fig = f", -Os {m(b['Os']['instructions_per_frame'])}" if b.get("Os") else ""
-            print(f"    {CORE_TITLES[c]:<11} {m(b['instructions_per_frame'])} per frame{os_fig}; RAM {b['ram_bytes']:,} B "
+            ratio = f" ({b['ratio_to_full']:.3f}x the full frame)" if "ratio_to_full" in b else ""
+            print(f"    {CORE_TITLES[c]:<11} {m(b['instructions_per_frame'])} per frame{ratio}{os_fig}; RAM {b['ram_bytes']:,} B "
                   f"({'fits' if b['fits_budget'] else 'does NOT fit'} 32 KB; stack {b['ram']['stack_bytes']:,} B); "
                   f"same frames: {'yes' if b['same_frames_as_full'] else 'NO'}")
 
@@ -505,7 +513,7 @@ def report(args):
         log(f"x86-64 {variant} -Os: {x86[variant]['Os']['instructions_per_frame'] / 1e6:.3f}M per frame")
     x86["gouraud"]["banded_32k"] = x86_banded(bench, function, outdir, info, configs["banded_32k"])
     os_counts = [callgrind_count(bench_os, k, function, os.path.join(outdir, f"callgrind.Os.banded_32k.pose{k}.out"),
-                                 ["--config", "banded_32k"]) for k in range(POSES)]
+                                 ["--config", "banded_32k"], exclude=[HOST_FLUSH]) for k in range(POSES)]
     x86["gouraud"]["banded_32k"]["Os"] = {"instructions_per_frame": mean(os_counts), "per_pose": os_counts}
     log(f"x86-64 gouraud banded_32k: {x86['gouraud']['banded_32k']['instructions_per_frame'] / 1e6:.3f}M per frame")
 
@@ -514,6 +522,11 @@ def report(args):
     anchor_scene = {v: {"x86_64": x86[v], **cortex[v]} for v in VARIANTS}
     for core, b in banded.items():
         anchor_scene["gouraud"][core]["banded_32k"] = b
+    for core, entry in anchor_scene["gouraud"].items():
+        b = entry.get("banded_32k")
+        if b:  # the issue's bound: at most 1.15x the full frame, in 32 KB
+            b["ratio_to_full"] = b["instructions_per_frame"] / entry["instructions_per_frame"]
+            b["within_1_15_of_full"] = b["ratio_to_full"] <= 1.15
     anchor_scene["banded_32k_config"] = configs["banded_32k"]
 
     per_frame = x86["gouraud"]["instructions_per_frame"]

@@ -6,12 +6,14 @@
  *   full        the page's figure: the whole 320x240 frame in one band (band height 240),
  *               one colour buffer, a full-frame depth buffer, a vertex cache slot per
  *               sphere vertex, no bin arena.
- *   banded_32k  what a board with 32 KB of RAM for the renderer can afford: 16-row
- *               bands in two ping-pong RGB565 buffers, a 16-bit depth band, a small vertex
- *               cache and a bin arena from what is left. PROVISIONAL: the core will define
- *               the real 32 KB configuration later; this entry only makes the path run end
- *               to end (with this little arena, bin mode overflows and falls back to the
- *               picture loop, so the draw calls run once per band).
+ *   banded_32k  what a board with 32 KB of RAM for the renderer can afford, everything
+ *               included (colour bands, depth band, bin arena, vertex cache, context,
+ *               pipeline, stack): 6-row bands in two ping-pong RGB565 buffers (DMA one
+ *               while drawing the next), a 16-bit depth band, a 64-slot vertex cache (the
+ *               sphere's rows are 33 vertices apart: 64 direct-mapped slots hold a row and
+ *               the next) and a 16 KB bin arena. The anchor frame's records and vertices
+ *               take about 9.5 KB of it; the rest keeps the set-up of the triangles that
+ *               cross a band boundary (about 30 at a time), so each is set up once.
  *
  * Every size is a compile-time constant (ANCHOR_CFG_*), so programs can declare their
  * buffers statically; ANCHOR_CFG_MAX_* is the largest over all entries.

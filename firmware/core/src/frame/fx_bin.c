@@ -151,36 +151,35 @@ static int append_state(fx_context *ctx)
 }
 
 /* The pool reference of a vertex equal to *v (stored now if it is not there), 0 if full. */
-static unsigned pool_vertex(fx_context *ctx, const fx_raster_vertex *v, int wide, unsigned max_active)
+static FX_INLINE unsigned pool_vertex(fx_context *ctx, const fx_raster_vertex *v, int wide, unsigned max_active)
 {
-    uint32_t w[7], *slot, *p;
-    const unsigned n = wide ? 7u : 4u;
-    unsigned ref, k;
-    w[0] = (uint32_t)v->x;
-    w[1] = (uint32_t)v->y;
-    w[2] = v->z;
-    w[3] = (uint32_t)v->r | (uint32_t)v->g << 8 | (uint32_t)v->b << 16 | (uint32_t)v->a << 24;
     /* the slot by the vertex's address: callers pass the same vertex (the vertex stage's
      * cache entry, an app's array element) at the same address, and 16 bytes or more apart
      * consecutive ones fall in different slots */
-    slot = dedupe(ctx) + (((uintptr_t)v >> 4) & (DEDUPE_SLOTS - 1));
-    if (wide) {
-        w[4] = (uint32_t)v->w;
-        w[5] = (uint32_t)v->u;
-        w[6] = (uint32_t)v->v;
-    }
-    if ((*slot >> 16) == (uint32_t)wide + 1u) {
-        p = (uint32_t *)(void *)at_ref(ctx, *slot & 0xFFFFu);
-        if (p[0] == w[0] && p[1] == w[1] && p[2] == w[2] && p[3] == w[3] &&
-            (!wide || (p[4] == w[4] && p[5] == w[5] && p[6] == w[6])))
-            return *slot & 0xFFFFu;
+    uint32_t *slot = dedupe(ctx) + (((uintptr_t)v >> 4) & (DEDUPE_SLOTS - 1)), *p, rgba;
+    const uint32_t e = *slot;
+    const unsigned n = wide ? 7u : 4u;
+    unsigned ref;
+    memcpy(&rgba, &v->r, 4); /* r, g, b, a: consecutive bytes */
+    if ((e >> 16) == (uint32_t)wide + 1u) {
+        p = (uint32_t *)(void *)at_ref(ctx, e & 0xFFFFu);
+        if (p[0] == (uint32_t)v->x && p[1] == (uint32_t)v->y && p[2] == v->z && p[3] == rgba &&
+            (!wide || (p[4] == (uint32_t)v->w && p[5] == (uint32_t)v->u && p[6] == (uint32_t)v->v)))
+            return e & 0xFFFFu;
     }
     if (!room(ctx, n * 4u, max_active))
         return 0;
     ctx->arena_pool -= n * 4u;
     p = (uint32_t *)(void *)(ctx->arena + ctx->arena_pool);
-    for (k = 0; k < n; k++)
-        p[k] = w[k];
+    p[0] = (uint32_t)v->x;
+    p[1] = (uint32_t)v->y;
+    p[2] = v->z;
+    p[3] = rgba;
+    if (wide) {
+        p[4] = (uint32_t)v->w;
+        p[5] = (uint32_t)v->u;
+        p[6] = (uint32_t)v->v;
+    }
     ref = (unsigned)(ctx->arena_pool / 4);
     *slot = (uint32_t)ref | ((uint32_t)wide + 1u) << 16; /* 0: empty */
     return ref;
@@ -189,11 +188,10 @@ static unsigned pool_vertex(fx_context *ctx, const fx_raster_vertex *v, int wide
 static void pool_load(const fx_context *ctx, unsigned ref, int wide, fx_raster_vertex *v)
 {
     const uint32_t *p = (const uint32_t *)(const void *)at_ref(ctx, ref);
-    const uint32_t c = p[3];
     v->x = (int32_t)p[0];
     v->y = (int32_t)p[1];
     v->z = p[2];
-    v->r = (uint8_t)c, v->g = (uint8_t)(c >> 8), v->b = (uint8_t)(c >> 16), v->a = (uint8_t)(c >> 24);
+    memcpy(&v->r, &p[3], 4);
     if (wide) {
         v->w = (fx32)p[4];
         v->u = (fx32)p[5];
@@ -205,7 +203,7 @@ static void pool_load(const fx_context *ctx, unsigned ref, int wide, fx_raster_v
 
 /* A state record first when the state changed, the vertices, then the primitive record
  * at the tail of its first band's bucket. */
-static int append_prim(fx_context *ctx, int kind, int size, int row0, int row1,
+static FX_INLINE int append_prim(fx_context *ctx, int kind, int size, int row0, int row1,
                        const fx_raster_vertex *const *v, int nv)
 {
     rec_prim *r;
@@ -318,47 +316,56 @@ static void state_for(replay *R, unsigned ref)
 
 /* Draws primitive e in the current band. Returns whether it has rows in the next band;
  * e->slot then holds its set-up, if a slot was free. */
-static int draw(replay *R, active *e)
+static FX_INLINE int draw(replay *R, active *e)
 {
     fx_context *ctx = R->ctx;
-    const rec_prim *r = (const rec_prim *)(const void *)at_ref(ctx, e->rec);
-    const int keep = r->row1 > ctx->band_y1, wide = (r->kind & REC_WIDE) != 0;
+    const rec_prim *r;
     fx_raster_vertex v[3];
+    int keep, wide;
     if (e->rec > R->state_next || R->state_at != R->state_applied) /* only at a change */
         state_for(R, e->rec);
-    if ((r->kind & ~REC_WIDE) == REC_TRI) {
-        fx_tri_walk local, *W;
-        unsigned slot = e->slot;
-        if (slot == NO_SLOT) {
-            pool_load(ctx, r->v[0], wide, &v[0]);
-            pool_load(ctx, r->v[1], wide, &v[1]);
-            pool_load(ctx, r->v[2], wide, &v[2]);
-            slot = keep ? R->free_slot : NO_SLOT;
-            W = slot == NO_SLOT ? &local : &R->slots[slot];
-            if (!fx__tri_setup(ctx, &v[0], &v[1], &v[2], fx__area2(&v[0], &v[1], &v[2]), W))
-                return 0; /* off the target's columns: no band draws it */
-            if (slot != NO_SLOT)
-                R->free_slot = (unsigned)R->slots[slot].S.yend;
-        } else {
-            W = &R->slots[slot];
-        }
+    if (e->slot != NO_SLOT) {
+        /* a triangle set up in an earlier band: walk on */
+        fx_tri_walk *W = &R->slots[e->slot];
+        keep = W->bottom > ctx->band_y1;
         fx__tri_walk(ctx, W);
-        if (!keep && slot != NO_SLOT) {
+        if (!keep) {
             W->S.yend = (int32_t)R->free_slot; /* done: the slot is free again */
-            R->free_slot = slot;
-            slot = NO_SLOT;
+            R->free_slot = e->slot;
         }
-        e->slot = (uint16_t)slot;
         return keep;
     }
+    r = (const rec_prim *)(const void *)at_ref(ctx, e->rec);
+    keep = r->row1 > ctx->band_y1;
+    wide = (r->kind & REC_WIDE) != 0;
     pool_load(ctx, r->v[0], wide, &v[0]);
-    if ((r->kind & ~REC_WIDE) == REC_LINE) {
+    switch (r->kind & ~REC_WIDE) {
+    case REC_TRI: {
+        const unsigned slot = keep ? R->free_slot : NO_SLOT;
+        fx_tri_walk local, *W = slot == NO_SLOT ? &local : &R->slots[slot];
+        if (slot != NO_SLOT)
+            R->free_slot = (unsigned)W->S.yend; /* taken (set up over below) */
+        pool_load(ctx, r->v[1], wide, &v[1]);
+        pool_load(ctx, r->v[2], wide, &v[2]);
+        if (!fx__tri_setup(ctx, &v[0], &v[1], &v[2], fx__area2(&v[0], &v[1], &v[2]), W)) {
+            if (slot != NO_SLOT) {
+                W->S.yend = (int32_t)R->free_slot; /* back to the free list */
+                R->free_slot = slot;
+            }
+            return 0; /* off the target's columns: no band draws it */
+        }
+        e->slot = (uint16_t)slot;
+        fx__tri_walk(ctx, W);
+        return keep;
+    }
+    case REC_LINE:
         pool_load(ctx, r->v[1], wide, &v[1]);
         fx__draw_line(ctx, &v[0], &v[1]);
-    } else {
+        return keep;
+    default:
         fx__draw_point(ctx, &v[0], r->size);
+        return keep;
     }
-    return keep;
 }
 
 void fx__bin_replay_begin(fx_context *ctx, fx_bin_replay *R)

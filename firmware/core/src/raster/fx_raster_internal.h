@@ -26,8 +26,32 @@ typedef struct fx_tri_walk {
  * in this band (or, off the target's columns or without a loop, anywhere). */
 int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
                   const fx_raster_vertex *v2, int64_t area2, fx_tri_walk *W);
+/* The lower half's short edge, at row W->S.y. */
+void fx__tri_lower_edge(fx_tri_walk *W);
+
 /* Draws W's rows in the current band from row W->S.y on; W is left at the band's end. */
-void fx__tri_walk(fx_context *ctx, fx_tri_walk *W);
+static FX_INLINE void fx__tri_walk(fx_context *ctx, fx_tri_walk *W)
+{
+    fx_span *S = &W->S;
+    const int yb = W->bottom < ctx->band_y1 ? W->bottom : ctx->band_y1;
+    const int ry = S->y - ctx->band_y0;
+    S->band_y0 = ctx->band_y0;
+    S->row = (uint8_t *)ctx->color[ctx->cur_buf] +
+             (size_t)(ctx->format == FX_FMT_MONO1_PAGE ? ry >> 3 : ry) * (size_t)ctx->stride;
+    S->drow = ctx->depth ? ctx->depth + (size_t)ry * (size_t)ctx->width : NULL;
+    if (!W->lower) {
+        if (S->y < W->ymid) {
+            S->yend = W->ymid < yb ? W->ymid : yb;
+            ctx->loop(S);
+        }
+        if (S->y < yb)
+            fx__tri_lower_edge(W);
+    }
+    if (S->y < yb) {
+        S->yend = yb;
+        ctx->loop(S);
+    }
+}
 
 /* Draw into the current band without culling or recording (either winding). Vertices
  * inside the guard band; area2 = fx__area2(v0, v1, v2). */

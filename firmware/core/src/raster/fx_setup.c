@@ -336,34 +336,11 @@ int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_ve
     return 1;
 }
 
-static FX_INLINE void walk(fx_context *ctx, fx_tri_walk *W)
+void fx__tri_lower_edge(fx_tri_walk *W)
 {
     fx_span *S = &W->S;
-    const int yb = W->bottom < ctx->band_y1 ? W->bottom : ctx->band_y1;
-    const int ry = S->y - ctx->band_y0;
-    S->band_y0 = ctx->band_y0;
-    S->row = (uint8_t *)ctx->color[ctx->cur_buf] +
-             (size_t)(ctx->format == FX_FMT_MONO1_PAGE ? ry >> 3 : ry) * (size_t)ctx->stride;
-    S->drow = ctx->depth ? ctx->depth + (size_t)ry * (size_t)ctx->width : NULL;
-    if (!W->lower) {
-        if (S->y < W->ymid) {
-            S->yend = W->ymid < yb ? W->ymid : yb;
-            ctx->loop(S);
-        }
-        if (S->y < yb) {
-            edge_init(W->long_left ? &S->r : &S->l, W->mx, W->my, W->bx, W->by, S->y);
-            W->lower = 1;
-        }
-    }
-    if (S->y < yb) {
-        S->yend = yb;
-        ctx->loop(S);
-    }
-}
-
-void fx__tri_walk(fx_context *ctx, fx_tri_walk *W)
-{
-    walk(ctx, W);
+    edge_init(W->long_left ? &S->r : &S->l, W->mx, W->my, W->bx, W->by, S->y);
+    W->lower = 1;
 }
 
 void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_vertex *b,
@@ -371,7 +348,7 @@ void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_rast
 {
     fx_tri_walk W;
     if (fx__tri_setup(ctx, a, b, c, area, &W))
-        walk(ctx, &W);
+        fx__tri_walk(ctx, &W);
 }
 
 #if FX_CONFIG_LINES

@@ -353,13 +353,14 @@ static FX_INLINE void draw_indexed(fetcher *f, const uint16_t *ix, uint32_t coun
     for (k = 0; k + 2 < count; k += 3) {
         const uint32_t ia = ix[k], ib = ix[k + 1], ic = ix[k + 2];
         fx_pipeline_vertex *a = &cache[ia & mask], *b = &cache[ib & mask], *c = &cache[ic & mask];
+        int moved = 0; /* a later vertex was transformed: it may have taken an earlier one's slot */
         if (a->tag != (gen | (ia + 1)))
             transform(p, va, ia, a);
         if (b->tag != (gen | (ib + 1)))
-            transform(p, va, ib, b);
+            transform(p, va, ib, b), moved = 1;
         if (c->tag != (gen | (ic + 1)))
-            transform(p, va, ic, c);
-        if (may_evict && (a->tag != (gen | (ia + 1)) || b->tag != (gen | (ib + 1))))
+            transform(p, va, ic, c), moved = 1;
+        if (may_evict && moved && (a->tag != (gen | (ia + 1)) || b->tag != (gen | (ib + 1))))
             emit_triangle(f, k, k + 1, k + 2);
         else if (!((a->outcode | b->outcode | c->outcode) & (FX_CLIP_MASK | FX_VIEW_ALL)))
             fx_raster_triangle(ctx, &a->out, &b->out, &c->out);
