@@ -35,10 +35,12 @@ $(B)/host/runners/%.o: sim/%.c
 	$(HOST_CC) $(RUNNER_CFLAGS) -MMD -MP -c $< -o $@
 -include $(wildcard $(B)/host/runners/*/*.d)
 
+# -z now: symbols bound at load, so the first libc call inside the frame does not run the
+# dynamic linker's lazy resolver on the measured stack (--stack: 2.4 KB of saved registers).
 $(B)/bin/fixel-bench: $(B)/host/runners/headless/fixel_bench.o $(B)/host/runners/headless/tri_count.o \
                       $(B)/host/libfxapps.a $(B)/host/libfixel.a
 	@mkdir -p $(@D)
-	$(HOST_CC) $(HOST_OPT) -o $@ $^ -pthread
+	$(HOST_CC) $(HOST_OPT) -o $@ $^ -pthread -Wl,-z,now
 
 $(B)/bin/fixel-demo: $(B)/host/runners/headless/fixel_demo.o $(B)/host/runners/headless/tri_count.o \
                      $(FX_PNG_SRC:sim/%.c=$(B)/host/runners/%.o) \

@@ -46,7 +46,7 @@ $(B)/bench/qemu/libfxcount.so: tests/bench/qemu/fxcount.c tests/bench/qemu/fx_qe
 $(B)/bin/fixel-bench-Os: $(B)/host/runners/headless/fixel_bench.o $(B)/host/runners/headless/tri_count.o \
                          $(B)/host-Os/libfxapps.a $(B)/host-Os/libfixel.a
 	@mkdir -p $(@D)
-	$(HOST_CC) $(HOST_OPT) -o $@ $^ -pthread
+	$(HOST_CC) $(HOST_OPT) -o $@ $^ -pthread -Wl,-z,now
 
 BENCH_QEMU_BUILDS := $(B)/bench/qemu/libfxcount.so $(B)/bin/fixel-bench-Os \
                      $(foreach p,m0plus m0plus-Os m4f m4f-Os,$(B)/$(p)/anchor-bench.elf)

@@ -123,7 +123,9 @@ STAGES = [
     ("clear", ("fx_pixel_format", "fx_frame", "fx_context")),
     ("vertex stage (transform, outcodes, clip, project, fetch)", ("fx_pipeline", "fx_clip", "fx_project", "fx_transform", "fx_mat", "fx_math", "fx_vec")),
     ("pixels (span loops)", ("fx_span",)),
-    ("triangle set-up, edge walk, culling", ("fx_raster", "fx_tri", "fx_trap")),
+    ("triangle set-up, edge walk, culling", ("fx_setup", "fx_plane", "fx_raster", "fx_line")),
+    ("bin mode (record, replay)", ("fx_bin",)),
+    ("32/64-bit arithmetic inlined in the stages above", ("fx_arith",)),
 ]
 
 
