@@ -62,10 +62,7 @@ typedef struct rec_state {
     uint8_t pad;
     uint16_t next; /* the next state record (0: none) */
     fx_state state;
-    const struct fx_texture *tex;
-    const struct fx_sampler *sampler;
-    const uint8_t *colormap, *blend_table;
-    int colormap_rows;
+    fx_binding binding;
 } rec_state;
 
 #define REC_ALIGN(n) (((n) + 3u) & ~(size_t)3u)
@@ -90,22 +87,16 @@ static size_t arena_top(const fx_context *ctx)
     return ctx->arena_bytes < UNIT_MAX ? ctx->arena_bytes & ~(size_t)3u : UNIT_MAX;
 }
 
-static void binding_save(const fx_context *ctx, rec_state *s)
+static void binding_save(const fx_context *ctx, fx_binding *b)
 {
-    s->tex = ctx->tex;
-    s->sampler = ctx->sampler;
-    s->colormap = ctx->colormap;
-    s->blend_table = ctx->blend_table;
-    s->colormap_rows = ctx->colormap_rows;
+    b->tex = ctx->tex, b->sampler = ctx->sampler;
+    b->colormap = ctx->colormap, b->blend_table = ctx->blend_table, b->colormap_rows = ctx->colormap_rows;
 }
 
-static void binding_restore(fx_context *ctx, const rec_state *s)
+static void binding_restore(fx_context *ctx, const fx_binding *b)
 {
-    ctx->tex = s->tex;
-    ctx->sampler = s->sampler;
-    ctx->colormap = s->colormap;
-    ctx->blend_table = s->blend_table;
-    ctx->colormap_rows = s->colormap_rows;
+    ctx->tex = b->tex, ctx->sampler = b->sampler;
+    ctx->colormap = b->colormap, ctx->blend_table = b->blend_table, ctx->colormap_rows = b->colormap_rows;
 }
 
 void fx__bin_begin(fx_context *ctx)
@@ -138,7 +129,7 @@ static int append_state(fx_context *ctx)
     memset(&s, 0, sizeof s);
     s.kind = REC_STATE;
     s.state = ctx->state;
-    binding_save(ctx, &s);
+    binding_save(ctx, &s.binding);
     memcpy(ctx->arena + ctx->arena_used, &s, sizeof s);
     if (ctx->bin_last_state)
         memcpy(at_ref(ctx, ctx->bin_last_state) + offsetof(rec_state, next), &ref, 2);
@@ -308,7 +299,7 @@ static void state_for(replay *R, unsigned ref)
     if (at != R->state_applied) {
         rec_state s;
         memcpy(&s, at_ref(ctx, at), sizeof s);
-        binding_restore(ctx, &s);
+        binding_restore(ctx, &s.binding);
         (void)fx_set_state(ctx, &s.state);
         R->state_applied = at;
     }
@@ -375,11 +366,7 @@ void fx__bin_replay_begin(fx_context *ctx, fx_bin_replay *R)
     uintptr_t p;
     R->ctx = ctx;
     R->app_state = ctx->state;
-    R->app_tex = ctx->tex;
-    R->app_sampler = ctx->sampler;
-    R->app_colormap = ctx->colormap;
-    R->app_blend_table = ctx->blend_table;
-    R->app_colormap_rows = ctx->colormap_rows;
+    binding_save(ctx, &R->app_binding);
     R->heads = ctx->arena_pool ? band_array(ctx, 0) : NULL; /* NULL: no records */
     R->cur = (active *)(void *)(ctx->arena + ctx->arena_used);
     R->next = R->cur + ctx->bin_max_active;
@@ -424,11 +411,7 @@ void fx__bin_replay_band(fx_bin_replay *R)
 void fx__bin_replay_end(fx_bin_replay *R)
 {
     fx_context *ctx = R->ctx;
-    ctx->tex = R->app_tex;
-    ctx->sampler = R->app_sampler;
-    ctx->colormap = R->app_colormap;
-    ctx->blend_table = R->app_blend_table;
-    ctx->colormap_rows = R->app_colormap_rows;
+    binding_restore(ctx, &R->app_binding);
     (void)fx_set_state(ctx, &R->app_state);
 }
 

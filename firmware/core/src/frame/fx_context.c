@@ -83,14 +83,10 @@ fx_status fx_context_init(fx_context *ctx, const fx_target_config *c)
     ctx->format = (int)c->format;
     ctx->bytes_pp = fx__format_bytes_pp(c->format);
     ctx->stride = c->format == FX_FMT_MONO1_PAGE ? c->width : c->width * ctx->bytes_pp;
-    ctx->color[0] = c->color[0];
-    ctx->color[1] = c->color[1];
-    ctx->depth = c->depth;
-    ctx->palette = c->palette;
-    ctx->palette_lut = c->palette_lut;
-    ctx->flush = c->flush;
-    ctx->wait = c->wait;
-    ctx->user = c->user;
+    /* the caller's buffers and callbacks */
+    ctx->color[0] = c->color[0], ctx->color[1] = c->color[1], ctx->depth = c->depth;
+    ctx->palette = c->palette, ctx->palette_lut = c->palette_lut;
+    ctx->flush = c->flush, ctx->wait = c->wait, ctx->user = c->user;
 #if FX_CONFIG_BIN
     ctx->arena = (uint8_t *)c->bin_arena;
     ctx->arena_bytes = c->bin_arena ? c->bin_arena_bytes : 0;

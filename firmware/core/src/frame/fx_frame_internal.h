@@ -26,6 +26,15 @@ int fx__bin_point(fx_context *ctx, const fx_raster_vertex *v, int size);
 /* A new frame: empty records, pool and dedupe table. */
 void fx__bin_begin(fx_context *ctx);
 
+/* The texture binding (fx_bind_texture, fx_bind_colormap), as bin mode keeps it with each
+ * state record and the replay gives the app back. */
+typedef struct fx_binding {
+    const struct fx_texture *tex;
+    const struct fx_sampler *sampler;
+    const uint8_t *colormap, *blend_table;
+    int colormap_rows;
+} fx_binding;
+
 /* The replay, band by band (fx_frame.c runs the bands): begin, then each band's draw
  * after fx__band_start, then end (the app's state and binding back). */
 typedef struct fx_bin_active {
@@ -41,10 +50,7 @@ typedef struct fx_bin_replay {
     unsigned free_slot;         /* free slots are chained through their S.yend */
     unsigned state_at, state_next, state_applied; /* state chain position, next, applied */
     fx_state app_state;         /* the app's state and binding, restored at the end */
-    const struct fx_texture *app_tex;
-    const struct fx_sampler *app_sampler;
-    const uint8_t *app_colormap, *app_blend_table;
-    int app_colormap_rows;
+    fx_binding app_binding;
 } fx_bin_replay;
 
 void fx__bin_replay_begin(fx_context *ctx, fx_bin_replay *R);

@@ -13,10 +13,7 @@
 static fx_quat quat_make(fx32 x, fx32 y, fx32 z, fx32 w)
 {
     fx_quat q;
-    q.x = x;
-    q.y = y;
-    q.z = z;
-    q.w = w;
+    q.x = x, q.y = y, q.z = z, q.w = w;
     return q;
 }
 
