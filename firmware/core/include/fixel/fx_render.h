@@ -12,10 +12,17 @@
  * Picture loop (no bin arena): each pass of the loop draws into the current band and
  * fx_frame_next() flushes it and starts the next, returning 0 after the last band.
  * Bin mode (a bin arena was given): the first pass only records primitives in the
- * arena (screen vertices after culling and the guard-band check, the rows they touch, and
- * a state record whenever the state changed: 92 bytes a triangle, 64 a line, 36 a point,
- * 20 a state change); fx_frame_next() then renders and flushes every band from the arena,
- * replaying only what touches each band, and returns 0.
+ * arena (frame/fx_bin.c): screen vertices after culling and the guard-band check, each
+ * stored once however many triangles share it (16 bytes, 28 when the state reads w, u, v:
+ * perspective, w-buffer, texture), a 12-byte record per primitive in the bucket of the band
+ * it starts in, and a state record (draw state and texture binding) whenever the state
+ * changed; a fixed part of 512 + 6 x bands bytes. fx_frame_next() then renders and flushes
+ * every band from the arena, walking the primitives that touch it in the order they were
+ * drawn, and returns 0. The arena's free space keeps the set-up of the triangles that go
+ * on below their band (about 230 bytes each; without room a triangle is set up again per
+ * band: the same pixels), so each is set up once. fx_context_arena_used() is what a frame
+ * needed (records, vertices, and 8 bytes for each primitive of the fullest band); 16-bit
+ * references reach 256 KB of arena, more is not used.
  * If the arena filled up, fx_frame_status() is FX_ERR_ARENA_FULL and fx_frame_next()
  * falls back to the picture loop for this frame: it returns 1 and the app's draw calls
  * run once per band, so the frame is still complete. Nothing is ever written past the arena.

@@ -190,7 +190,7 @@ static FX_INLINE uint32_t fx__div16_k(uint32_t P, uint32_t m, int s, int k)
     const int sh = 17 + k - s;
     if (sh <= 0)
         return (uint32_t)p << -sh;
-    return fx__shr64_lo(p + ((uint64_t)1 << (sh - 1)), sh);
+    return (uint32_t)fx__shr64_round(p, sh);
 }
 static FX_INLINE uint32_t fx__div16(uint32_t P, uint32_t m, int s)
 {
@@ -204,13 +204,13 @@ static FX_INLINE uint32_t fx__div16(uint32_t P, uint32_t m, int s)
 static FX_INLINE uint32_t fx__div_recip(uint32_t P, uint32_t rn, int s)
 {
     const int sh = 33 - s; /* 2 .. 33 */
-    return fx__shr64_lo(fx__umul(P, rn) + ((uint64_t)1 << (sh - 1)), sh);
+    return (uint32_t)fx__shr64_round(fx__umul(P, rn), sh);
 }
 /* The same divided by 2^k more (0 <= k <= 28). */
 static FX_INLINE uint32_t fx__div_recip_k(uint32_t P, uint32_t rn, int s, int k)
 {
     const int sh = 33 - s + k;
-    return fx__shr64_lo(fx__umul(P, rn) + ((uint64_t)1 << (sh - 1)), sh);
+    return (uint32_t)fx__shr64_round(fx__umul(P, rn), sh);
 }
 
 /* n / k truncated towards zero, for 1 <= k <= 16 and |n| < 2^31: a divide instruction,
