@@ -74,6 +74,23 @@ TEST(Arith, ProductsAndShiftsFromHalves)
     }
 }
 
+// The perspective divide of the chunks, P m 2^(s - 17 - k) rounded, in the ARMv6-M form
+// (a 32-bit path where the shift is 17 or more) against exact arithmetic, over every shift.
+TEST(Arith, ChunkDivideFromHalves)
+{
+    std::mt19937_64 rng(13);
+    for (int i = 0; i < 3000000; i++) {
+        uint64_t x = rng();
+        const uint32_t P = (uint32_t)x >> ((x >> 59) % 8);
+        const uint32_t m = 32768u + (uint32_t)((x >> 32) % 32769u); /* [2^15, 2^16] */
+        const int s = (int)((x >> 48) % 32), k = (int)((x >> 53) % 29), sh = 17 + k - s;
+        const uint64_t p = (uint64_t)P * m;
+        const uint32_t want = sh <= 0 ? (uint32_t)p << -sh : (uint32_t)((p + ((uint64_t)1 << (sh - 1))) >> sh);
+        ASSERT_EQ(fx__div16_k(P, m, s, k), want) << P << " " << m << " " << s << " " << k;
+    }
+    ASSERT_EQ(fx__div16_k(0xFFFFFFFFu, 65536u, 0, 28), (uint32_t)((((uint64_t)0xFFFFFFFFu << 16) + ((uint64_t)1 << 44)) >> 45));
+}
+
 TEST(Arith, SmallDivisorsByMultiplication)
 {
     static_assert(!FX_HAVE_DIV32, "the multiply form");

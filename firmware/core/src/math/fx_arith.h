@@ -186,8 +186,17 @@ static FX_INLINE uint32_t fx__recip16(uint32_t q, int *s)
  * (0 <= k <= 28). */
 static FX_INLINE uint32_t fx__div16_k(uint32_t P, uint32_t m, int s, int k)
 {
-    const uint64_t p = fx__umul16(P, m);
     const int sh = 17 + k - s;
+    uint64_t p;
+#if FX_MUL_HALVES
+    if (sh >= 17) {
+        /* the common case in 32 bits: t = floor(P m / 2^16) exactly (each half product and
+         * the sum < 2^32, m <= 2^16), and the bit below the cut lies in t */
+        const uint32_t t = (P >> 16) * m + (((P & 0xFFFFu) * m) >> 16);
+        return (t >> (sh - 16)) + ((t >> (sh - 17)) & 1u);
+    }
+#endif
+    p = fx__umul16(P, m);
     if (sh <= 0)
         return (uint32_t)p << -sh;
     return (uint32_t)fx__shr64_round(p, sh);
