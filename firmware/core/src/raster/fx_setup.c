@@ -69,8 +69,9 @@ static void plane(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t 
     } else {
         const int64_t nx = fx__smul(d1, T->dy2) - fx__smul(d2, T->dy1);
         const int64_t ny = fx__smul(d2, T->dx1) - fx__smul(d1, T->dx2);
-        ok = fx__grad(&T->rc, nx * ((int64_t)1 << scale), &gx) &&
-             fx__grad(&T->rc, ny * ((int64_t)1 << scale), &gy);
+        /* (only unscaled values have differences this large: no 64-bit shift by scale) */
+        ok = fx__grad(&T->rc, scale ? nx * ((int64_t)1 << scale) : nx, &gx) &&
+             fx__grad(&T->rc, scale ? ny * ((int64_t)1 << scale) : ny, &gy);
     }
     if (!ok) {
         constant(S, T, i, ((uint32_t)prov << scale) + bias);
@@ -92,9 +93,25 @@ static void edge_init(fx_edge *E, int32_t ax, int32_t ay, int32_t bx, int32_t by
 {
     const int32_t dy = by - ay, dx = bx - ax;
     const int32_t d = 16 * dy, step = 16 * dx; /* |16 dx|, 16 dy <= 2^22 */
-    const int64_t m = fx__smul(ax - 8, dy) + fx__smul(16 * row + 8 - ay, dx);
+    const int32_t fx = ax - 8, fy = 16 * row + 8 - ay;
     const int32_t q = fx__floor_div32(step, d);
+    int64_t m;
     int32_t x;
+#if FX_MUL_HALVES
+    if ((((uint32_t)fx + 16384u) | ((uint32_t)fy + 16384u) | ((uint32_t)dx + 32768u) | (uint32_t)dy) < 32768u) {
+        /* everything within 1024 px: |m| < 2^30 and x d - m in [0, d), all in 32 bits
+         * (where 64-bit products cost four multiplies) */
+        const int32_t m32 = fx * dy + fy * dx;
+        x = fx__floor_div32(m32 + d - 1, d);
+        E->x = x;
+        E->e = x * d - m32;
+        E->d = d;
+        E->q = q;
+        E->r = step - q * d;
+        return;
+    }
+#endif
+    m = fx__smul(fx, dy) + fx__smul(fy, dx);
     /* a 32-bit divide where the numerator allows (cheaper where there is no 64-bit one) */
     if (m > -((int64_t)1 << 30) && m < ((int64_t)1 << 30))
         x = fx__floor_div32((int32_t)m + d - 1, d);
