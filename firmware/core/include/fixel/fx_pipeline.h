@@ -103,9 +103,19 @@ typedef struct fx_vertex_arrays {
 
 /* The vertex stage. The caller owns it; fields are private (use the functions). */
 typedef struct fx_pipeline {
-    fx_context *ctx;
     fx_mat4 mvp;
-    int mvp_small;                 /* every |element| < 2^30: the fast transform is exact */
+    /* The fast transform and projection (fx_pipeline.c): what they need per vertex, first,
+     * where ARMv6-M reaches it with one load. xf_shift < 0: the MVP has no fast transform. */
+    int32_t xf[16];                /* per row: coarse elements and rounding words, or the
+                                      translation * 2^16 + 2^15 (int64, two words) */
+    int32_t xf_shift, xf_bound;    /* coordinate shift, or bound of |coordinate| */
+    int32_t proj_k[2];             /* viewport scale of NDC x, y (W, -H; x 32 without halves) */
+    int32_t proj_c[4];             /* the snapped position's offset: 8 (centre + 128) + 4, or
+                                      that * 2^21 (int64, two words) per axis */
+    int proj_fast;                 /* the guard band holds the view volume */
+    int depth_default;             /* depth range [0, 1] */
+    uint32_t tag_gen;              /* the draw call's generation of cache tags, 1 .. 2^15 - 1 */
+    fx_context *ctx;
     fx_viewport viewport;
     int32_t frame_w, frame_h;
     int64_t depth_near, depth_far; /* depth range in Q16.16 depth units */
@@ -114,7 +124,6 @@ typedef struct fx_pipeline {
     uint8_t color[4];
     fx_pipeline_vertex *cache;
     uint32_t cache_slots;
-    uint32_t tag_gen;              /* the draw call's generation of cache tags, 1 .. 2^15 - 1 */
 } fx_pipeline;
 
 /* Binds the pipeline to ctx (already fx_context_init-ed). scratch may be NULL (no

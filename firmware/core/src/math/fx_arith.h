@@ -136,6 +136,64 @@ static FX_INLINE uint32_t fx__recip_norm(uint32_t v, int *s)
 /* The first guesses of the reciprocals (fx_arith.c). */
 extern const uint16_t fx__recip_table[256];
 
+/* floor(a * b / 2^32) for a signed, b unsigned: the high word of the exact product. On
+ * ARMv6-M four 16 x 16 multiplies with the carries of the low half (no 64-bit temporary). */
+static FX_INLINE int32_t fx__mulhi_su(int32_t a, uint32_t b)
+{
+#if FX_MUL_HALVES
+    const int32_t ah = a >> 16;
+    const uint32_t al = (uint32_t)a & 0xFFFFu, bh = b >> 16, bl = b & 0xFFFFu;
+    const uint32_t mid = al * bh + ((al * bl) >> 16);              /* < 2^32 */
+    const int32_t hl = ah * (int32_t)bl + (int32_t)(mid & 0xFFFFu); /* |.| < 2^31 */
+    return ah * (int32_t)bh + (int32_t)(mid >> 16) + (hl >> 16);
+#else
+    return (int32_t)(((int64_t)a * (int64_t)b) >> 32);
+#endif
+}
+
+/* The vertex stage's reciprocal, for 1 <= w < 2^31: with s = clz(w) - 3 (-2 .. 28),
+ *   y = floor(2^(57 - s) / w),   so 1 / w ~ y 2^(s - 57), y in [2^28, 2^29] (2^29: w = 2^k).
+ * Exact on every core: a 64-bit divide where there is one; else, for w < 2^29 (s >= 0), a
+ * 16-bit reciprocal of the top of w (the table and a Newton step, or a 32-bit divide),
+ * one step on the exact remainder (32-bit products: 2^57 = 0 mod 2^32), and the exact
+ * correction (the estimate is within -2 .. +1 of the floor); fx__recip32 for w >= 2^29. */
+static FX_INLINE uint32_t fx__recip29(uint32_t w, int *s)
+{
+    const int n = fx__clz32(w) - 3;
+    *s = n;
+#if FX_HAVE_DIV64
+    return (uint32_t)(((uint64_t)1 << (57 - n)) / w);
+#else
+    if (n < 0) /* floor(floor(2^(60-s) / w) / 8); fx__recip32 clamps 2^32 (w = 2^k) */
+        return (w & (w - 1u)) ? fx__recip32(w << (n + 3)) >> 3 : 1u << 29;
+    {
+        const uint32_t wn = w << n;            /* 2^28 .. 2^29 - 1 */
+        const uint32_t dh = wn >> 13;          /* 2^15 .. 2^16 - 1 */
+        uint32_t y;
+        int32_t rem;
+#if FX_HAVE_DIV32
+        y = 0xFFFFFFFFu / dh;                  /* ~ 2^32 / dh = 2^45 / wn */
+#else
+        const uint32_t y0 = (uint32_t)fx__recip_table[(wn >> 20) & 0xFFu] + 65536u;
+        const int32_t e = (int32_t)(0u - dh * y0);            /* the step of fx__recip16 */
+        y = y0 + (uint32_t)(((int32_t)(y0 >> 1) * (e >> 8)) >> 23);
+#endif
+        rem = (int32_t)(0u - wn * y);          /* 2^45 - wn y, |.| < 4 wn */
+        y = (y << 12) + (uint32_t)(((rem >> 16) * (int32_t)(y >> 1) + 16384) >> 16);
+        rem = (int32_t)(0u - wn * y);          /* 2^57 - wn y, in [-2 wn, 3 wn) */
+        while (rem < 0) {
+            y--;
+            rem += (int32_t)wn;
+        }
+        while (rem >= (int32_t)wn) {
+            y++;
+            rem -= (int32_t)wn;
+        }
+        return y;
+    }
+#endif
+}
+
 /* a * m for m <= 2^16: two 32 x 32 -> 32 multiplies of 16-bit halves (exact). */
 static FX_INLINE uint64_t fx__umul16(uint32_t a, uint32_t m)
 {

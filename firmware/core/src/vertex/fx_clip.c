@@ -32,7 +32,7 @@ static int64_t plane_dist(const fx_pipeline *p, int plane, const fx_clip_vertex 
  * With k >= 1 a vertex inside the view volume on an axis is inside the guard planes
  * of that axis too (|x| <= w <= k w), so their int64 products are only formed for
  * vertices outside it (every vertex with w < 0 is). */
-uint32_t fxp_outcode(const fx_pipeline *p, const fx_clip_vertex *v)
+uint32_t fx__pipe_outcode(const fx_pipeline *p, const fx_clip_vertex *v)
 {
     int64_t w = v->w;
     uint32_t code = 0;
@@ -56,14 +56,14 @@ uint32_t fxp_outcode(const fx_pipeline *p, const fx_clip_vertex *v)
     return code;
 }
 
-void fxp_entry_from_clip(const fx_pipeline *p, const fx_clip_vertex *v, fx_pipeline_vertex *e)
+void fx__pipe_entry_from_clip(const fx_pipeline *p, const fx_clip_vertex *v, fx_pipeline_vertex *e)
 {
     e->cx = v->x;
     e->cy = v->y;
     e->cz = v->z;
-    e->outcode = fxp_outcode(p, v);
+    e->outcode = fx__pipe_outcode(p, v);
     if (!(e->outcode & FX_CLIP_MASK)) {
-        fxp_project(p, v, &e->out, NULL, NULL);
+        fx__pipe_project(p, v, &e->out, NULL, NULL);
     } else {
         e->out.x = 0;
         e->out.y = 0;
@@ -234,7 +234,7 @@ int fx_pipeline_clip_polygon(const fx_pipeline *p, const fx_clip_vertex v[3],
                              fx_clip_vertex out[FX_PIPELINE_MAX_POLY])
 {
     int8_t src[FX_PIPELINE_MAX_POLY];
-    uint32_t a = fxp_outcode(p, &v[0]), b = fxp_outcode(p, &v[1]), c = fxp_outcode(p, &v[2]);
+    uint32_t a = fx__pipe_outcode(p, &v[0]), b = fx__pipe_outcode(p, &v[1]), c = fx__pipe_outcode(p, &v[2]);
     if (a & b & c)
         return 0;
     return clip_triangle(p, v, (a | b | c) & FX_CLIP_MASK, out, src);
@@ -246,7 +246,7 @@ static int shade_flat(const fx_pipeline *p)
     return p->ctx->state.shade == FX_SHADE_FLAT;
 }
 
-void fxp_triangle(fx_pipeline *p, const fx_pipeline_vertex *a, const fx_pipeline_vertex *b,
+void fx__pipe_triangle(fx_pipeline *p, const fx_pipeline_vertex *a, const fx_pipeline_vertex *b,
                   const fx_pipeline_vertex *c)
 {
     fx_clip_vertex v[3], poly[FX_PIPELINE_MAX_POLY];
@@ -269,7 +269,7 @@ void fxp_triangle(fx_pipeline *p, const fx_pipeline_vertex *a, const fx_pipeline
     if (n == 0)
         return;
     for (i = 0; i < n; i++) {
-        fxp_project(p, &poly[i], &rv[i], NULL, NULL);
+        fx__pipe_project(p, &poly[i], &rv[i], NULL, NULL);
         if (src[i] == 2)
             k = i;                                /* the provoking vertex survived */
     }
@@ -293,7 +293,7 @@ void fxp_triangle(fx_pipeline *p, const fx_pipeline_vertex *a, const fx_pipeline
     }
 }
 
-void fxp_line(fx_pipeline *p, const fx_pipeline_vertex *a, const fx_pipeline_vertex *b)
+void fx__pipe_line(fx_pipeline *p, const fx_pipeline_vertex *a, const fx_pipeline_vertex *b)
 {
     fx_clip_vertex v0, v1, c0, c1;
     fx_raster_vertex r0, r1;
@@ -335,12 +335,12 @@ void fxp_line(fx_pipeline *p, const fx_pipeline_vertex *a, const fx_pipeline_ver
         onto_plane(p, plane0, &c0);
     if (plane1 >= 0)
         onto_plane(p, plane1, &c1);
-    fxp_project(p, &c0, &r0, NULL, NULL);
-    fxp_project(p, &c1, &r1, NULL, NULL);
+    fx__pipe_project(p, &c0, &r0, NULL, NULL);
+    fx__pipe_project(p, &c1, &r1, NULL, NULL);
     fx_raster_line(p->ctx, &r0, &r1);
 }
 
-void fxp_point(fx_pipeline *p, const fx_pipeline_vertex *a, int size)
+void fx__pipe_point(fx_pipeline *p, const fx_pipeline_vertex *a, int size)
 {
     if (a->outcode & FX_POINT_REJECT)
         return;
@@ -352,10 +352,10 @@ void fx_draw_clip_triangle(fx_pipeline *p, const fx_clip_vertex v[3])
     fx_pipeline_vertex e[3];
     if (!p || !v)
         return;
-    fxp_entry_from_clip(p, &v[0], &e[0]);
-    fxp_entry_from_clip(p, &v[1], &e[1]);
-    fxp_entry_from_clip(p, &v[2], &e[2]);
-    fxp_triangle(p, &e[0], &e[1], &e[2]);
+    fx__pipe_entry_from_clip(p, &v[0], &e[0]);
+    fx__pipe_entry_from_clip(p, &v[1], &e[1]);
+    fx__pipe_entry_from_clip(p, &v[2], &e[2]);
+    fx__pipe_triangle(p, &e[0], &e[1], &e[2]);
 }
 
 void fx_draw_clip_line(fx_pipeline *p, const fx_clip_vertex v[2])
@@ -363,9 +363,9 @@ void fx_draw_clip_line(fx_pipeline *p, const fx_clip_vertex v[2])
     fx_pipeline_vertex e[2];
     if (!p || !v)
         return;
-    fxp_entry_from_clip(p, &v[0], &e[0]);
-    fxp_entry_from_clip(p, &v[1], &e[1]);
-    fxp_line(p, &e[0], &e[1]);
+    fx__pipe_entry_from_clip(p, &v[0], &e[0]);
+    fx__pipe_entry_from_clip(p, &v[1], &e[1]);
+    fx__pipe_line(p, &e[0], &e[1]);
 }
 
 void fx_draw_clip_point(fx_pipeline *p, const fx_clip_vertex *v, int size)
@@ -373,6 +373,6 @@ void fx_draw_clip_point(fx_pipeline *p, const fx_clip_vertex *v, int size)
     fx_pipeline_vertex e;
     if (!p || !v)
         return;
-    fxp_entry_from_clip(p, v, &e);
-    fxp_point(p, &e, size);
+    fx__pipe_entry_from_clip(p, v, &e);
+    fx__pipe_point(p, &e, size);
 }

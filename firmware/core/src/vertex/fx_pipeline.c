@@ -4,7 +4,8 @@
  */
 #include <string.h>
 
-#include "fx_pipeline_internal.h"
+#include "math/fx_arith.h"
+#include "vertex/fx_pipeline_internal.h"
 
 static void mat_identity(fx_mat4 *m)
 {
@@ -13,18 +14,73 @@ static void mat_identity(fx_mat4 *m)
         m->m[i] = (i % 5 == 0) ? FX_ONE : 0;
 }
 
-/* |v| < 2^30 (16384.0). */
-static int small(fx32 v)
+static uint32_t abs32(fx32 v)
 {
-    return v > -(1 << 30) && v < (1 << 30);
+    return v < 0 ? 0u - (uint32_t)v : (uint32_t)v;
 }
 
+#if !FX_MUL_HALVES
+/* int64 values kept in two words of the pipeline (4-byte aligned: LDRD on ARMv7-M). */
+static void put64(int32_t *w, int64_t v)
+{
+    memcpy(w, &v, sizeof v);
+}
+
+static int64_t get64(const int32_t *w)
+{
+    int64_t v;
+    memcpy(&v, w, sizeof v);
+    return v;
+}
+#endif
+
+/* The fast transform's data for the current MVP (see transform_fast). */
 static void mvp_changed(fx_pipeline *p)
 {
-    int i;
-    p->mvp_small = 1;
-    for (i = 0; i < 16; i++)
-        p->mvp_small &= small(p->mvp.m[i]);
+    const fx32 *m = p->mvp.m;
+    int r;
+#if FX_MUL_HALVES
+    /* Per row: the coarse elements m >> a, |m >> a| <= 2^12, and the translation's low
+     * word t 2^16 + 2^15. Coordinates are taken while |x >> b| <= 2^12 (b = 16 - a),
+     * translations while below 2^30. */
+    uint32_t mmax = 0, tmax = 0;
+    int j, mu, a;
+    for (r = 0; r < 4; r++) {
+        for (j = 0; j < 3; j++)
+            if (abs32(m[4 * j + r]) > mmax)
+                mmax = abs32(m[4 * j + r]);
+        if (abs32(m[12 + r]) > tmax)
+            tmax = abs32(m[12 + r]);
+    }
+    mu = mmax ? 32 - fx__clz32(mmax) : 0;  /* |m| < 2^mu */
+    a = mu > 12 ? mu - 12 : 0;
+    p->xf_shift = -1;
+    p->xf_bound = 0;
+    if (a > 16 || tmax >= (1u << 30))
+        return;
+    p->xf_shift = 16 - a;
+    for (r = 0; r < 4; r++) {
+        for (j = 0; j < 3; j++)
+            p->xf[4 * r + j] = m[4 * j + r] >> a;
+        p->xf[4 * r + 3] = (int32_t)(((uint32_t)m[12 + r] << 16) + 0x8000u);
+    }
+#else
+    /* Per row the translation t 2^16 + 2^15 (int64). Coordinates are taken while
+     * |x| <= 2^e (e <= 30) with every row's sum inside (-2^47, 2^47): no overflow, no
+     * saturation. */
+    int e = 30;
+    for (r = 0; r < 4; r++) {
+        const uint64_t sum = (uint64_t)abs32(m[r]) + abs32(m[4 + r]) + abs32(m[8 + r]);
+        const uint64_t room = ((uint64_t)1 << 47) - 1 - 0x8000 - (uint64_t)abs32(m[12 + r]) * 65536;
+        put64(&p->xf[2 * r], (int64_t)m[12 + r] * 65536 + 0x8000);
+        while (e >= 0 && sum > (room >> e))   /* sum 2^e <= room */
+            e--;
+    }
+    /* the test of transform_fast: ((c + xf_bound) >> xf_shift) == 0 for each c; with no
+     * room (e < 0) only (0, 0, 0) passes, whose sum t 2^16 + 2^15 always fits */
+    p->xf_bound = e >= 0 ? (int32_t)((uint32_t)1 << e) : 0;
+    p->xf_shift = e >= 0 ? e + 1 : 0;
+#endif
 }
 
 /* k = (guard - |centre|) / (size / 2) in Q16.16: the NDC value that reaches the guard
@@ -64,6 +120,23 @@ static fx_status update_viewport(fx_pipeline *p, const fx_viewport *vp)
     p->guard_ky = ky;
     p->center_x = (2 * vp->x + vp->width) * 2048;    /* |.| < 2^14 * 2048: fits */
     p->center_y = (2 * vp->y + vp->height) * 2048;
+    p->proj_fast = kx >= FX_ONE && ky >= FX_ONE;
+    {
+        /* snapped = (fine + 128) >> 8 with fine = centre + floor((ndc k + 2^18) / 2^19):
+         * floor((ndc k + (8 (centre + 128) + 4) 2^16) / 2^27) */
+        const int32_t cx = 8 * (p->center_x + 128) + 4, cy = 8 * (p->center_y + 128) + 4;
+#if FX_MUL_HALVES
+        p->proj_k[0] = vp->width;
+        p->proj_k[1] = -vp->height;
+        p->proj_c[0] = cx;
+        p->proj_c[1] = cy;
+#else
+        p->proj_k[0] = vp->width * 32;  /* the same / 2^32 */
+        p->proj_k[1] = -vp->height * 32;
+        put64(&p->proj_c[0], (int64_t)cx * ((int64_t)1 << 21));
+        put64(&p->proj_c[2], (int64_t)cy * ((int64_t)1 << 21));
+#endif
+    }
     return FX_OK;
 }
 
@@ -81,6 +154,7 @@ fx_status fx_pipeline_init(fx_pipeline *p, fx_context *ctx,
     p->frame_h = ctx->height;
     p->depth_near = 0;
     p->depth_far = (int64_t)65535 * 65536;
+    p->depth_default = 1;
     p->color[0] = p->color[1] = p->color[2] = p->color[3] = 255;
     p->cache = scratch;
     p->cache_slots = scratch ? scratch_slots : 0;
@@ -131,6 +205,7 @@ fx_status fx_pipeline_set_depth_range(fx_pipeline *p, fx32 near_q16, fx32 far_q1
     /* Q16.16 depth units: value * 65535 (FX_ONE -> 65535 << 16). */
     p->depth_near = (int64_t)near_q16 * 65535;
     p->depth_far = (int64_t)far_q16 * 65535;
+    p->depth_default = p->depth_near == 0 && p->depth_far == (int64_t)65535 * 65536;
     return FX_OK;
 }
 
@@ -143,6 +218,8 @@ void fx_pipeline_set_color(fx_pipeline *p, uint8_t r, uint8_t g, uint8_t b, uint
     p->color[2] = b;
     p->color[3] = a;
 }
+
+/* ---- The transform: clip = MVP (x, y, z, 1), each row's exact sum rounded once. ---- */
 
 /* Sum of four Q16.16 x Q16.16 products, rounded once to Q16.16 and saturated. Each
  * product is split so the int64 sum cannot overflow, whatever the inputs. */
@@ -157,65 +234,236 @@ static fx32 dot4(fx32 m0, fx32 x, fx32 m1, fx32 y, fx32 m2, fx32 z, fx32 m3)
     return (fx32)s;
 }
 
-/* The same sum when every operand is below 2^30: each product < 2^60, so the plain
- * int64 sum (< 2^62 with the rounding term) cannot overflow. */
-static fx32 dot4_small(fx32 m0, fx32 x, fx32 m1, fx32 y, fx32 m2, fx32 z, fx32 m3)
-{
-    int64_t s = (fx_mul64(m0, x) + fx_mul64(m1, y) + fx_mul64(m2, z) + (int64_t)m3 * 65536 + 0x8000) >> 16;
-    if (s > INT32_MAX) return INT32_MAX;
-    if (s < INT32_MIN) return INT32_MIN;
-    return (fx32)s;
-}
-
-/* Vertex i of va in clip space: MVP * (x, y, z, 1), colour, uv. */
-static void transform_clip(const fx_pipeline *p, const fx_vertex_arrays *va, uint32_t i,
-                           fx_clip_vertex *c)
+static FXP_NOINLINE void transform_general(const fx_pipeline *p, const fx32 *pos, fx32 c[4])
 {
     const fx32 *m = p->mvp.m;
-    const fx32 *pos = va->position + 3 * (size_t)i;
-    const uint8_t *col = va->color ? va->color + 4 * (size_t)i : p->color;
-    fx32 out[4];
     int r;
-    /* A loop over the rows: compact at -Os, unrolled at -O2. */
-    if (p->mvp_small && small(pos[0]) && small(pos[1]) && small(pos[2])) {
-        for (r = 0; r < 4; r++)
-            out[r] = dot4_small(m[r], pos[0], m[4 + r], pos[1], m[8 + r], pos[2], m[12 + r]);
-    } else {
-        for (r = 0; r < 4; r++)
-            out[r] = dot4(m[r], pos[0], m[4 + r], pos[1], m[8 + r], pos[2], m[12 + r]);
-    }
-    c->x = out[0];
-    c->y = out[1];
-    c->z = out[2];
-    c->w = out[3];
-    c->r = col[0];
-    c->g = col[1];
-    c->b = col[2];
-    c->a = col[3];
-    c->u = va->uv ? va->uv[2 * (size_t)i] : 0;
-    c->v = va->uv ? va->uv[2 * (size_t)i + 1] : 0;
+    for (r = 0; r < 4; r++)
+        c[r] = dot4(m[r], pos[0], m[4 + r], pos[1], m[8 + r], pos[2], m[12 + r]);
 }
 
-/* Kept out of line so the cache look-ups that call it inline into the assembly loops. */
-
-/* Transforms vertex i of va into cache entry e. */
-static FXP_NOINLINE void transform(const fx_pipeline *p, const fx_vertex_arrays *va, uint32_t i,
-                      fx_pipeline_vertex *e)
+/* The same bits for the coordinates mvp_changed() allows; 0 (c untouched) for others. */
+static FX_INLINE int transform_fast(const fx_pipeline *p, const fx32 *pos, fx32 c[4])
 {
-    fx_clip_vertex c;
-    transform_clip(p, va, i, &c);
-    fxp_entry_from_clip(p, &c, e);
+    const fx32 *m = p->mvp.m;
+    const fx32 x = pos[0], y = pos[1], z = pos[2];
+#if FX_MUL_HALVES
+    /* 32-bit multiplies only. The row's exact sum S = m0 x + m1 y + m2 z + t 2^16 + 2^15
+     * is known modulo 2^32 from the low words of the products (L), and to within 2^15
+     * from the coarse products (A: with a + b = 16 and |m >> a|, |x >> b| <= 2^12,
+     * |m x / 2^16 - (m >> a)(x >> b)| < 2^13 + 1 per term), so floor(S / 2^16) is A plus
+     * the signed 16-bit difference of L >> 16 and A. |A| < 2^30 + 3 2^24: no saturation.
+     * Two passes (L, then A), so that Thumb-1's eight low registers hold each. */
+    const int32_t *k = p->xf;
+    const int b = p->xf_shift;
+    int32_t xh, yh, zh, A;
+    uint32_t L0, L1, L2, L3;
+    if (b < 0)
+        return 0;
+    xh = x >> b;
+    yh = y >> b;
+    zh = z >> b;
+    /* each of x >> (b + 12) .. in {-1, 0} */
+    if ((uint32_t)(((xh >> 12) + 1) | ((yh >> 12) + 1) | ((zh >> 12) + 1)) > 1u)
+        return 0;
+    L0 = (uint32_t)m[0] * (uint32_t)x + (uint32_t)m[4] * (uint32_t)y + (uint32_t)m[8] * (uint32_t)z + (uint32_t)k[3];
+    L1 = (uint32_t)m[1] * (uint32_t)x + (uint32_t)m[5] * (uint32_t)y + (uint32_t)m[9] * (uint32_t)z + (uint32_t)k[7];
+    L2 = (uint32_t)m[2] * (uint32_t)x + (uint32_t)m[6] * (uint32_t)y + (uint32_t)m[10] * (uint32_t)z + (uint32_t)k[11];
+    L3 = (uint32_t)m[3] * (uint32_t)x + (uint32_t)m[7] * (uint32_t)y + (uint32_t)m[11] * (uint32_t)z + (uint32_t)k[15];
+    A = k[0] * xh + k[1] * yh + k[2] * zh + m[12];
+    c[0] = A + ((int32_t)(((L0 >> 16) - (uint32_t)A) << 16) >> 16);
+    A = k[4] * xh + k[5] * yh + k[6] * zh + m[13];
+    c[1] = A + ((int32_t)(((L1 >> 16) - (uint32_t)A) << 16) >> 16);
+    A = k[8] * xh + k[9] * yh + k[10] * zh + m[14];
+    c[2] = A + ((int32_t)(((L2 >> 16) - (uint32_t)A) << 16) >> 16);
+    A = k[12] * xh + k[13] * yh + k[14] * zh + m[15];
+    c[3] = A + ((int32_t)(((L3 >> 16) - (uint32_t)A) << 16) >> 16);
+    return 1;
+#else
+    /* The int64 sums, which the bound keeps inside (-2^47, 2^47). */
+    /* -2^e <= x, y, z < 2^e: (c + 2^e) < 2^(e+1) unsigned, xf_bound = 2^e */
+    const uint32_t bias = (uint32_t)p->xf_bound;
+    if ((((uint32_t)x + bias) | ((uint32_t)y + bias) | ((uint32_t)z + bias)) >> p->xf_shift)
+        return 0;
+    c[0] = (fx32)((get64(&p->xf[0]) + (int64_t)m[0] * x + (int64_t)m[4] * y + (int64_t)m[8] * z) >> 16);
+    c[1] = (fx32)((get64(&p->xf[2]) + (int64_t)m[1] * x + (int64_t)m[5] * y + (int64_t)m[9] * z) >> 16);
+    c[2] = (fx32)((get64(&p->xf[4]) + (int64_t)m[2] * x + (int64_t)m[6] * y + (int64_t)m[10] * z) >> 16);
+    c[3] = (fx32)((get64(&p->xf[6]) + (int64_t)m[3] * x + (int64_t)m[7] * y + (int64_t)m[11] * z) >> 16);
+    return 1;
+#endif
+}
+
+/* ---- The fast projection: fx__pipe_project's bits for a vertex inside the view volume
+ * (w in [16, 2^29), |x|, |y|, |z| <= w) when the guard band holds the view volume: then
+ * s >= 0, every ndc is within +-2^30 and no clamp applies, so 32-bit words suffice. ---- */
+
+/* floor(a b / 2^32) for b >= 2^31. */
+static FX_INLINE int32_t mulhi_top(int32_t a, uint32_t b)
+{
+#if FX_MUL_HALVES
+    return fx__mulhi_su(a, b);
+#else
+    return (int32_t)(((int64_t)a * (int32_t)b) >> 32) + a;   /* b - 2^32 signed */
+#endif
+}
+
+/* The snapped coordinate floor((n k + c 2^16) / 2^27), |n| <= 2^30, |k| <= 4096
+ * (update_viewport: proj_k, proj_c). */
+static FX_INLINE int32_t snap_fast(int32_t n, const fx_pipeline *p, int axis)
+{
+#if FX_MUL_HALVES
+    const int32_t k = p->proj_k[axis];
+    return ((n >> 16) * k + (((int32_t)((uint32_t)n & 0xFFFFu) * k) >> 16) + p->proj_c[axis]) >> 11;
+#else
+    return (int32_t)((get64(&p->proj_c[2 * axis]) + (int64_t)n * p->proj_k[axis]) >> 32);
+#endif
+}
+
+static FX_INLINE int inside_view(fx32 x, fx32 y, fx32 z, fx32 w)
+{
+    /* -w <= c <= w as (c + w) <= 2w unsigned (w >= 0) */
+    const uint32_t uw = (uint32_t)w, w2 = uw << 1;
+    return uw - (uint32_t)FX_PIPELINE_W_MIN < (1u << 29) - (uint32_t)FX_PIPELINE_W_MIN &&
+           (uint32_t)x + uw <= w2 && (uint32_t)y + uw <= w2 && (uint32_t)z + uw <= w2;
+}
+
+static FX_INLINE void project_fast(const fx_pipeline *p, fx32 x, fx32 y, fx32 z, fx32 w,
+                                   fx_raster_vertex *out)
+{
+    int s;
+    const uint32_t r8 = fx__recip29((uint32_t)w, &s) << 3;  /* s >= 0 here */
+    const int sh = s + 2;   /* c y / 2^(27 - s) = (c 2^(s + 2)) (8 y) / 2^32, |c 2^(s+2)| <= 2^31 */
+    int32_t nx = (int32_t)((uint32_t)x << sh), ny = (int32_t)((uint32_t)y << sh),
+            nz = (int32_t)((uint32_t)z << sh);
+    uint32_t t;
+    if (r8) {               /* else 8 y = 2^32 (w a power of two): ndc = c 2^(s + 2) */
+        nx = mulhi_top(nx, r8);
+        ny = mulhi_top(ny, r8);
+        nz = mulhi_top(nz, r8);
+    }
+    out->x = snap_fast(nx, p, 0);
+    out->y = snap_fast(ny, p, 1);
+    t = (uint32_t)nz + (1u << 30);           /* 0 .. 2^31 */
+    /* range [0, 1]: t (2^32 - 2^16) / 2^31 rounded = 2t + floor((2^14 - t) / 2^15) */
+    out->z = p->depth_default ? (t << 1) + (uint32_t)((int32_t)(16384u - t) >> 15)
+                              : fx__pipe_depth(p, t);
+}
+
+static void transform_pos(const fx_pipeline *p, const fx32 *pos, fx32 c[4])
+{
+    if (!transform_fast(p, pos, c))
+        transform_general(p, pos, c);
+}
+
+/* Vertices outside the view volume: outcode, and the general projection if unclipped. */
+static FXP_NOINLINE void entry_general(const fx_pipeline *p, fx_pipeline_vertex *e)
+{
+    fx_clip_vertex v;
+    v.x = e->cx;
+    v.y = e->cy;
+    v.z = e->cz;
+    v.w = e->out.w;
+    v.r = e->out.r;
+    v.g = e->out.g;
+    v.b = e->out.b;
+    v.a = e->out.a;
+    v.u = e->out.u;
+    v.v = e->out.v;
+    fx__pipe_entry_from_clip(p, &v, e);
+}
+
+/* The cache tag, colour and uv of vertex i. */
+static FX_INLINE void attributes(const fx_pipeline *p, const fx_vertex_arrays *va, uint32_t i,
+                                 fx_pipeline_vertex *e)
+{
+    const uint8_t *col = va->color ? va->color + 4 * (size_t)i : p->color;
     e->tag = FXP_TAG(p, i);
+#if FX_ARCH_ARMV6M   /* no unaligned loads: bytes (memcpy would be a call) */
+    e->out.r = col[0];
+    e->out.g = col[1];
+    e->out.b = col[2];
+    e->out.a = col[3];
+#else
+    memcpy(&e->out.r, col, 4);   /* r, g, b, a */
+#endif
+    if (va->uv) {
+        e->out.u = va->uv[2 * (size_t)i];
+        e->out.v = va->uv[2 * (size_t)i + 1];
+    } else {
+        e->out.u = 0;
+        e->out.v = 0;
+    }
+}
+
+/* Vertex i the general way: a coordinate or the MVP out of the fast transform's range. */
+static FXP_NOINLINE void transform_slow(const fx_pipeline *p, const fx_vertex_arrays *va,
+                                        uint32_t i, fx_pipeline_vertex *e)
+{
+    fx32 c[4];
+    transform_general(p, va->position + 3 * (size_t)i, c);
+    e->cx = c[0];
+    e->cy = c[1];
+    e->cz = c[2];
+    e->out.w = c[3];
+    attributes(p, va, i, e);
+    entry_general(p, e);
+}
+
+/* Transforms vertex i of va into cache entry e: clip coordinates, attributes, outcode and
+ * projection. Kept out of line so the cache look-ups that call it inline into the loops. */
+static FXP_NOINLINE void transform(const fx_pipeline *p, const fx_vertex_arrays *va, uint32_t i,
+                                   fx_pipeline_vertex *e)
+{
+    fx32 c[4];
+    if (!transform_fast(p, va->position + 3 * (size_t)i, c)) {
+        transform_slow(p, va, i, e);
+        return;
+    }
+    e->cx = c[0];
+    e->cy = c[1];
+    e->cz = c[2];
+    e->out.w = c[3];
+    attributes(p, va, i, e);
+    if (p->proj_fast && inside_view(c[0], c[1], c[2], c[3])) {
+        e->outcode = 0;
+        project_fast(p, c[0], c[1], c[2], c[3], &e->out);
+    } else {
+        entry_general(p, e);
+    }
 }
 
 fx_status fx_pipeline_transform_vertex(const fx_pipeline *p, const fx_vertex_arrays *va,
                                        uint32_t i, fx_clip_vertex *out)
 {
+    const uint8_t *col;
+    fx32 c[4];
     if (!p || !va || !va->position || !out)
         return FX_ERR_ARG;
     if (i >= va->count)
         return FX_ERR_RANGE;
-    transform_clip(p, va, i, out);
+    transform_pos(p, va->position + 3 * (size_t)i, c);
+    col = va->color ? va->color + 4 * (size_t)i : p->color;
+    out->x = c[0];
+    out->y = c[1];
+    out->z = c[2];
+    out->w = c[3];
+    out->r = col[0];
+    out->g = col[1];
+    out->b = col[2];
+    out->a = col[3];
+    out->u = va->uv ? va->uv[2 * (size_t)i] : 0;
+    out->v = va->uv ? va->uv[2 * (size_t)i + 1] : 0;
+    return FX_OK;
+}
+
+fx_status fx_pipeline_project(const fx_pipeline *p, const fx_clip_vertex *v,
+                              fx_raster_vertex *out, int32_t *fine_x, int32_t *fine_y)
+{
+    if (!p || !v || !out)
+        return FX_ERR_ARG;
+    if (fx__pipe_outcode(p, v) & FX_CLIP_MASK)
+        return FX_ERR_RANGE;
+    fx__pipe_project(p, v, out, fine_x, fine_y);
     return FX_OK;
 }
 
@@ -327,7 +575,7 @@ static void emit_triangle(fetcher *f, uint32_t ka, uint32_t kb, uint32_t kc)
     if (!((a->outcode | b->outcode | c->outcode) & (FX_CLIP_MASK | FX_VIEW_ALL)))
         fx_raster_triangle(f->p->ctx, &a->out, &b->out, &c->out);
     else
-        fxp_triangle(f->p, a, b, c);
+        fx__pipe_triangle(f->p, a, b, c);
 }
 
 static void emit_line(fetcher *f, uint32_t ka, uint32_t kb)
@@ -335,7 +583,7 @@ static void emit_line(fetcher *f, uint32_t ka, uint32_t kb)
     const fx_pipeline_vertex *a = fetch(f, ka, 0);
     const fx_pipeline_vertex *b = fetch(f, kb, 1);
     a = refetch(f, a, ka, 0);
-    fxp_line(f->p, a, b);
+    fx__pipe_line(f->p, a, b);
 }
 
 /* The hot loop of an indexed list whose mesh fits the cache: everything in registers. */
@@ -358,7 +606,7 @@ static void draw_indexed_direct(fx_pipeline *p, const fx_vertex_arrays *va,
         if (!((a->outcode | b->outcode | c->outcode) & (FX_CLIP_MASK | FX_VIEW_ALL)))
             fx_raster_triangle(ctx, &a->out, &b->out, &c->out);
         else
-            fxp_triangle(p, a, b, c);
+            fx__pipe_triangle(p, a, b, c);
     }
 }
 
@@ -444,6 +692,6 @@ fx_status fx_draw_points(fx_pipeline *p, const fx_vertex_arrays *va,
     if (s != FX_OK)
         return s;
     for (k = 0; k < count; k++)
-        fxp_point(p, fetch(&f, k, 0), size);
+        fx__pipe_point(p, fetch(&f, k, 0), size);
     return FX_OK;
 }

@@ -1,6 +1,7 @@
 /*
- * fx_pipeline_internal.h — shared between fx_pipeline.c (assembly, cache), fx_clip.c
- * (outcodes, clipping, fanning) and fx_project.c (divide, viewport, snapping).
+ * fx_pipeline_internal.h — shared between fx_pipeline.c (state, transform, cache, assembly),
+ * fx_clip.c (outcodes, clipping, fanning) and fx_project.c (divide, viewport, snapping).
+ * Calls go one way: fx_pipeline.c -> fx_clip.c -> fx_project.c.
  */
 #ifndef FIXEL_FX_PIPELINE_INTERNAL_H
 #define FIXEL_FX_PIPELINE_INTERNAL_H
@@ -36,18 +37,23 @@
 #endif
 
 /* fx_clip.c */
-uint32_t fxp_outcode(const fx_pipeline *p, const fx_clip_vertex *v);
+uint32_t fx__pipe_outcode(const fx_pipeline *p, const fx_clip_vertex *v);
 /* Triangle / line / point whose vertices are cache entries (outcode and, for
  * unclipped vertices, the projected out filled in). */
-void fxp_triangle(fx_pipeline *p, const fx_pipeline_vertex *a, const fx_pipeline_vertex *b,
-                  const fx_pipeline_vertex *c);
-void fxp_line(fx_pipeline *p, const fx_pipeline_vertex *a, const fx_pipeline_vertex *b);
-void fxp_point(fx_pipeline *p, const fx_pipeline_vertex *a, int size);
+void fx__pipe_triangle(fx_pipeline *p, const fx_pipeline_vertex *a, const fx_pipeline_vertex *b,
+                       const fx_pipeline_vertex *c);
+void fx__pipe_line(fx_pipeline *p, const fx_pipeline_vertex *a, const fx_pipeline_vertex *b);
+void fx__pipe_point(fx_pipeline *p, const fx_pipeline_vertex *a, int size);
 /* Fills e from a clip-space vertex: outcode, and the projection when it needs no clipping. */
-void fxp_entry_from_clip(const fx_pipeline *p, const fx_clip_vertex *v, fx_pipeline_vertex *e);
+void fx__pipe_entry_from_clip(const fx_pipeline *p, const fx_clip_vertex *v, fx_pipeline_vertex *e);
 
-/* fx_project.c: v must have w >= FX_PIPELINE_W_MIN; x, y inside the guard band. */
-void fxp_project(const fx_pipeline *p, const fx_clip_vertex *v, fx_raster_vertex *out,
-                 int32_t *fine_x, int32_t *fine_y);
+/* fx_project.c: the projection of fx_pipeline.h, any vertex that needs no clipping (w is
+ * raised to FX_PIPELINE_W_MIN, x and y are taken up to the guard band). fx_pipeline.c has
+ * a fast form of it for vertices inside the view volume; both give the same bits. */
+void fx__pipe_project(const fx_pipeline *p, const fx_clip_vertex *v, fx_raster_vertex *out,
+                      int32_t *fine_x, int32_t *fine_y);
+/* The depth of t = ndc_z * 2^30 + 2^30 (0 .. 2^31): near + round(t (far - near) / 2^31),
+ * clamped to 0 .. 65535 << 16. */
+uint32_t fx__pipe_depth(const fx_pipeline *p, uint32_t t);
 
 #endif

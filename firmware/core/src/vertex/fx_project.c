@@ -1,12 +1,20 @@
 /*
- * fx_project.c — perspective divide, viewport transform, snapping, depth mapping.
+ * fx_project.c — perspective divide, viewport transform, snapping, depth mapping: the
+ * general form, for every vertex that needs no clipping (fx_pipeline.c projects the
+ * vertices inside the view volume with a fast form of the same definition).
  *
- * One exact reciprocal of w per vertex (fx__recip_norm: the same bits on every core, no
- * divide on cores without one), then products: x/w is formed from the clip x and 1/w in
- * 64 bits, never from a rounded NDC value of low precision, so the result is within
- * 1/4096 px of the exact projection of the Q16.16 clip coordinates (see fx_pipeline.h for
- * the end-to-end bound). The 64-bit products and shifts are composed of 32-bit ones on
- * ARMv6-M (math/fx_arith.h).
+ * The definition (fx_pipeline.h), every step exact, so every core gives the same bits:
+ *   1 / w ~ y 2^(s - 57):  s = clz(w) - 3, y = floor(2^(57 - s) / w)
+ *                          (fx__recip29 of math/fx_arith.h; y in [2^28, 2^29]);
+ *   ndc_c = floor(c y / 2^(27 - s))           for c = x, y, z: c / w with 30 fraction bits
+ *                                             (relative error < 2^-28 of c / w);
+ *   fine_x = centre_x + floor((ndc_x W + 2^18) / 2^19), fine_y = centre_y + floor((-ndc_y H
+ *                                             + 2^18) / 2^19)
+ *                                             (1/4096 px, W x H the viewport; clamped to the
+ *                                             guard band), snapped = (fine + 128) >> 8;
+ *   t = clamp(ndc_z, -2^30, 2^30) + 2^30, depth = near + floor((t (far - near) + 2^30) / 2^31)
+ *                                             (Q16.16 depth units, clamped to 0 .. 65535 << 16).
+ * The 64-bit products and shifts are composed of 32-bit ones on ARMv6-M (math/fx_arith.h).
  */
 #include "math/fx_arith.h"
 #include "vertex/fx_pipeline_internal.h"
@@ -18,68 +26,45 @@ static int64_t clamp64(int64_t v, int64_t lo, int64_t hi)
     return v < lo ? lo : (v > hi ? hi : v);
 }
 
-/* v / w with `frac` fraction bits, rounded: v rn 2^(s - 63 + frac) for 1/w = rn 2^(s - 63). */
-static int64_t over_w(int32_t v, uint32_t rn, int s, int frac)
+/* floor((n k + 2^18) / 2^19) for |n| <= 2^46, |k| <= 4096: the viewport scale of ndc. */
+static int64_t scale19(int64_t n, int32_t k)
 {
-    const uint64_t m = fx__umul(v < 0 ? 0u - (uint32_t)v : (uint32_t)v, rn);
-    const int64_t q = fx__round_shift64((int64_t)(m >> 1), 62 - s - frac);
-    return v < 0 ? -q : q;
+    const int32_t hi = (int32_t)fx__sar64(n, 16);              /* |hi| <= 2^30 */
+    const int32_t lo = (int32_t)((uint32_t)n & 0xFFFFu);
+    return fx__sar64(fx__smul(hi, k) + ((lo * k + (1 << 18)) >> 16), 3); /* |lo k| < 2^28 */
 }
 
-/* ndc * k / 2^24 rounded (ndc with 24 fraction bits, |ndc| < 2^38; k <= 2^23): one
- * 32 x 32 product for ndc within int32 (every vertex near the viewport), else two. */
-static int64_t scale24(int64_t ndc, int32_t k)
+uint32_t fx__pipe_depth(const fx_pipeline *p, uint32_t t)
 {
-    if (ndc >= INT32_MIN && ndc <= INT32_MAX)
-        return fx__round_shift64(fx__smul((int32_t)ndc, k), 24);
-    {
-        const int32_t hi = (int32_t)fx__sar64(ndc, 24);       /* |hi| < 2^14 */
-        const int32_t lo = (int32_t)(ndc - (int64_t)hi * (1 << 24)); /* 0 .. 2^24 - 1 */
-        return (int64_t)hi * k + fx__round_shift64(fx__smul(lo, k), 24);
-    }
+    /* |far - near| < 2^32 (far < near reverses the range), t <= 2^31: the product < 2^63 */
+    const int64_t range = p->depth_far - p->depth_near;
+    const int64_t m = (int64_t)fx__umul(t, (uint32_t)(range < 0 ? -range : range));
+    const int64_t d = p->depth_near + fx__round_shift64(range < 0 ? -m : m, 31);
+    return (uint32_t)clamp64(d, 0, (int64_t)65535 * 65536);
 }
 
-void fxp_project(const fx_pipeline *p, const fx_clip_vertex *v, fx_raster_vertex *out,
-                 int32_t *fine_x, int32_t *fine_y)
+void fx__pipe_project(const fx_pipeline *p, const fx_clip_vertex *v, fx_raster_vertex *out,
+                      int32_t *fine_x, int32_t *fine_y)
 {
     const fx32 w = v->w < FX_PIPELINE_W_MIN ? FX_PIPELINE_W_MIN : v->w;
+    const int64_t lim = (int64_t)1 << 46;  /* far beyond the guard band: only a bad input */
     int s;
-    const uint32_t rn = fx__recip_norm((uint32_t)w, &s);
-    /* x/w, y/w with 24 fraction bits; z/w with 28 (|z/w| <= 1 after clipping). */
-    const int64_t ndc_x = over_w(v->x, rn, s, 24);
-    const int64_t ndc_y = over_w(v->y, rn, s, 24);
-    int64_t ndc_z = over_w(v->z, rn, s, 28);
-    /* Pixels * 4096: offset = ndc * size/2 * 4096 = ndc * size * 2048. */
-    const int64_t fx64 = p->center_x + scale24(ndc_x, p->viewport.width * 2048);
-    const int64_t fy64 = p->center_y - scale24(ndc_y, p->viewport.height * 2048);
-    int32_t fx, fy;
-    int64_t d;
-
+    const int32_t y = (int32_t)fx__recip29((uint32_t)w, &s);
+    const int sh = 27 - s;                  /* 3 .. 29 */
+    const int64_t ndc_x = clamp64(fx__sar64(fx__smul(v->x, y), sh), -lim, lim);
+    const int64_t ndc_y = clamp64(fx__sar64(fx__smul(v->y, y), sh), -lim, lim);
+    const int64_t ndc_z = clamp64(fx__sar64(fx__smul(v->z, y), sh), -((int64_t)1 << 30),
+                                  (int64_t)1 << 30);
     /* Cut points carry rounding that 1/w magnifies when w is tiny; never hand the
      * rasteriser a coordinate outside its guard band (that would drop the primitive). */
-    fx = (int32_t)clamp64(fx64, -GUARD_FINE, GUARD_FINE);
-    fy = (int32_t)clamp64(fy64, -GUARD_FINE, GUARD_FINE);
-
-    if (ndc_z < -((int64_t)1 << 28))
-        ndc_z = -((int64_t)1 << 28);
-    if (ndc_z > ((int64_t)1 << 28))
-        ndc_z = (int64_t)1 << 28;
-    /* depth = near + (ndc_z + 1) / 2 * (far - near), in Q16.16 depth units; |far - near| <
-     * 2^32 (far < near reverses the range) */
-    {
-        const int64_t range = p->depth_far - p->depth_near;
-        const int64_t t = (int64_t)fx__umul((uint32_t)(ndc_z + ((int64_t)1 << 28)),
-                                            (uint32_t)(range < 0 ? -range : range));
-        d = p->depth_near + fx__round_shift64(range < 0 ? -t : t, 29);
-    }
-    if (d < 0)
-        d = 0;
-    if (d > (int64_t)65535 * 65536)
-        d = (int64_t)65535 * 65536;
+    const int32_t fx = (int32_t)clamp64(p->center_x + scale19(ndc_x, p->viewport.width),
+                                        -GUARD_FINE, GUARD_FINE);
+    const int32_t fy = (int32_t)clamp64(p->center_y + scale19(ndc_y, -p->viewport.height),
+                                        -GUARD_FINE, GUARD_FINE);
 
     out->x = (fx + 128) >> 8;   /* 1/4096 px -> 1/16 px, to nearest (ties up) */
     out->y = (fy + 128) >> 8;
-    out->z = (uint32_t)d;
+    out->z = fx__pipe_depth(p, (uint32_t)(ndc_z + ((int64_t)1 << 30)));
     out->w = w;
     out->r = v->r;
     out->g = v->g;
@@ -91,15 +76,4 @@ void fxp_project(const fx_pipeline *p, const fx_clip_vertex *v, fx_raster_vertex
         *fine_x = fx;
     if (fine_y)
         *fine_y = fy;
-}
-
-fx_status fx_pipeline_project(const fx_pipeline *p, const fx_clip_vertex *v,
-                              fx_raster_vertex *out, int32_t *fine_x, int32_t *fine_y)
-{
-    if (!p || !v || !out)
-        return FX_ERR_ARG;
-    if (fxp_outcode(p, v) & FX_CLIP_MASK)
-        return FX_ERR_RANGE;
-    fxp_project(p, v, out, fine_x, fine_y);
-    return FX_OK;
 }
