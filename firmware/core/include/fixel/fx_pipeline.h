@@ -106,9 +106,10 @@ typedef struct fx_pipeline {
     fx_mat4 mvp;
     /* The fast transform and projection (fx_pipeline.c): what they need per vertex, first,
      * where ARMv6-M reaches it with one load. xf_shift < 0: the MVP has no fast transform. */
-    int32_t xf[16];                /* per row: coarse elements and rounding words, or the
-                                      translation * 2^16 + 2^15 (int64, two words) */
+    int32_t xf[20];                /* per row: coarse elements and rounding words, or the
+                                      elements and translation * 2^16 + 2^15 (int64) */
     int32_t xf_shift, xf_bound;    /* coordinate shift, or bound of |coordinate| */
+    uint32_t tag_base;             /* the draw call's cache tags: tag_gen << 17, + 1 */
     int32_t proj_k[2];             /* viewport scale of NDC x, y (W, -H; x 32 without halves) */
     int32_t proj_c[4];             /* the snapped position's offset: 8 (centre + 128) + 4, or
                                       that * 2^21 (int64, two words) per axis */

@@ -61,8 +61,8 @@ static void mvp_changed(fx_pipeline *p)
     p->xf_shift = 16 - a;
     for (r = 0; r < 4; r++) {
         for (j = 0; j < 3; j++)
-            p->xf[4 * r + j] = m[4 * j + r] >> a;
-        p->xf[4 * r + 3] = (int32_t)(((uint32_t)m[12 + r] << 16) + 0x8000u);
+            p->xf[3 * r + j] = m[4 * j + r] >> a;
+        p->xf[12 + r] = (int32_t)(((uint32_t)m[12 + r] << 16) + 0x8000u);
     }
 #else
     /* Per row the translation t 2^16 + 2^15 (int64). Coordinates are taken while
@@ -72,7 +72,10 @@ static void mvp_changed(fx_pipeline *p)
     for (r = 0; r < 4; r++) {
         const uint64_t sum = (uint64_t)abs32(m[r]) + abs32(m[4 + r]) + abs32(m[8 + r]);
         const uint64_t room = ((uint64_t)1 << 47) - 1 - 0x8000 - (uint64_t)abs32(m[12 + r]) * 65536;
-        put64(&p->xf[2 * r], (int64_t)m[12 + r] * 65536 + 0x8000);
+        p->xf[5 * r] = m[r];
+        p->xf[5 * r + 1] = m[4 + r];
+        p->xf[5 * r + 2] = m[8 + r];
+        put64(&p->xf[5 * r + 3], (int64_t)m[12 + r] * 65536 + 0x8000);
         while (e >= 0 && sum > (room >> e))   /* sum 2^e <= room */
             e--;
     }
@@ -266,17 +269,17 @@ static FX_INLINE int transform_fast(const fx_pipeline *p, const fx32 *pos, fx32 
     /* each of x >> (b + 12) .. in {-1, 0} */
     if ((uint32_t)(((xh >> 12) + 1) | ((yh >> 12) + 1) | ((zh >> 12) + 1)) > 1u)
         return 0;
-    L0 = (uint32_t)m[0] * (uint32_t)x + (uint32_t)m[4] * (uint32_t)y + (uint32_t)m[8] * (uint32_t)z + (uint32_t)k[3];
-    L1 = (uint32_t)m[1] * (uint32_t)x + (uint32_t)m[5] * (uint32_t)y + (uint32_t)m[9] * (uint32_t)z + (uint32_t)k[7];
-    L2 = (uint32_t)m[2] * (uint32_t)x + (uint32_t)m[6] * (uint32_t)y + (uint32_t)m[10] * (uint32_t)z + (uint32_t)k[11];
+    L0 = (uint32_t)m[0] * (uint32_t)x + (uint32_t)m[4] * (uint32_t)y + (uint32_t)m[8] * (uint32_t)z + (uint32_t)k[12];
+    L1 = (uint32_t)m[1] * (uint32_t)x + (uint32_t)m[5] * (uint32_t)y + (uint32_t)m[9] * (uint32_t)z + (uint32_t)k[13];
+    L2 = (uint32_t)m[2] * (uint32_t)x + (uint32_t)m[6] * (uint32_t)y + (uint32_t)m[10] * (uint32_t)z + (uint32_t)k[14];
     L3 = (uint32_t)m[3] * (uint32_t)x + (uint32_t)m[7] * (uint32_t)y + (uint32_t)m[11] * (uint32_t)z + (uint32_t)k[15];
     A = k[0] * xh + k[1] * yh + k[2] * zh + m[12];
     c[0] = A + ((int32_t)(((L0 >> 16) - (uint32_t)A) << 16) >> 16);
-    A = k[4] * xh + k[5] * yh + k[6] * zh + m[13];
+    A = k[3] * xh + k[4] * yh + k[5] * zh + m[13];
     c[1] = A + ((int32_t)(((L1 >> 16) - (uint32_t)A) << 16) >> 16);
-    A = k[8] * xh + k[9] * yh + k[10] * zh + m[14];
+    A = k[6] * xh + k[7] * yh + k[8] * zh + m[14];
     c[2] = A + ((int32_t)(((L2 >> 16) - (uint32_t)A) << 16) >> 16);
-    A = k[12] * xh + k[13] * yh + k[14] * zh + m[15];
+    A = k[9] * xh + k[10] * yh + k[11] * zh + m[15];
     c[3] = A + ((int32_t)(((L3 >> 16) - (uint32_t)A) << 16) >> 16);
     return 1;
 #else
@@ -285,10 +288,14 @@ static FX_INLINE int transform_fast(const fx_pipeline *p, const fx32 *pos, fx32 
     const uint32_t bias = (uint32_t)p->xf_bound;
     if ((((uint32_t)x + bias) | ((uint32_t)y + bias) | ((uint32_t)z + bias)) >> p->xf_shift)
         return 0;
-    c[0] = (fx32)((get64(&p->xf[0]) + (int64_t)m[0] * x + (int64_t)m[4] * y + (int64_t)m[8] * z) >> 16);
-    c[1] = (fx32)((get64(&p->xf[2]) + (int64_t)m[1] * x + (int64_t)m[5] * y + (int64_t)m[9] * z) >> 16);
-    c[2] = (fx32)((get64(&p->xf[4]) + (int64_t)m[2] * x + (int64_t)m[6] * y + (int64_t)m[10] * z) >> 16);
-    c[3] = (fx32)((get64(&p->xf[6]) + (int64_t)m[3] * x + (int64_t)m[7] * y + (int64_t)m[11] * z) >> 16);
+    {
+        const int32_t *row = p->xf;   /* rows: m0, m1, m2, translation (int64) */
+        int r;
+        for (r = 0; r < 4; r++, row += 5)
+            c[r] = (fx32)((get64(row + 3) + (int64_t)row[0] * x + (int64_t)row[1] * y +
+                           (int64_t)row[2] * z) >> 16);
+    }
+    (void)m;
     return 1;
 #endif
 }
@@ -327,26 +334,19 @@ static FX_INLINE int inside_view(fx32 x, fx32 y, fx32 z, fx32 w)
            (uint32_t)x + uw <= w2 && (uint32_t)y + uw <= w2 && (uint32_t)z + uw <= w2;
 }
 
-static FX_INLINE void project_fast(const fx_pipeline *p, fx32 x, fx32 y, fx32 z, fx32 w,
-                                   fx_raster_vertex *out)
+/* The projection of e (clip coordinates stored) given 8 y = r8 < 2^32 and sh = s + 2:
+ * ndc = c y / 2^(27 - s) = (c 2^(s + 2)) (8 y) / 2^32 with |c 2^(s + 2)| <= 2^31. One
+ * coordinate at a time, so that few values are live (Thumb-1 has eight low registers). */
+static FX_INLINE void project_fast(const fx_pipeline *p, fx_pipeline_vertex *e, uint32_t r8,
+                                   int sh)
 {
-    int s;
-    const uint32_t r8 = fx__recip29((uint32_t)w, &s) << 3;  /* s >= 0 here */
-    const int sh = s + 2;   /* c y / 2^(27 - s) = (c 2^(s + 2)) (8 y) / 2^32, |c 2^(s+2)| <= 2^31 */
-    int32_t nx = (int32_t)((uint32_t)x << sh), ny = (int32_t)((uint32_t)y << sh),
-            nz = (int32_t)((uint32_t)z << sh);
     uint32_t t;
-    if (r8) {               /* else 8 y = 2^32 (w a power of two): ndc = c 2^(s + 2) */
-        nx = mulhi_top(nx, r8);
-        ny = mulhi_top(ny, r8);
-        nz = mulhi_top(nz, r8);
-    }
-    out->x = snap_fast(nx, p, 0);
-    out->y = snap_fast(ny, p, 1);
-    t = (uint32_t)nz + (1u << 30);           /* 0 .. 2^31 */
+    e->out.x = snap_fast(mulhi_top((int32_t)((uint32_t)e->cx << sh), r8), p, 0);
+    e->out.y = snap_fast(mulhi_top((int32_t)((uint32_t)e->cy << sh), r8), p, 1);
+    t = (uint32_t)mulhi_top((int32_t)((uint32_t)e->cz << sh), r8) + (1u << 30); /* 0 .. 2^31 */
     /* range [0, 1]: t (2^32 - 2^16) / 2^31 rounded = 2t + floor((2^14 - t) / 2^15) */
-    out->z = p->depth_default ? (t << 1) + (uint32_t)((int32_t)(16384u - t) >> 15)
-                              : fx__pipe_depth(p, t);
+    e->out.z = p->depth_default ? (t << 1) + (uint32_t)((int32_t)(16384u - t) >> 15)
+                                : fx__pipe_depth(p, t);
 }
 
 static void transform_pos(const fx_pipeline *p, const fx32 *pos, fx32 c[4])
@@ -425,11 +425,15 @@ static FXP_NOINLINE void transform(const fx_pipeline *p, const fx_vertex_arrays 
     e->out.w = c[3];
     attributes(p, va, i, e);
     if (p->proj_fast && inside_view(c[0], c[1], c[2], c[3])) {
-        e->outcode = 0;
-        project_fast(p, c[0], c[1], c[2], c[3], &e->out);
-    } else {
-        entry_general(p, e);
+        int s;
+        const uint32_t r8 = fx__recip29((uint32_t)c[3], &s) << 3;  /* s >= 0 here */
+        if (r8) {   /* 0: 8 y = 2^32 (w a power of two), left to the general form */
+            e->outcode = 0;
+            project_fast(p, e, r8, s + 2);
+            return;
+        }
     }
+    entry_general(p, e);
 }
 
 fx_status fx_pipeline_transform_vertex(const fx_pipeline *p, const fx_vertex_arrays *va,
@@ -513,6 +517,7 @@ static fx_status fetcher_begin(fetcher *f, fx_pipeline *p, const fx_vertex_array
             for (k = 0; k < p->cache_slots; k++)
                 p->cache[k].tag = 0;
         }
+        p->tag_base = (p->tag_gen << 17) + 1u;
         (void)used;
     }
     return FX_OK;
@@ -592,16 +597,16 @@ static void draw_indexed_direct(fx_pipeline *p, const fx_vertex_arrays *va,
 {
     fx_pipeline_vertex *cache = p->cache;
     fx_context *ctx = p->ctx;
-    const uint32_t gen = p->tag_gen << 17;
+    const uint32_t base = p->tag_base;
     uint32_t k;
     for (k = 0; k + 2 < count; k += 3) {
         uint32_t ia = ix[k], ib = ix[k + 1], ic = ix[k + 2];
         fx_pipeline_vertex *a = &cache[ia], *b = &cache[ib], *c = &cache[ic];
-        if (a->tag != (gen | (ia + 1)))
+        if (a->tag != base + ia)
             transform(p, va, ia, a);
-        if (b->tag != (gen | (ib + 1)))
+        if (b->tag != base + ib)
             transform(p, va, ib, b);
-        if (c->tag != (gen | (ic + 1)))
+        if (c->tag != base + ic)
             transform(p, va, ic, c);
         if (!((a->outcode | b->outcode | c->outcode) & (FX_CLIP_MASK | FX_VIEW_ALL)))
             fx_raster_triangle(ctx, &a->out, &b->out, &c->out);

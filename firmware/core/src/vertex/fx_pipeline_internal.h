@@ -27,8 +27,9 @@
 /* A point is drawn only with none of these (GL drops points outside the view volume). */
 #define FX_POINT_REJECT (FX_CLIP_MASK | FX_VIEW_L | FX_VIEW_R | FX_VIEW_B | FX_VIEW_T)
 
-/* A cache slot's tag: the draw call's generation (15 bits) and the source index + 1 (17). */
-#define FXP_TAG(p, i) (((uint32_t)(p)->tag_gen << 17) | ((uint32_t)(i) + 1u))
+/* A cache slot's tag: the draw call's generation (15 bits) and the source index + 1 (17):
+ * tag_base = tag_gen << 17 | 1, plus the index. */
+#define FXP_TAG(p, i) ((p)->tag_base + (uint32_t)(i))
 
 #if defined(__GNUC__)
 #define FXP_NOINLINE __attribute__((noinline))
