@@ -55,6 +55,58 @@ TEST(Arith, ReciprocalOfAnyValue)
     }
 }
 
+// The vertex stage's reciprocal: s = clz(w) - 3, y = floor(2^(57 - s) / w) exactly, from
+// the table, a Newton step, a step on the exact remainder and the correction.
+uint32_t exact_recip29(uint32_t w, int *s)
+{
+    *s = __builtin_clz(w) - 3;
+    return (uint32_t)(((unsigned __int128)1 << (57 - *s)) / w);
+}
+
+TEST(Arith, VertexReciprocalIsTheExactFloor)
+{
+    static_assert(!FX_HAVE_DIV64 && !FX_HAVE_DIV32, "the table form");
+    auto check = [](uint32_t w) {
+        int s, es;
+        const uint32_t got = fx__recip29(w, &s), want = exact_recip29(w, &es);
+        ASSERT_EQ(s, es) << w;
+        ASSERT_EQ(got, want) << w;
+    };
+    for (uint32_t w = 1; w < 300000; w++)                  // small w, every shift
+        check(w);
+    for (uint32_t w = 1u << 28; w < (1u << 28) + 2000000u; w++)   // the normalised range
+        check(w);
+    for (uint32_t w = (1u << 29) - 2000000u; w < (1u << 29) + 1000u; w++)
+        check(w);
+    for (uint32_t i = 0; i < 256; i++)                      // every table cell at its edges
+        for (uint32_t off : {0u, 1u, 2u, 0xFFFFFu, 0x100000u - 2u, 0x80000u})
+            check((1u << 28) + (i << 20) + (off & 0xFFFFFu));
+    for (int k = 0; k < 31; k++)                            // powers of two: y = 2^29
+        for (uint32_t d : {0u, 1u})
+            if ((1u << k) + d < 0x80000000u)
+                check((1u << k) + d);
+    std::mt19937 rng(12);
+    for (int i = 0; i < 3000000; i++) {
+        const uint32_t w = (rng() >> (rng() % 31)) | 1u;
+        check(w & 0x7FFFFFFFu);
+    }
+}
+
+TEST(Arith, HighWordOfSignedByUnsigned)
+{
+    std::mt19937_64 rng(13);
+    const uint32_t edges[] = {0u, 1u, 0xFFFFu, 0x10000u, 0x7FFFFFFFu, 0x80000000u, 0xFFFFFFFFu};
+    for (uint32_t a : edges)
+        for (uint32_t b : edges)
+            ASSERT_EQ(fx__mulhi_su((int32_t)a, b), (int32_t)(((int64_t)(int32_t)a * (int64_t)b) >> 32));
+    for (int i = 0; i < 3000000; i++) {
+        const uint64_t r = rng();
+        const int32_t a = (int32_t)(uint32_t)r >> ((r >> 40) % 32);
+        const uint32_t b = (uint32_t)(r >> 32) >> ((r >> 50) % 32);
+        ASSERT_EQ(fx__mulhi_su(a, b), (int32_t)(((int64_t)a * (int64_t)b) >> 32)) << a << " " << b;
+    }
+}
+
 TEST(Arith, ProductsAndShiftsFromHalves)
 {
     std::mt19937_64 rng(9);

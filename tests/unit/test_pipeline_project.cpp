@@ -11,6 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "pipeline_spy.h"
+#include "pipeline_ref.h"
 
 namespace {
 
@@ -246,6 +247,31 @@ TEST_F(PipelineProject, DepthRangeAndViewportValidation)
     for (const fx_viewport &b : bad)
         EXPECT_EQ(fx_pipeline_set_viewport(&p, &b), FX_ERR_RANGE);
     EXPECT_EQ(fx_pipeline_init(&p, nullptr, nullptr, 0), FX_ERR_ARG);
+}
+
+
+// The projection is an exact function (fx_pipeline.h, vertex/fx_project.c): the general
+// form, the draw calls' fast form and the transform give the bits of its 128-bit reference,
+// over viewports that keep the guard band and ones that clip, and several depth ranges.
+// test_pipeline_halves.cpp runs the same checks on the ARMv6-M forms.
+TEST_F(PipelineProject, ExactDefinition)
+{
+    std::mt19937 rng(21);
+    const fx_viewport vps[] = {{0, 0, 320, 240}, {0, 0, 4096, 2048}, {17, 9, 101, 57},
+                               {-40, 30, 320, 240}, {0, 0, 1, 1}};
+    const int frames[][2] = {{320, 240}, {4096, 2048}, {160, 100}, {320, 300}, {1, 1}};
+    const fx32 ranges[][2] = {{0, FX_ONE}, {FX_ONE / 4, 3 * FX_ONE / 4}, {FX_ONE, 0}, {0, 1}};
+    for (int k = 0; k < 5; k++)
+        for (int r = 0; r < 4; r++) {
+            init(frames[k][0], frames[k][1]);
+            ASSERT_EQ(fx_pipeline_set_viewport(&p, &vps[k]), FX_OK);
+            ASSERT_EQ(fx_pipeline_set_depth_range(&p, ranges[r][0], ranges[r][1]), FX_OK);
+            pref::check_general(p, rng, 20000);
+            pref::check_draws(p, rng, 20000);
+        }
+    init(320, 240);
+    pref::check_transform(p, rng, 40000);
+    pref::check_scenes(p, rng, 60);
 }
 
 }  // namespace
