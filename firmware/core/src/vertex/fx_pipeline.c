@@ -246,7 +246,7 @@ static FXP_NOINLINE void transform_general(const fx_pipeline *p, const fx32 *pos
 }
 
 /* The same bits for the coordinates mvp_changed() allows; 0 (c untouched) for others. */
-static FX_INLINE int transform_fast(const fx_pipeline *p, const fx32 *pos, fx32 c[4])
+static FX_INLINE int transform_fast(const fx_pipeline *p, const fx32 *pos, fx_pipeline_vertex *e)
 {
     const fx32 *m = p->mvp.m;
     const fx32 x = pos[0], y = pos[1], z = pos[2];
@@ -274,13 +274,13 @@ static FX_INLINE int transform_fast(const fx_pipeline *p, const fx32 *pos, fx32 
     L2 = (uint32_t)m[2] * (uint32_t)x + (uint32_t)m[6] * (uint32_t)y + (uint32_t)m[10] * (uint32_t)z + (uint32_t)k[14];
     L3 = (uint32_t)m[3] * (uint32_t)x + (uint32_t)m[7] * (uint32_t)y + (uint32_t)m[11] * (uint32_t)z + (uint32_t)k[15];
     A = k[0] * xh + k[1] * yh + k[2] * zh + m[12];
-    c[0] = A + ((int32_t)(((L0 >> 16) - (uint32_t)A) << 16) >> 16);
+    e->cx = A + ((int32_t)(((L0 >> 16) - (uint32_t)A) << 16) >> 16);
     A = k[3] * xh + k[4] * yh + k[5] * zh + m[13];
-    c[1] = A + ((int32_t)(((L1 >> 16) - (uint32_t)A) << 16) >> 16);
+    e->cy = A + ((int32_t)(((L1 >> 16) - (uint32_t)A) << 16) >> 16);
     A = k[6] * xh + k[7] * yh + k[8] * zh + m[14];
-    c[2] = A + ((int32_t)(((L2 >> 16) - (uint32_t)A) << 16) >> 16);
+    e->cz = A + ((int32_t)(((L2 >> 16) - (uint32_t)A) << 16) >> 16);
     A = k[9] * xh + k[10] * yh + k[11] * zh + m[15];
-    c[3] = A + ((int32_t)(((L3 >> 16) - (uint32_t)A) << 16) >> 16);
+    e->out.w = A + ((int32_t)(((L3 >> 16) - (uint32_t)A) << 16) >> 16);
     return 1;
 #else
     /* The int64 sums, which the bound keeps inside (-2^47, 2^47). */
@@ -290,10 +290,14 @@ static FX_INLINE int transform_fast(const fx_pipeline *p, const fx32 *pos, fx32 
         return 0;
     {
         const int32_t *row = p->xf;   /* rows: m0, m1, m2, translation (int64) */
-        int r;
-        for (r = 0; r < 4; r++, row += 5)
-            c[r] = (fx32)((get64(row + 3) + (int64_t)row[0] * x + (int64_t)row[1] * y +
-                           (int64_t)row[2] * z) >> 16);
+        e->cx = (fx32)((get64(row + 3) + (int64_t)row[0] * x + (int64_t)row[1] * y +
+                        (int64_t)row[2] * z) >> 16);
+        e->cy = (fx32)((get64(row + 8) + (int64_t)row[5] * x + (int64_t)row[6] * y +
+                        (int64_t)row[7] * z) >> 16);
+        e->cz = (fx32)((get64(row + 13) + (int64_t)row[10] * x + (int64_t)row[11] * y +
+                        (int64_t)row[12] * z) >> 16);
+        e->out.w = (fx32)((get64(row + 18) + (int64_t)row[15] * x + (int64_t)row[16] * y +
+                           (int64_t)row[17] * z) >> 16);
     }
     (void)m;
     return 1;
@@ -351,8 +355,15 @@ static FX_INLINE void project_fast(const fx_pipeline *p, fx_pipeline_vertex *e, 
 
 static void transform_pos(const fx_pipeline *p, const fx32 *pos, fx32 c[4])
 {
-    if (!transform_fast(p, pos, c))
+    fx_pipeline_vertex e;
+    if (transform_fast(p, pos, &e)) {
+        c[0] = e.cx;
+        c[1] = e.cy;
+        c[2] = e.cz;
+        c[3] = e.out.w;
+    } else {
         transform_general(p, pos, c);
+    }
 }
 
 /* Vertices outside the view volume: outcode, and the general projection if unclipped. */
@@ -414,19 +425,14 @@ static FXP_NOINLINE void transform_slow(const fx_pipeline *p, const fx_vertex_ar
 static FXP_NOINLINE void transform(const fx_pipeline *p, const fx_vertex_arrays *va, uint32_t i,
                                    fx_pipeline_vertex *e)
 {
-    fx32 c[4];
-    if (!transform_fast(p, va->position + 3 * (size_t)i, c)) {
+    if (!transform_fast(p, va->position + 3 * (size_t)i, e)) {
         transform_slow(p, va, i, e);
         return;
     }
-    e->cx = c[0];
-    e->cy = c[1];
-    e->cz = c[2];
-    e->out.w = c[3];
     attributes(p, va, i, e);
-    if (p->proj_fast && inside_view(c[0], c[1], c[2], c[3])) {
+    if (p->proj_fast && inside_view(e->cx, e->cy, e->cz, e->out.w)) {
         int s;
-        const uint32_t r8 = fx__recip29((uint32_t)c[3], &s) << 3;  /* s >= 0 here */
+        const uint32_t r8 = fx__recip29((uint32_t)e->out.w, &s) << 3;  /* s >= 0 here */
         if (r8) {   /* 0: 8 y = 2^32 (w a power of two), left to the general form */
             e->outcode = 0;
             project_fast(p, e, r8, s + 2);
@@ -488,9 +494,18 @@ static fx_status fetcher_begin(fetcher *f, fx_pipeline *p, const fx_vertex_array
     if (!p || !va || !va->position)
         return FX_ERR_ARG;
     if (indices) {
-        for (k = 0; k < count; k++)
-            if (indices[k] >= va->count)
+        if (va->count <= 0xFFFFu) {
+            /* index - count < 0 for every index: the sign bits ANDed, no branch per index */
+            const uint32_t n = va->count;
+            uint32_t all = 0x80000000u;
+            for (k = 0; k + 4 <= count; k += 4)
+                all &= ((uint32_t)indices[k] - n) & ((uint32_t)indices[k + 1] - n) &
+                       ((uint32_t)indices[k + 2] - n) & ((uint32_t)indices[k + 3] - n);
+            for (; k < count; k++)
+                all &= (uint32_t)indices[k] - n;
+            if (!(all & 0x80000000u))
                 return FX_ERR_RANGE;
+        }
     } else if (count > va->count) {
         return FX_ERR_RANGE;
     }
@@ -595,12 +610,12 @@ static void emit_line(fetcher *f, uint32_t ka, uint32_t kb)
 static void draw_indexed_direct(fx_pipeline *p, const fx_vertex_arrays *va,
                                 const uint16_t *ix, uint32_t count)
 {
-    fx_pipeline_vertex *cache = p->cache;
-    fx_context *ctx = p->ctx;
+    fx_pipeline_vertex *const cache = p->cache;
+    fx_context *const ctx = p->ctx;
     const uint32_t base = p->tag_base;
-    uint32_t k;
-    for (k = 0; k + 2 < count; k += 3) {
-        uint32_t ia = ix[k], ib = ix[k + 1], ic = ix[k + 2];
+    const uint16_t *const last = count >= 3 ? ix + count - 2 : ix; /* triangles start below */
+    for (; ix < last; ix += 3) {
+        const uint32_t ia = ix[0], ib = ix[1], ic = ix[2];
         fx_pipeline_vertex *a = &cache[ia], *b = &cache[ib], *c = &cache[ic];
         if (a->tag != base + ia)
             transform(p, va, ia, a);
