@@ -24,7 +24,7 @@
  *      the winding of the original triangle is kept (back-face culling in
  *      fx_raster_triangle stays right). A cut point is placed exactly on its plane;
  *      an edge is always cut from its inside end, so neighbours agree (no cracks);
- *   5. perspective divide (one divide-free reciprocal of w per vertex, then products),
+ *   5. perspective divide (one exact reciprocal of w per vertex, then products),
  *      viewport transform to pixels with y down (NDC y = +1 is the top edge of the
  *      viewport), snapping to the 1/16-pixel grid (round to nearest, ties up), depth
  *      mapped from NDC [-1, 1] to the depth range (default [0, 1] -> 0 .. 65535 << 16).
@@ -32,11 +32,15 @@
  * Accuracy (asserted by tests/unit/test_pipeline_project.cpp and test_pipeline_clip.cpp
  * against GLM reference maths on the same fx32 inputs):
  *   - transform: exact int64 sum, one rounding (<= 0.5 LSB per clip component);
- *   - divide + viewport: 1/w has ~30 significant bits and x/w is formed from clip x and
- *     1/w in a 64-bit product and kept with 24 fraction bits (not a Q16.16 NDC), so the
- *     unsnapped position (fx_pipeline_project, 1/4096 px) is within 1/4096 px of the
- *     exact projection of the Q16.16 clip coordinates, for viewports up to 4096 px;
- *     the snapped position is within one 1/16 unit of round(exact * 16);
+ *   - divide + viewport, exact functions of the clip coordinates (vertex/fx_project.c),
+ *     the same bits on every core: 1/w = y 2^(s - 57) with y = floor(2^(57 - s) / w)
+ *     (29 significant bits), x/w = floor(x y / 2^(27 - s)) with 30 fraction bits (not a
+ *     Q16.16 NDC), the offset from the viewport centre floor((ndc W + 2^18) / 2^19) in
+ *     1/4096 px (y: of -ndc H). So the unsnapped position (fx_pipeline_project,
+ *     1/4096 px) is within 0.5 + W |x/w| 2^-17 + W 2^-19 units, < 0.64, i.e. within
+ *     1/4096 px of the exact projection of the Q16.16 clip coordinates, for viewports up
+ *     to 4096 px and all of the guard band; the snapped position is within one 1/16 unit
+ *     of round(exact * 16). z/w likewise, mapped to the depth range with one rounding;
  *   - end to end what dominates is the Q16.16 rounding of clip x, y, w (<= 2^-17 each):
  *     at most ~(1 + |ndc|) * 2^-17 / w * (viewport size / 2) px. Measured over 20,000
  *     random vertices of random 320x240 perspective scenes: worst 0.020 px (w >= 0.1),

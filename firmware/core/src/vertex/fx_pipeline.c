@@ -1,6 +1,15 @@
 /*
  * fx_pipeline.c — the vertex stage's state, the MVP transform, the post-transform
  * vertex cache, and primitive assembly (lists, strips, fans, lines, points).
+ *
+ * The per-vertex work (transform()) has a fast form for the common case and falls back to
+ * the general one, with the same bits: the transform's exact sums from 32-bit words
+ * (ARMv6-M) or int64 sums that cannot overflow, for coordinates and an MVP in range
+ * (mvp_changed), else split products with saturation (dot4); the projection of a vertex
+ * inside the view volume with 32-bit words (project_fast), else fx_clip.c's outcode and
+ * fx_project.c's general projection. tests/unit/test_pipeline_project.cpp and
+ * test_pipeline_halves.cpp (the ARMv6-M forms on the host) check both against the exact
+ * definitions.
  */
 #include <string.h>
 

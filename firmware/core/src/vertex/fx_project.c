@@ -4,16 +4,15 @@
  * vertices inside the view volume with a fast form of the same definition).
  *
  * The definition (fx_pipeline.h), every step exact, so every core gives the same bits:
- *   1 / w ~ y 2^(s - 57):  s = clz(w) - 3, y = floor(2^(57 - s) / w)
- *                          (fx__recip29 of math/fx_arith.h; y in [2^28, 2^29]);
- *   ndc_c = floor(c y / 2^(27 - s))           for c = x, y, z: c / w with 30 fraction bits
- *                                             (relative error < 2^-28 of c / w);
- *   fine_x = centre_x + floor((ndc_x W + 2^18) / 2^19), fine_y = centre_y + floor((-ndc_y H
- *                                             + 2^18) / 2^19)
- *                                             (1/4096 px, W x H the viewport; clamped to the
- *                                             guard band), snapped = (fine + 128) >> 8;
- *   t = clamp(ndc_z, -2^30, 2^30) + 2^30, depth = near + floor((t (far - near) + 2^30) / 2^31)
- *                                             (Q16.16 depth units, clamped to 0 .. 65535 << 16).
+ *   1 / w ~ y 2^(s - 57), s = clz(w) - 3, y = floor(2^(57 - s) / w)   (fx__recip29 of
+ *       math/fx_arith.h; y in [2^28, 2^29], relative error < 2^-28);
+ *   ndc_c = floor(c y / 2^(27 - s)) for c = x, y, z: c / w with 30 fraction bits;
+ *   fine_x = centre_x + floor((ndc_x W + 2^18) / 2^19),
+ *   fine_y = centre_y + floor((-ndc_y H + 2^18) / 2^19)   (1/4096 px, W x H the viewport,
+ *       clamped to the guard band), snapped = (fine + 128) >> 8;
+ *   t = clamp(ndc_z, -2^30, 2^30) + 2^30,
+ *   depth = near + floor((t (far - near) + 2^30) / 2^31)   (Q16.16 depth units, clamped to
+ *       0 .. 65535 << 16).
  * The 64-bit products and shifts are composed of 32-bit ones on ARMv6-M (math/fx_arith.h).
  */
 #include "math/fx_arith.h"
