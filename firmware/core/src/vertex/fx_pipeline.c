@@ -347,16 +347,22 @@ static FX_INLINE int inside_view(fx32 x, fx32 y, fx32 z, fx32 w)
            (uint32_t)x + uw <= w2 && (uint32_t)y + uw <= w2 && (uint32_t)z + uw <= w2;
 }
 
-/* The projection of e (clip coordinates stored) given 8 y = r8 < 2^32 and sh = s + 2:
- * ndc = c y / 2^(27 - s) = (c 2^(s + 2)) (8 y) / 2^32 with |c 2^(s + 2)| <= 2^31. One
- * coordinate at a time, so that few values are live (Thumb-1 has eight low registers). */
-static FX_INLINE void project_fast(const fx_pipeline *p, fx_pipeline_vertex *e, uint32_t r8,
-                                   int sh)
+/* The projection of e (clip coordinates stored) given y, s of fx__recip29 (s >= 0, 8 y <
+ * 2^32): ndc = c y / 2^(27 - s) = (c 2^(s + 2)) (8 y) / 2^32 with |c 2^(s + 2)| <= 2^31,
+ * the high word of one 32 x 32 product. One coordinate at a time, so that few values are
+ * live (Thumb-1 has eight low registers). */
+#if FX_HAVE_DIV64   /* a 64-bit core: the definition's own product and shift (r = y) */
+#define FAST_NDC(c) ((int32_t)(((int64_t)(c) * (int32_t)r) >> (27 - s)))
+#else               /* r = 8 y */
+#define FAST_NDC(c) mulhi_top((int32_t)((uint32_t)(c) << (s + 2)), r)
+#endif
+static FX_INLINE void project_fast(const fx_pipeline *p, fx_pipeline_vertex *e, uint32_t r,
+                                   int s)
 {
     uint32_t t;
-    e->out.x = snap_fast(mulhi_top((int32_t)((uint32_t)e->cx << sh), r8), p, 0);
-    e->out.y = snap_fast(mulhi_top((int32_t)((uint32_t)e->cy << sh), r8), p, 1);
-    t = (uint32_t)mulhi_top((int32_t)((uint32_t)e->cz << sh), r8) + (1u << 30); /* 0 .. 2^31 */
+    e->out.x = snap_fast(FAST_NDC(e->cx), p, 0);
+    e->out.y = snap_fast(FAST_NDC(e->cy), p, 1);
+    t = (uint32_t)FAST_NDC(e->cz) + (1u << 30); /* 0 .. 2^31 */
     /* range [0, 1]: t (2^32 - 2^16) / 2^31 rounded = 2t + floor((2^14 - t) / 2^15) */
     e->out.z = p->depth_default ? (t << 1) + (uint32_t)((int32_t)(16384u - t) >> 15)
                                 : fx__pipe_depth(p, t);
@@ -441,12 +447,19 @@ static FXP_NOINLINE void transform(const fx_pipeline *p, const fx_vertex_arrays 
     attributes(p, va, i, e);
     if (p->proj_fast && inside_view(e->cx, e->cy, e->cz, e->out.w)) {
         int s;
-        const uint32_t r8 = fx__recip29((uint32_t)e->out.w, &s) << 3;  /* s >= 0 here */
-        if (r8) {   /* 0: 8 y = 2^32 (w a power of two), left to the general form */
+        const uint32_t y = fx__recip29((uint32_t)e->out.w, &s);  /* s >= 0 here */
+#if FX_HAVE_DIV64
+        e->outcode = 0;
+        project_fast(p, e, y, s);
+        return;
+#else
+        const uint32_t r8 = y << 3;
+        if (r8) {   /* else 8 y = 2^32 (w = 2^k): left to the general form */
             e->outcode = 0;
-            project_fast(p, e, r8, s + 2);
+            project_fast(p, e, r8, s);
             return;
         }
+#endif
     }
     entry_general(p, e);
 }
