@@ -368,19 +368,6 @@ static FX_INLINE void project_fast(const fx_pipeline *p, fx_pipeline_vertex *e, 
                                 : fx__pipe_depth(p, t);
 }
 
-static void transform_pos(const fx_pipeline *p, const fx32 *pos, fx32 c[4])
-{
-    fx_pipeline_vertex e;
-    if (transform_fast(p, pos, &e)) {
-        c[0] = e.cx;
-        c[1] = e.cy;
-        c[2] = e.cz;
-        c[3] = e.out.w;
-    } else {
-        transform_general(p, pos, c);
-    }
-}
-
 /* Vertices outside the view volume: outcode, and the general projection if unclipped. */
 static FXP_NOINLINE void entry_general(const fx_pipeline *p, fx_pipeline_vertex *e)
 {
@@ -467,24 +454,22 @@ static FXP_NOINLINE void transform(const fx_pipeline *p, const fx_vertex_arrays 
 fx_status fx_pipeline_transform_vertex(const fx_pipeline *p, const fx_vertex_arrays *va,
                                        uint32_t i, fx_clip_vertex *out)
 {
-    const uint8_t *col;
-    fx32 c[4];
+    fx_pipeline_vertex e;   /* the draw calls' own path (it projects too: no matter) */
     if (!p || !va || !va->position || !out)
         return FX_ERR_ARG;
     if (i >= va->count)
         return FX_ERR_RANGE;
-    transform_pos(p, va->position + 3 * (size_t)i, c);
-    col = va->color ? va->color + 4 * (size_t)i : p->color;
-    out->x = c[0];
-    out->y = c[1];
-    out->z = c[2];
-    out->w = c[3];
-    out->r = col[0];
-    out->g = col[1];
-    out->b = col[2];
-    out->a = col[3];
-    out->u = va->uv ? va->uv[2 * (size_t)i] : 0;
-    out->v = va->uv ? va->uv[2 * (size_t)i + 1] : 0;
+    transform(p, va, i, &e);
+    out->x = e.cx;
+    out->y = e.cy;
+    out->z = e.cz;
+    out->w = e.out.w;
+    out->r = e.out.r;
+    out->g = e.out.g;
+    out->b = e.out.b;
+    out->a = e.out.a;
+    out->u = e.out.u;
+    out->v = e.out.v;
     return FX_OK;
 }
 
