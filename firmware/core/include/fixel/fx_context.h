@@ -52,6 +52,7 @@ struct fx_context {
     size_t arena_used, arena_pool; /* bin mode: end of the records, start of the vertex pool */
     uint16_t bin_bands, bin_max_active;       /* bin mode (frame/fx_bin.c) */
     uint16_t bin_first_state, bin_last_state;
+    uint32_t bin_band_m;                      /* bin mode: 2^31 / band_height, rounded up */
     /* draw state and what is derived from it once per state or binding change */
     fx_state state;
     uint32_t key;               /* the state as span-key bits (span/fx_span.h) */

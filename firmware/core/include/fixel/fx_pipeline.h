@@ -24,7 +24,7 @@
  *      the winding of the original triangle is kept (back-face culling in
  *      fx_raster_triangle stays right). A cut point is placed exactly on its plane;
  *      an edge is always cut from its inside end, so neighbours agree (no cracks);
- *   5. perspective divide (one divide-free reciprocal of w per vertex, then products),
+ *   5. perspective divide (one exact reciprocal of w per vertex, then products),
  *      viewport transform to pixels with y down (NDC y = +1 is the top edge of the
  *      viewport), snapping to the 1/16-pixel grid (round to nearest, ties up), depth
  *      mapped from NDC [-1, 1] to the depth range (default [0, 1] -> 0 .. 65535 << 16).
@@ -32,11 +32,15 @@
  * Accuracy (asserted by tests/unit/test_pipeline_project.cpp and test_pipeline_clip.cpp
  * against GLM reference maths on the same fx32 inputs):
  *   - transform: exact int64 sum, one rounding (<= 0.5 LSB per clip component);
- *   - divide + viewport: 1/w has ~30 significant bits and x/w is formed from clip x and
- *     1/w in a 64-bit product and kept with 24 fraction bits (not a Q16.16 NDC), so the
- *     unsnapped position (fx_pipeline_project, 1/4096 px) is within 1/4096 px of the
- *     exact projection of the Q16.16 clip coordinates, for viewports up to 4096 px;
- *     the snapped position is within one 1/16 unit of round(exact * 16);
+ *   - divide + viewport, exact functions of the clip coordinates (vertex/fx_project.c),
+ *     the same bits on every core: 1/w = y 2^(s - 57) with y = floor(2^(57 - s) / w)
+ *     (29 significant bits), x/w = floor(x y / 2^(27 - s)) with 30 fraction bits (not a
+ *     Q16.16 NDC), the offset from the viewport centre floor((ndc W + 2^18) / 2^19) in
+ *     1/4096 px (y: of -ndc H). So the unsnapped position (fx_pipeline_project,
+ *     1/4096 px) is within 0.5 + W |x/w| 2^-17 + W 2^-19 units, < 0.64, i.e. within
+ *     1/4096 px of the exact projection of the Q16.16 clip coordinates, for viewports up
+ *     to 4096 px and all of the guard band; the snapped position is within one 1/16 unit
+ *     of round(exact * 16). z/w likewise, mapped to the depth range with one rounding;
  *   - end to end what dominates is the Q16.16 rounding of clip x, y, w (<= 2^-17 each):
  *     at most ~(1 + |ndc|) * 2^-17 / w * (viewport size / 2) px. Measured over 20,000
  *     random vertices of random 320x240 perspective scenes: worst 0.020 px (w >= 0.1),
@@ -86,8 +90,8 @@ typedef struct fx_clip_vertex {
 /* One slot of the post-transform vertex cache (48 bytes). The caller provides an array
  * of them (fx_pipeline_init); the fields are the pipeline's business. */
 typedef struct fx_pipeline_vertex {
-    fx32 cx, cy, cz;         /* clip x, y, z (clip w is out.w) */
     fx_raster_vertex out;    /* projected vertex, valid when no clip bit is set */
+    fx32 cx, cy, cz;         /* clip x, y, z (clip w is out.w) */
     uint32_t tag;            /* draw-call generation << 17 | source index + 1; 0 = empty */
     uint32_t outcode;        /* FX_CLIP_* bits, see fx_clip.c */
 } fx_pipeline_vertex;
@@ -103,9 +107,20 @@ typedef struct fx_vertex_arrays {
 
 /* The vertex stage. The caller owns it; fields are private (use the functions). */
 typedef struct fx_pipeline {
-    fx_context *ctx;
     fx_mat4 mvp;
-    int mvp_small;                 /* every |element| < 2^30: the fast transform is exact */
+    /* The fast transform and projection (fx_pipeline.c): what they need per vertex, first,
+     * where ARMv6-M reaches it with one load. xf_shift < 0: the MVP has no fast transform. */
+    int32_t xf[20];                /* per row: coarse elements and rounding words, or the
+                                      elements and translation * 2^16 + 2^15 (int64) */
+    int32_t xf_shift, xf_bound;    /* coordinate shift, or bound of |coordinate| */
+    uint32_t tag_base;             /* the draw call's cache tags: tag_gen << 17, + 1 */
+    int32_t proj_k[2];             /* viewport scale of NDC x, y (W, -H; x 32 without halves) */
+    int32_t proj_c[4];             /* the snapped position's offset: 8 (centre + 128) + 4, or
+                                      that * 2^21 (int64, two words) per axis */
+    int proj_fast;                 /* the guard band holds the view volume */
+    int depth_default;             /* depth range [0, 1] */
+    uint32_t tag_gen;              /* the draw call's generation of cache tags, 1 .. 2^15 - 1 */
+    fx_context *ctx;
     fx_viewport viewport;
     int32_t frame_w, frame_h;
     int64_t depth_near, depth_far; /* depth range in Q16.16 depth units */
@@ -114,7 +129,6 @@ typedef struct fx_pipeline {
     uint8_t color[4];
     fx_pipeline_vertex *cache;
     uint32_t cache_slots;
-    uint32_t tag_gen;              /* the draw call's generation of cache tags, 1 .. 2^15 - 1 */
 } fx_pipeline;
 
 /* Binds the pipeline to ctx (already fx_context_init-ed). scratch may be NULL (no

@@ -106,12 +106,26 @@ void fx__bin_begin(fx_context *ctx)
     const size_t start = BANDS_AT + REC_ALIGN((size_t)bands * 6u);
     ctx->arena_used = ctx->arena_pool = 0; /* too small: full at the first primitive */
     ctx->bin_bands = (uint16_t)bands;
+#if !FX_HAVE_DIV32
+    ctx->bin_band_m = fx__recip31((uint32_t)ctx->band_height);
+#endif
     ctx->bin_max_active = ctx->bin_first_state = ctx->bin_last_state = 0;
     if (top < start)
         return;
     memset(ctx->arena, 0, start);
     ctx->arena_used = start;
     ctx->arena_pool = top;
+}
+
+/* The band holding row r (0 <= r < 2^13): a divide, or where there is no divide
+ * instruction a multiply by the band height's reciprocal (fx__div_recip31). */
+static FX_INLINE int band_of(const fx_context *ctx, int r)
+{
+#if FX_HAVE_DIV32
+    return r / ctx->band_height;
+#else
+    return (int)fx__div_recip31((uint32_t)r, ctx->bin_band_m);
+#endif
 }
 
 /* Room for n more bytes of records or pool, keeping the replay's lists free. */
@@ -151,7 +165,7 @@ static FX_INLINE unsigned pool_vertex(fx_context *ctx, const fx_raster_vertex *v
     const uint32_t e = *slot;
     const unsigned n = wide ? 7u : 4u;
     unsigned ref;
-    memcpy(&rgba, &v->r, 4); /* r, g, b, a: consecutive bytes */
+    rgba = (uint32_t)v->r | (uint32_t)v->g << 8 | (uint32_t)v->b << 16 | (uint32_t)v->a << 24;
     if ((e >> 16) == (uint32_t)wide + 1u) {
         p = (uint32_t *)(void *)at_ref(ctx, e & 0xFFFFu);
         if (p[0] == (uint32_t)v->x && p[1] == (uint32_t)v->y && p[2] == v->z && p[3] == rgba &&
@@ -176,13 +190,13 @@ static FX_INLINE unsigned pool_vertex(fx_context *ctx, const fx_raster_vertex *v
     return ref;
 }
 
-static void pool_load(const fx_context *ctx, unsigned ref, int wide, fx_raster_vertex *v)
+static FX_INLINE void pool_load(const fx_context *ctx, unsigned ref, int wide, fx_raster_vertex *v)
 {
     const uint32_t *p = (const uint32_t *)(const void *)at_ref(ctx, ref);
     v->x = (int32_t)p[0];
     v->y = (int32_t)p[1];
     v->z = p[2];
-    memcpy(&v->r, &p[3], 4);
+    v->r = (uint8_t)p[3], v->g = (uint8_t)(p[3] >> 8), v->b = (uint8_t)(p[3] >> 16), v->a = (uint8_t)(p[3] >> 24);
     if (wide) {
         v->w = (fx32)p[4];
         v->u = (fx32)p[5];
@@ -210,8 +224,8 @@ static FX_INLINE int append_prim(fx_context *ctx, int kind, int size, int row0, 
         return 1; /* touches no row of the frame: nothing to keep */
     if (!ctx->arena_pool || (ctx->bin_state_dirty && !append_state(ctx)))
         return 0;
-    b0 = row0 / ctx->band_height;
-    b1 = (row1 - 1) / ctx->band_height;
+    b0 = band_of(ctx, row0);
+    b1 = band_of(ctx, row1 - 1);
     counts = band_array(ctx, 2);
     for (b = b0; b <= b1; b++)
         if (counts[b] >= max_active)

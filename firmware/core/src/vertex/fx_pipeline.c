@@ -1,10 +1,20 @@
 /*
  * fx_pipeline.c — the vertex stage's state, the MVP transform, the post-transform
  * vertex cache, and primitive assembly (lists, strips, fans, lines, points).
+ *
+ * The per-vertex work (transform()) has a fast form for the common case and falls back to
+ * the general one, with the same bits: the transform's exact sums from 32-bit words
+ * (ARMv6-M) or int64 sums that cannot overflow, for coordinates and an MVP in range
+ * (mvp_changed), else split products with saturation (dot4); the projection of a vertex
+ * inside the view volume with 32-bit words (project_fast), else fx_clip.c's outcode and
+ * fx_project.c's general projection. tests/unit/test_pipeline_project.cpp and
+ * test_pipeline_halves.cpp (the ARMv6-M forms on the host) check both against the exact
+ * definitions.
  */
 #include <string.h>
 
-#include "fx_pipeline_internal.h"
+#include "math/fx_arith.h"
+#include "vertex/fx_pipeline_internal.h"
 
 static void mat_identity(fx_mat4 *m)
 {
@@ -13,18 +23,76 @@ static void mat_identity(fx_mat4 *m)
         m->m[i] = (i % 5 == 0) ? FX_ONE : 0;
 }
 
-/* |v| < 2^30 (16384.0). */
-static int small(fx32 v)
+static uint32_t abs32(fx32 v)
 {
-    return v > -(1 << 30) && v < (1 << 30);
+    return v < 0 ? 0u - (uint32_t)v : (uint32_t)v;
 }
 
+#if !FX_MUL_HALVES
+/* int64 values kept in two words of the pipeline (4-byte aligned: LDRD on ARMv7-M). */
+static void put64(int32_t *w, int64_t v)
+{
+    memcpy(w, &v, sizeof v);
+}
+
+static int64_t get64(const int32_t *w)
+{
+    int64_t v;
+    memcpy(&v, w, sizeof v);
+    return v;
+}
+#endif
+
+/* The fast transform's data for the current MVP (see transform_fast). */
 static void mvp_changed(fx_pipeline *p)
 {
-    int i;
-    p->mvp_small = 1;
-    for (i = 0; i < 16; i++)
-        p->mvp_small &= small(p->mvp.m[i]);
+    const fx32 *m = p->mvp.m;
+    int r;
+#if FX_MUL_HALVES
+    /* Per row: the coarse elements m >> a, |m >> a| <= 2^12, and the translation's low
+     * word t 2^16 + 2^15. Coordinates are taken while |x >> b| <= 2^12 (b = 16 - a),
+     * translations while below 2^30. */
+    uint32_t mmax = 0, tmax = 0;
+    int j, mu, a;
+    for (r = 0; r < 4; r++) {
+        for (j = 0; j < 3; j++)
+            if (abs32(m[4 * j + r]) > mmax)
+                mmax = abs32(m[4 * j + r]);
+        if (abs32(m[12 + r]) > tmax)
+            tmax = abs32(m[12 + r]);
+    }
+    mu = mmax ? 32 - fx__clz32(mmax) : 0;  /* |m| < 2^mu */
+    a = mu > 12 ? mu - 12 : 0;
+    p->xf_shift = -1;
+    p->xf_bound = 0;
+    if (a > 16 || tmax >= (1u << 30))
+        return;
+    p->xf_shift = 16 - a;
+    for (r = 0; r < 4; r++) {
+        for (j = 0; j < 3; j++)
+            p->xf[3 * r + j] = m[4 * j + r] >> a;
+        p->xf[12 + r] = (int32_t)(((uint32_t)m[12 + r] << 16) + 0x8000u);
+    }
+#else
+    /* Per row the translation t 2^16 + 2^15 (int64). Coordinates are taken while
+     * |x| <= 2^e (e <= 30) with every row's sum inside (-2^47, 2^47): no overflow, no
+     * saturation. */
+    int e = 30;
+    for (r = 0; r < 4; r++) {
+        const uint64_t sum = (uint64_t)abs32(m[r]) + abs32(m[4 + r]) + abs32(m[8 + r]);
+        const uint64_t room = ((uint64_t)1 << 47) - 1 - 0x8000 - (uint64_t)abs32(m[12 + r]) * 65536;
+        p->xf[5 * r] = m[r];
+        p->xf[5 * r + 1] = m[4 + r];
+        p->xf[5 * r + 2] = m[8 + r];
+        put64(&p->xf[5 * r + 3], (int64_t)m[12 + r] * 65536 + 0x8000);
+        while (e >= 0 && sum > (room >> e))   /* sum 2^e <= room */
+            e--;
+    }
+    /* the test of transform_fast: ((c + xf_bound) >> xf_shift) == 0 for each c; with no
+     * room (e < 0) only (0, 0, 0) passes, whose sum t 2^16 + 2^15 always fits */
+    p->xf_bound = e >= 0 ? (int32_t)((uint32_t)1 << e) : 0;
+    p->xf_shift = e >= 0 ? e + 1 : 0;
+#endif
 }
 
 /* k = (guard - |centre|) / (size / 2) in Q16.16: the NDC value that reaches the guard
@@ -64,6 +132,23 @@ static fx_status update_viewport(fx_pipeline *p, const fx_viewport *vp)
     p->guard_ky = ky;
     p->center_x = (2 * vp->x + vp->width) * 2048;    /* |.| < 2^14 * 2048: fits */
     p->center_y = (2 * vp->y + vp->height) * 2048;
+    p->proj_fast = kx >= FX_ONE && ky >= FX_ONE;
+    {
+        /* snapped = (fine + 128) >> 8 with fine = centre + floor((ndc k + 2^18) / 2^19):
+         * floor((ndc k + (8 (centre + 128) + 4) 2^16) / 2^27) */
+        const int32_t cx = 8 * (p->center_x + 128) + 4, cy = 8 * (p->center_y + 128) + 4;
+#if FX_MUL_HALVES
+        p->proj_k[0] = vp->width;
+        p->proj_k[1] = -vp->height;
+        p->proj_c[0] = cx;
+        p->proj_c[1] = cy;
+#else
+        p->proj_k[0] = vp->width * 32;  /* the same / 2^32 */
+        p->proj_k[1] = -vp->height * 32;
+        put64(&p->proj_c[0], (int64_t)cx * ((int64_t)1 << 21));
+        put64(&p->proj_c[2], (int64_t)cy * ((int64_t)1 << 21));
+#endif
+    }
     return FX_OK;
 }
 
@@ -81,6 +166,7 @@ fx_status fx_pipeline_init(fx_pipeline *p, fx_context *ctx,
     p->frame_h = ctx->height;
     p->depth_near = 0;
     p->depth_far = (int64_t)65535 * 65536;
+    p->depth_default = 1;
     p->color[0] = p->color[1] = p->color[2] = p->color[3] = 255;
     p->cache = scratch;
     p->cache_slots = scratch ? scratch_slots : 0;
@@ -131,6 +217,7 @@ fx_status fx_pipeline_set_depth_range(fx_pipeline *p, fx32 near_q16, fx32 far_q1
     /* Q16.16 depth units: value * 65535 (FX_ONE -> 65535 << 16). */
     p->depth_near = (int64_t)near_q16 * 65535;
     p->depth_far = (int64_t)far_q16 * 65535;
+    p->depth_default = p->depth_near == 0 && p->depth_far == (int64_t)65535 * 65536;
     return FX_OK;
 }
 
@@ -143,6 +230,8 @@ void fx_pipeline_set_color(fx_pipeline *p, uint8_t r, uint8_t g, uint8_t b, uint
     p->color[2] = b;
     p->color[3] = a;
 }
+
+/* ---- The transform: clip = MVP (x, y, z, 1), each row's exact sum rounded once. ---- */
 
 /* Sum of four Q16.16 x Q16.16 products, rounded once to Q16.16 and saturated. Each
  * product is split so the int64 sum cannot overflow, whatever the inputs. */
@@ -157,65 +246,241 @@ static fx32 dot4(fx32 m0, fx32 x, fx32 m1, fx32 y, fx32 m2, fx32 z, fx32 m3)
     return (fx32)s;
 }
 
-/* The same sum when every operand is below 2^30: each product < 2^60, so the plain
- * int64 sum (< 2^62 with the rounding term) cannot overflow. */
-static fx32 dot4_small(fx32 m0, fx32 x, fx32 m1, fx32 y, fx32 m2, fx32 z, fx32 m3)
-{
-    int64_t s = (fx_mul64(m0, x) + fx_mul64(m1, y) + fx_mul64(m2, z) + (int64_t)m3 * 65536 + 0x8000) >> 16;
-    if (s > INT32_MAX) return INT32_MAX;
-    if (s < INT32_MIN) return INT32_MIN;
-    return (fx32)s;
-}
-
-/* Vertex i of va in clip space: MVP * (x, y, z, 1), colour, uv. */
-static void transform_clip(const fx_pipeline *p, const fx_vertex_arrays *va, uint32_t i,
-                           fx_clip_vertex *c)
+static FXP_NOINLINE void transform_general(const fx_pipeline *p, const fx32 *pos, fx32 c[4])
 {
     const fx32 *m = p->mvp.m;
-    const fx32 *pos = va->position + 3 * (size_t)i;
-    const uint8_t *col = va->color ? va->color + 4 * (size_t)i : p->color;
-    fx32 out[4];
     int r;
-    /* A loop over the rows: compact at -Os, unrolled at -O2. */
-    if (p->mvp_small && small(pos[0]) && small(pos[1]) && small(pos[2])) {
-        for (r = 0; r < 4; r++)
-            out[r] = dot4_small(m[r], pos[0], m[4 + r], pos[1], m[8 + r], pos[2], m[12 + r]);
-    } else {
-        for (r = 0; r < 4; r++)
-            out[r] = dot4(m[r], pos[0], m[4 + r], pos[1], m[8 + r], pos[2], m[12 + r]);
-    }
-    c->x = out[0];
-    c->y = out[1];
-    c->z = out[2];
-    c->w = out[3];
-    c->r = col[0];
-    c->g = col[1];
-    c->b = col[2];
-    c->a = col[3];
-    c->u = va->uv ? va->uv[2 * (size_t)i] : 0;
-    c->v = va->uv ? va->uv[2 * (size_t)i + 1] : 0;
+    for (r = 0; r < 4; r++)
+        c[r] = dot4(m[r], pos[0], m[4 + r], pos[1], m[8 + r], pos[2], m[12 + r]);
 }
 
-/* Kept out of line so the cache look-ups that call it inline into the assembly loops. */
-
-/* Transforms vertex i of va into cache entry e. */
-static FXP_NOINLINE void transform(const fx_pipeline *p, const fx_vertex_arrays *va, uint32_t i,
-                      fx_pipeline_vertex *e)
+/* The same bits for the coordinates mvp_changed() allows; 0 (c untouched) for others. */
+static FX_INLINE int transform_fast(const fx_pipeline *p, const fx32 *pos, fx_pipeline_vertex *e)
 {
-    fx_clip_vertex c;
-    transform_clip(p, va, i, &c);
-    fxp_entry_from_clip(p, &c, e);
+    const fx32 *m = p->mvp.m;
+    const fx32 x = pos[0], y = pos[1], z = pos[2];
+#if FX_MUL_HALVES
+    /* 32-bit multiplies only. The row's exact sum S = m0 x + m1 y + m2 z + t 2^16 + 2^15
+     * is known modulo 2^32 from the low words of the products (L), and to within 2^15
+     * from the coarse products (A: with a + b = 16 and |m >> a|, |x >> b| <= 2^12,
+     * |m x / 2^16 - (m >> a)(x >> b)| < 2^13 + 1 per term), so floor(S / 2^16) is A plus
+     * the signed 16-bit difference of L >> 16 and A. |A| < 2^30 + 3 2^24: no saturation.
+     * Two passes (L, then A), so that Thumb-1's eight low registers hold each. */
+    const int32_t *k = p->xf;
+    const int b = p->xf_shift;
+    int32_t xh, yh, zh, A;
+    uint32_t L0, L1, L2, L3;
+    if (b < 0)
+        return 0;
+    xh = x >> b;
+    yh = y >> b;
+    zh = z >> b;
+    /* each of x >> (b + 12) .. in {-1, 0} */
+    if ((uint32_t)(((xh >> 12) + 1) | ((yh >> 12) + 1) | ((zh >> 12) + 1)) > 1u)
+        return 0;
+    L0 = (uint32_t)m[0] * (uint32_t)x + (uint32_t)m[4] * (uint32_t)y + (uint32_t)m[8] * (uint32_t)z + (uint32_t)k[12];
+    L1 = (uint32_t)m[1] * (uint32_t)x + (uint32_t)m[5] * (uint32_t)y + (uint32_t)m[9] * (uint32_t)z + (uint32_t)k[13];
+    L2 = (uint32_t)m[2] * (uint32_t)x + (uint32_t)m[6] * (uint32_t)y + (uint32_t)m[10] * (uint32_t)z + (uint32_t)k[14];
+    L3 = (uint32_t)m[3] * (uint32_t)x + (uint32_t)m[7] * (uint32_t)y + (uint32_t)m[11] * (uint32_t)z + (uint32_t)k[15];
+    A = k[0] * xh + k[1] * yh + k[2] * zh + m[12];
+    e->cx = A + ((int32_t)(((L0 >> 16) - (uint32_t)A) << 16) >> 16);
+    A = k[3] * xh + k[4] * yh + k[5] * zh + m[13];
+    e->cy = A + ((int32_t)(((L1 >> 16) - (uint32_t)A) << 16) >> 16);
+    A = k[6] * xh + k[7] * yh + k[8] * zh + m[14];
+    e->cz = A + ((int32_t)(((L2 >> 16) - (uint32_t)A) << 16) >> 16);
+    A = k[9] * xh + k[10] * yh + k[11] * zh + m[15];
+    e->out.w = A + ((int32_t)(((L3 >> 16) - (uint32_t)A) << 16) >> 16);
+    return 1;
+#else
+    /* The int64 sums, which the bound keeps inside (-2^47, 2^47). */
+    /* -2^e <= x, y, z < 2^e: (c + 2^e) < 2^(e+1) unsigned, xf_bound = 2^e */
+    const uint32_t bias = (uint32_t)p->xf_bound;
+    if ((((uint32_t)x + bias) | ((uint32_t)y + bias) | ((uint32_t)z + bias)) >> p->xf_shift)
+        return 0;
+    {
+        const int32_t *row = p->xf;   /* rows: m0, m1, m2, translation (int64) */
+        e->cx = (fx32)((get64(row + 3) + (int64_t)row[0] * x + (int64_t)row[1] * y +
+                        (int64_t)row[2] * z) >> 16);
+        e->cy = (fx32)((get64(row + 8) + (int64_t)row[5] * x + (int64_t)row[6] * y +
+                        (int64_t)row[7] * z) >> 16);
+        e->cz = (fx32)((get64(row + 13) + (int64_t)row[10] * x + (int64_t)row[11] * y +
+                        (int64_t)row[12] * z) >> 16);
+        e->out.w = (fx32)((get64(row + 18) + (int64_t)row[15] * x + (int64_t)row[16] * y +
+                           (int64_t)row[17] * z) >> 16);
+    }
+    (void)m;
+    return 1;
+#endif
+}
+
+/* ---- The fast projection: fx__pipe_project's bits for a vertex inside the view volume
+ * (w in [16, 2^29), |x|, |y|, |z| <= w) when the guard band holds the view volume: then
+ * s >= 0, every ndc is within +-2^30 and no clamp applies, so 32-bit words suffice. ---- */
+
+/* floor(a b / 2^32) for b >= 2^31. */
+static FX_INLINE int32_t mulhi_top(int32_t a, uint32_t b)
+{
+#if FX_MUL_HALVES
+    return fx__mulhi_su(a, b);
+#else
+    return (int32_t)(((int64_t)a * (int32_t)b) >> 32) + a;   /* b - 2^32 signed */
+#endif
+}
+
+/* The snapped coordinate floor((n k + c 2^16) / 2^27), |n| <= 2^30, |k| <= 4096
+ * (update_viewport: proj_k, proj_c). */
+static FX_INLINE int32_t snap_fast(int32_t n, const fx_pipeline *p, int axis)
+{
+#if FX_MUL_HALVES
+    const int32_t k = p->proj_k[axis];
+    return ((n >> 16) * k + (((int32_t)((uint32_t)n & 0xFFFFu) * k) >> 16) + p->proj_c[axis]) >> 11;
+#else
+    return (int32_t)((get64(&p->proj_c[2 * axis]) + (int64_t)n * p->proj_k[axis]) >> 32);
+#endif
+}
+
+static FX_INLINE int inside_view(fx32 x, fx32 y, fx32 z, fx32 w)
+{
+    /* -w <= c <= w as (c + w) <= 2w unsigned (w >= 0) */
+    const uint32_t uw = (uint32_t)w, w2 = uw << 1;
+    return uw - (uint32_t)FX_PIPELINE_W_MIN < (1u << 29) - (uint32_t)FX_PIPELINE_W_MIN &&
+           (uint32_t)x + uw <= w2 && (uint32_t)y + uw <= w2 && (uint32_t)z + uw <= w2;
+}
+
+/* The projection of e (clip coordinates stored) given y, s of fx__recip29 (s >= 0, 8 y <
+ * 2^32): ndc = c y / 2^(27 - s) = (c 2^(s + 2)) (8 y) / 2^32 with |c 2^(s + 2)| <= 2^31,
+ * the high word of one 32 x 32 product. One coordinate at a time, so that few values are
+ * live (Thumb-1 has eight low registers). */
+#if FX_HAVE_DIV64   /* a 64-bit core: the definition's own product and shift (r = y) */
+#define FAST_NDC(c) ((int32_t)(((int64_t)(c) * (int32_t)r) >> (27 - s)))
+#else               /* r = 8 y */
+#define FAST_NDC(c) mulhi_top((int32_t)((uint32_t)(c) << (s + 2)), r)
+#endif
+static FX_INLINE void project_fast(const fx_pipeline *p, fx_pipeline_vertex *e, uint32_t r,
+                                   int s)
+{
+    uint32_t t;
+    e->out.x = snap_fast(FAST_NDC(e->cx), p, 0);
+    e->out.y = snap_fast(FAST_NDC(e->cy), p, 1);
+    t = (uint32_t)FAST_NDC(e->cz) + (1u << 30); /* 0 .. 2^31 */
+    /* range [0, 1]: t (2^32 - 2^16) / 2^31 rounded = 2t + floor((2^14 - t) / 2^15) */
+    e->out.z = p->depth_default ? (t << 1) + (uint32_t)((int32_t)(16384u - t) >> 15)
+                                : fx__pipe_depth(p, t);
+}
+
+/* Vertices outside the view volume: outcode, and the general projection if unclipped. */
+static FXP_NOINLINE void entry_general(const fx_pipeline *p, fx_pipeline_vertex *e)
+{
+    fx_clip_vertex v;
+    v.x = e->cx;
+    v.y = e->cy;
+    v.z = e->cz;
+    v.w = e->out.w;
+    v.r = e->out.r;
+    v.g = e->out.g;
+    v.b = e->out.b;
+    v.a = e->out.a;
+    v.u = e->out.u;
+    v.v = e->out.v;
+    fx__pipe_entry_from_clip(p, &v, e);
+}
+
+/* The cache tag, colour and uv of vertex i. */
+static FX_INLINE void attributes(const fx_pipeline *p, const fx_vertex_arrays *va, uint32_t i,
+                                 fx_pipeline_vertex *e)
+{
+    const uint8_t *col = va->color ? va->color + 4 * (size_t)i : p->color;
     e->tag = FXP_TAG(p, i);
+#if FX_ARCH_ARMV6M   /* no unaligned loads: bytes (memcpy would be a call) */
+    e->out.r = col[0];
+    e->out.g = col[1];
+    e->out.b = col[2];
+    e->out.a = col[3];
+#else
+    memcpy(&e->out.r, col, 4);   /* r, g, b, a */
+#endif
+    if (va->uv) {
+        e->out.u = va->uv[2 * (size_t)i];
+        e->out.v = va->uv[2 * (size_t)i + 1];
+    } else {
+        e->out.u = 0;
+        e->out.v = 0;
+    }
+}
+
+/* Vertex i the general way: a coordinate or the MVP out of the fast transform's range. */
+static FXP_NOINLINE void transform_slow(const fx_pipeline *p, const fx_vertex_arrays *va,
+                                        uint32_t i, fx_pipeline_vertex *e)
+{
+    fx32 c[4];
+    transform_general(p, va->position + 3 * (size_t)i, c);
+    e->cx = c[0];
+    e->cy = c[1];
+    e->cz = c[2];
+    e->out.w = c[3];
+    attributes(p, va, i, e);
+    entry_general(p, e);
+}
+
+/* Transforms vertex i of va into cache entry e: clip coordinates, attributes, outcode and
+ * projection. Kept out of line so the cache look-ups that call it inline into the loops. */
+static FXP_NOINLINE void transform(const fx_pipeline *p, const fx_vertex_arrays *va, uint32_t i,
+                                   fx_pipeline_vertex *e)
+{
+    if (!transform_fast(p, va->position + 3 * (size_t)i, e)) {
+        transform_slow(p, va, i, e);
+        return;
+    }
+    attributes(p, va, i, e);
+    if (p->proj_fast && inside_view(e->cx, e->cy, e->cz, e->out.w)) {
+        int s;
+        const uint32_t y = fx__recip29((uint32_t)e->out.w, &s);  /* s >= 0 here */
+#if FX_HAVE_DIV64
+        e->outcode = 0;
+        project_fast(p, e, y, s);
+        return;
+#else
+        const uint32_t r8 = y << 3;
+        if (r8) {   /* else 8 y = 2^32 (w = 2^k): left to the general form */
+            e->outcode = 0;
+            project_fast(p, e, r8, s);
+            return;
+        }
+#endif
+    }
+    entry_general(p, e);
 }
 
 fx_status fx_pipeline_transform_vertex(const fx_pipeline *p, const fx_vertex_arrays *va,
                                        uint32_t i, fx_clip_vertex *out)
 {
+    fx_pipeline_vertex e;   /* the draw calls' own path (it projects too: no matter) */
     if (!p || !va || !va->position || !out)
         return FX_ERR_ARG;
     if (i >= va->count)
         return FX_ERR_RANGE;
-    transform_clip(p, va, i, out);
+    transform(p, va, i, &e);
+    out->x = e.cx;
+    out->y = e.cy;
+    out->z = e.cz;
+    out->w = e.out.w;
+    out->r = e.out.r;
+    out->g = e.out.g;
+    out->b = e.out.b;
+    out->a = e.out.a;
+    out->u = e.out.u;
+    out->v = e.out.v;
+    return FX_OK;
+}
+
+fx_status fx_pipeline_project(const fx_pipeline *p, const fx_clip_vertex *v,
+                              fx_raster_vertex *out, int32_t *fine_x, int32_t *fine_y)
+{
+    if (!p || !v || !out)
+        return FX_ERR_ARG;
+    if (fx__pipe_outcode(p, v) & FX_CLIP_MASK)
+        return FX_ERR_RANGE;
+    fx__pipe_project(p, v, out, fine_x, fine_y);
     return FX_OK;
 }
 
@@ -236,9 +501,18 @@ static fx_status fetcher_begin(fetcher *f, fx_pipeline *p, const fx_vertex_array
     if (!p || !va || !va->position)
         return FX_ERR_ARG;
     if (indices) {
-        for (k = 0; k < count; k++)
-            if (indices[k] >= va->count)
+        if (va->count <= 0xFFFFu) {
+            /* index - count < 0 for every index: the sign bits ANDed, no branch per index */
+            const uint32_t n = va->count;
+            uint32_t all = 0x80000000u;
+            for (k = 0; k + 4 <= count; k += 4)
+                all &= ((uint32_t)indices[k] - n) & ((uint32_t)indices[k + 1] - n) &
+                       ((uint32_t)indices[k + 2] - n) & ((uint32_t)indices[k + 3] - n);
+            for (; k < count; k++)
+                all &= (uint32_t)indices[k] - n;
+            if (!(all & 0x80000000u))
                 return FX_ERR_RANGE;
+        }
     } else if (count > va->count) {
         return FX_ERR_RANGE;
     }
@@ -265,6 +539,7 @@ static fx_status fetcher_begin(fetcher *f, fx_pipeline *p, const fx_vertex_array
             for (k = 0; k < p->cache_slots; k++)
                 p->cache[k].tag = 0;
         }
+        p->tag_base = (p->tag_gen << 17) + 1u;
         (void)used;
     }
     return FX_OK;
@@ -327,7 +602,7 @@ static void emit_triangle(fetcher *f, uint32_t ka, uint32_t kb, uint32_t kc)
     if (!((a->outcode | b->outcode | c->outcode) & (FX_CLIP_MASK | FX_VIEW_ALL)))
         fx_raster_triangle(f->p->ctx, &a->out, &b->out, &c->out);
     else
-        fxp_triangle(f->p, a, b, c);
+        fx__pipe_triangle(f->p, a, b, c);
 }
 
 static void emit_line(fetcher *f, uint32_t ka, uint32_t kb)
@@ -335,7 +610,7 @@ static void emit_line(fetcher *f, uint32_t ka, uint32_t kb)
     const fx_pipeline_vertex *a = fetch(f, ka, 0);
     const fx_pipeline_vertex *b = fetch(f, kb, 1);
     a = refetch(f, a, ka, 0);
-    fxp_line(f->p, a, b);
+    fx__pipe_line(f->p, a, b);
 }
 
 /* The hot loop of an indexed list: everything in registers. Vertex i lives in slot
@@ -344,28 +619,29 @@ static void emit_line(fetcher *f, uint32_t ka, uint32_t kb)
 static FX_INLINE void draw_indexed(fetcher *f, const uint16_t *ix, uint32_t count, uint32_t mask,
                                    const int may_evict)
 {
-    fx_pipeline *p = f->p;
-    const fx_vertex_arrays *va = f->va;
-    fx_pipeline_vertex *cache = p->cache;
-    fx_context *ctx = p->ctx;
-    const uint32_t gen = p->tag_gen << 17;
-    uint32_t k;
-    for (k = 0; k + 2 < count; k += 3) {
-        const uint32_t ia = ix[k], ib = ix[k + 1], ic = ix[k + 2];
+    fx_pipeline *const p = f->p;
+    const fx_vertex_arrays *const va = f->va;
+    fx_pipeline_vertex *const cache = p->cache;
+    fx_context *const ctx = p->ctx;
+    const uint32_t base = p->tag_base;
+    const uint16_t *const first = ix, *const last = count >= 3 ? ix + count - 2 : ix; /* triangles start below */
+    for (; ix < last; ix += 3) {
+        const uint32_t ia = ix[0], ib = ix[1], ic = ix[2];
         fx_pipeline_vertex *a = &cache[ia & mask], *b = &cache[ib & mask], *c = &cache[ic & mask];
         int moved = 0; /* a later vertex was transformed: it may have taken an earlier one's slot */
-        if (a->tag != (gen | (ia + 1)))
+        if (a->tag != base + ia)
             transform(p, va, ia, a);
-        if (b->tag != (gen | (ib + 1)))
+        if (b->tag != base + ib)
             transform(p, va, ib, b), moved = 1;
-        if (c->tag != (gen | (ic + 1)))
+        if (c->tag != base + ic)
             transform(p, va, ic, c), moved = 1;
-        if (may_evict && moved && (a->tag != (gen | (ia + 1)) || b->tag != (gen | (ib + 1))))
+        if (may_evict && moved && (a->tag != base + ia || b->tag != base + ib)) {
+            const uint32_t k = (uint32_t)(ix - first);
             emit_triangle(f, k, k + 1, k + 2);
-        else if (!((a->outcode | b->outcode | c->outcode) & (FX_CLIP_MASK | FX_VIEW_ALL)))
+        } else if (!((a->outcode | b->outcode | c->outcode) & (FX_CLIP_MASK | FX_VIEW_ALL)))
             fx_raster_triangle(ctx, &a->out, &b->out, &c->out);
         else
-            fxp_triangle(p, a, b, c);
+            fx__pipe_triangle(p, a, b, c);
     }
 }
 
@@ -455,6 +731,6 @@ fx_status fx_draw_points(fx_pipeline *p, const fx_vertex_arrays *va,
     if (s != FX_OK)
         return s;
     for (k = 0; k < count; k++)
-        fxp_point(p, fetch(&f, k, 0), size);
+        fx__pipe_point(p, fetch(&f, k, 0), size);
     return FX_OK;
 }
