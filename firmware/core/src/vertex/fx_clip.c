@@ -108,13 +108,13 @@ static int32_t ratio_q30(int64_t num, int64_t den)
 }
 
 /* Out of line: clipping is rare, and ten inlined copies cost ~0.5 KB on Cortex-M0+. */
-static FXP_NOINLINE fx32 lerp_fx(fx32 a, fx32 b, int32_t t)
+static FX_NOINLINE fx32 lerp_fx(fx32 a, fx32 b, int32_t t)
 {
     int64_t d = (int64_t)b - a;   /* |d| < 2^32, d * t < 2^62 */
     return (fx32)(a + ((d * t + ((int64_t)1 << 29)) >> 30));
 }
 
-static FXP_NOINLINE uint8_t lerp_u8(uint8_t a, uint8_t b, int32_t t)
+static FX_NOINLINE uint8_t lerp_u8(uint8_t a, uint8_t b, int32_t t)
 {
     int64_t d = (int64_t)b - a;
     return (uint8_t)(a + ((d * t + ((int64_t)1 << 29)) >> 30));

@@ -246,7 +246,7 @@ static fx32 dot4(fx32 m0, fx32 x, fx32 m1, fx32 y, fx32 m2, fx32 z, fx32 m3)
     return (fx32)s;
 }
 
-static FXP_NOINLINE void transform_general(const fx_pipeline *p, const fx32 *pos, fx32 c[4])
+static FX_NOINLINE void transform_general(const fx_pipeline *p, const fx32 *pos, fx32 c[4])
 {
     const fx32 *m = p->mvp.m;
     int r;
@@ -369,7 +369,7 @@ static FX_INLINE void project_fast(const fx_pipeline *p, fx_pipeline_vertex *e, 
 }
 
 /* Vertices outside the view volume: outcode, and the general projection if unclipped. */
-static FXP_NOINLINE void entry_general(const fx_pipeline *p, fx_pipeline_vertex *e)
+static FX_NOINLINE void entry_general(const fx_pipeline *p, fx_pipeline_vertex *e)
 {
     fx_clip_vertex v;
     v.x = e->cx;
@@ -409,7 +409,7 @@ static FX_INLINE void attributes(const fx_pipeline *p, const fx_vertex_arrays *v
 }
 
 /* Vertex i the general way: a coordinate or the MVP out of the fast transform's range. */
-static FXP_NOINLINE void transform_slow(const fx_pipeline *p, const fx_vertex_arrays *va,
+static FX_NOINLINE void transform_slow(const fx_pipeline *p, const fx_vertex_arrays *va,
                                         uint32_t i, fx_pipeline_vertex *e)
 {
     fx32 c[4];
@@ -424,7 +424,7 @@ static FXP_NOINLINE void transform_slow(const fx_pipeline *p, const fx_vertex_ar
 
 /* Transforms vertex i of va into cache entry e: clip coordinates, attributes, outcode and
  * projection. Kept out of line so the cache look-ups that call it inline into the loops. */
-static FXP_NOINLINE void transform(const fx_pipeline *p, const fx_vertex_arrays *va, uint32_t i,
+static FX_NOINLINE void transform(const fx_pipeline *p, const fx_vertex_arrays *va, uint32_t i,
                                    fx_pipeline_vertex *e)
 {
     if (!transform_fast(p, va->position + 3 * (size_t)i, e)) {

@@ -31,12 +31,6 @@
  * tag_base = tag_gen << 17 | 1, plus the index. */
 #define FXP_TAG(p, i) ((p)->tag_base + (uint32_t)(i))
 
-#if defined(__GNUC__)
-#define FXP_NOINLINE __attribute__((noinline))
-#else
-#define FXP_NOINLINE
-#endif
-
 /* fx_clip.c */
 uint32_t fx__pipe_outcode(const fx_pipeline *p, const fx_clip_vertex *v);
 /* Triangle / line / point whose vertices are cache entries (outcode and, for
