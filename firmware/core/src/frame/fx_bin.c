@@ -209,13 +209,12 @@ static FX_INLINE void pool_load(const fx_context *ctx, unsigned ref, int wide, f
 /* A state record first when the state changed, the vertices, then the primitive record
  * at the tail of its first band's bucket. */
 static FX_INLINE int append_prim(fx_context *ctx, int kind, int size, int row0, int row1,
-                       const fx_raster_vertex *const *v, int nv)
+                                 const fx_raster_vertex *const *v, int nv, const int wide)
 {
     rec_prim *r;
     uint16_t *counts, *tails;
     unsigned max_active = ctx->bin_max_active, vref[3] = {0, 0, 0}, ref;
     int i, b, b0, b1;
-    const int wide = (ctx->key & (FX_K_CHUNK | FX_K_TEX)) != 0;
     if (row0 < 0)
         row0 = 0;
     if (row1 > ctx->height)
@@ -268,13 +267,21 @@ static int32_t max3(int32_t a, int32_t b, int32_t c)
     return c > m ? c : m;
 }
 
+/* Whether the state reads w, u, v (the vertices are stored with them). */
+static int wide_state(const fx_context *ctx)
+{
+    return (ctx->key & (FX_K_CHUNK | FX_K_TEX)) != 0;
+}
+
 int fx__bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
                      const fx_raster_vertex *v2)
 {
     const fx_raster_vertex *v[3];
+    const int row0 = fx__ceil16(min3(v0->y, v1->y, v2->y) - 8), row1 = fx__ceil16(max3(v0->y, v1->y, v2->y) - 8);
     v[0] = v0, v[1] = v1, v[2] = v2;
-    return append_prim(ctx, REC_TRI, 0, fx__ceil16(min3(v0->y, v1->y, v2->y) - 8),
-                       fx__ceil16(max3(v0->y, v1->y, v2->y) - 8), v, 3);
+    /* one copy per vertex size: the narrow one (plain Gouraud) is the hot one */
+    return wide_state(ctx) ? append_prim(ctx, REC_TRI, 0, row0, row1, v, 3, 1)
+                           : append_prim(ctx, REC_TRI, 0, row0, row1, v, 3, 0);
 }
 
 int fx__bin_line(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1)
@@ -282,13 +289,14 @@ int fx__bin_line(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_ve
     const fx_raster_vertex *v[2];
     int32_t y0 = v0->y < v1->y ? v0->y : v1->y, y1 = v0->y < v1->y ? v1->y : v0->y;
     v[0] = v0, v[1] = v1;
-    return append_prim(ctx, REC_LINE, 0, y0 >> 4, (y1 >> 4) + 1, v, 2);
+    return append_prim(ctx, REC_LINE, 0, y0 >> 4, (y1 >> 4) + 1, v, 2, wide_state(ctx));
 }
 
 int fx__bin_point(fx_context *ctx, const fx_raster_vertex *v, int size)
 {
     int half = size * 8;
-    return append_prim(ctx, REC_POINT, size, fx__ceil16(v->y - half - 8), fx__ceil16(v->y + half - 8), &v, 1);
+    return append_prim(ctx, REC_POINT, size, fx__ceil16(v->y - half - 8), fx__ceil16(v->y + half - 8), &v, 1,
+                       wide_state(ctx));
 }
 
 typedef fx_bin_active active;
@@ -327,13 +335,13 @@ static FX_INLINE int draw(replay *R, active *e)
     const rec_prim *r;
     fx_raster_vertex v[3];
     int keep, wide;
-    if (e->rec > R->state_next || R->state_at != R->state_applied) /* only at a change */
+    if (e->rec > R->state_next) /* a state record lies between: the chain decides */
         state_for(R, e->rec);
     if (e->slot != NO_SLOT) {
-        /* a triangle set up in an earlier band: walk on */
+        /* a triangle set up in an earlier band: walk on from the band's first row */
         fx_tri_walk *W = &R->slots[e->slot];
         keep = W->bottom > ctx->band_y1;
-        fx__tri_walk(ctx, W);
+        fx__tri_walk_at(ctx, W, 0);
         if (!keep) {
             W->S.yend = (int32_t)R->free_slot; /* done: the slot is free again */
             R->free_slot = e->slot;
@@ -403,17 +411,21 @@ void fx__bin_replay_begin(fx_context *ctx, fx_bin_replay *R)
 void fx__bin_replay_band(fx_bin_replay *R)
 {
     fx_context *ctx = R->ctx;
-    unsigned bucket = R->heads ? R->heads[ctx->band] : 0u, i = 0, n = 0;
+    /* the bucket's end is a reference above every record (they lie below 2^16 - 1) */
+    unsigned bucket = R->heads && R->heads[ctx->band] ? R->heads[ctx->band] : NO_SLOT, i = 0, n = 0;
     active *t;
     R->state_at = ctx->bin_first_state;
     R->state_next = 0; /* look the chain up at the first primitive */
-    while (i < R->ncur || bucket) {
+    for (;;) {
         active e;
-        if (bucket && (i == R->ncur || bucket < R->cur[i].rec)) {
-            e.rec = (uint16_t)bucket, e.slot = NO_SLOT;
-            bucket = ((const rec_prim *)(const void *)at_ref(ctx, bucket))->next;
-        } else {
+        if (i < R->ncur && R->cur[i].rec < bucket) {
             e = R->cur[i++];
+        } else if (bucket != NO_SLOT) {
+            const unsigned nx = ((const rec_prim *)(const void *)at_ref(ctx, bucket))->next;
+            e.rec = (uint16_t)bucket, e.slot = NO_SLOT;
+            bucket = nx ? nx : NO_SLOT;
+        } else {
+            break;
         }
         if (draw(R, &e))
             R->next[n++] = e;

@@ -29,12 +29,12 @@ int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_v
 /* The lower half's short edge, at row W->S.y. */
 void fx__tri_lower_edge(fx_tri_walk *W);
 
-/* Draws W's rows in the current band from row W->S.y on; W is left at the band's end. */
-static FX_INLINE void fx__tri_walk(fx_context *ctx, fx_tri_walk *W)
+/* Draws W's rows in the current band from row W->S.y = band_y0 + ry on; W is left at the
+ * band's end (a triangle walked on from the band above starts at ry 0). */
+static FX_INLINE void fx__tri_walk_at(fx_context *ctx, fx_tri_walk *W, const int ry)
 {
     fx_span *S = &W->S;
     const int yb = W->bottom < ctx->band_y1 ? W->bottom : ctx->band_y1;
-    const int ry = S->y - ctx->band_y0;
     S->band_y0 = ctx->band_y0;
     S->row = (uint8_t *)ctx->color[ctx->cur_buf] +
              (size_t)(ctx->format == FX_FMT_MONO1_PAGE ? ry >> 3 : ry) * (size_t)ctx->stride;
@@ -51,6 +51,12 @@ static FX_INLINE void fx__tri_walk(fx_context *ctx, fx_tri_walk *W)
         S->yend = yb;
         ctx->loop(S);
     }
+}
+
+/* The same from wherever W->S.y is in the current band. */
+static FX_INLINE void fx__tri_walk(fx_context *ctx, fx_tri_walk *W)
+{
+    fx__tri_walk_at(ctx, W, W->S.y - ctx->band_y0);
 }
 
 /* Draw into the current band without culling or recording (either winding). Vertices
