@@ -72,7 +72,7 @@ static uint32_t *dedupe(const fx_context *ctx)
 {
     return (uint32_t *)(void *)ctx->arena;
 }
-/* which: 0 bucket heads, 1 bucket tails, 2 primitives per band */
+/* which: 0 bucket heads, 1 bucket tails, 2 primitives per band (counted at the end) */
 static uint16_t *band_array(const fx_context *ctx, int which)
 {
     return (uint16_t *)(void *)(ctx->arena + BANDS_AT) + (size_t)which * ctx->bin_bands;
@@ -128,17 +128,17 @@ static FX_INLINE int band_of(const fx_context *ctx, int r)
 #endif
 }
 
-/* Room for n more bytes of records or pool, keeping the replay's lists free. */
-static int room(const fx_context *ctx, size_t n, unsigned max_active)
+/* Room for n more bytes of records or pool. */
+static int room(const fx_context *ctx, size_t n)
 {
-    return n + ACTIVE_BYTES(max_active) <= ctx->arena_pool - ctx->arena_used;
+    return n <= ctx->arena_pool - ctx->arena_used;
 }
 
 static int append_state(fx_context *ctx)
 {
     rec_state s;
     const uint16_t ref = (uint16_t)(ctx->arena_used / 4);
-    if (!room(ctx, STATE_BYTES, ctx->bin_max_active))
+    if (!room(ctx, STATE_BYTES))
         return 0;
     memset(&s, 0, sizeof s);
     s.kind = REC_STATE;
@@ -156,7 +156,7 @@ static int append_state(fx_context *ctx)
 }
 
 /* The pool reference of a vertex equal to *v (stored now if it is not there), 0 if full. */
-static FX_INLINE unsigned pool_vertex(fx_context *ctx, const fx_raster_vertex *v, int wide, unsigned max_active)
+static FX_INLINE unsigned pool_vertex(fx_context *ctx, const fx_raster_vertex *v, int wide)
 {
     /* the slot by the vertex's address: callers pass the same vertex (the vertex stage's
      * cache entry, an app's array element) at the same address, and 16 bytes or more apart
@@ -172,7 +172,7 @@ static FX_INLINE unsigned pool_vertex(fx_context *ctx, const fx_raster_vertex *v
             (!wide || (p[4] == (uint32_t)v->w && p[5] == (uint32_t)v->u && p[6] == (uint32_t)v->v)))
             return e & 0xFFFFu;
     }
-    if (!room(ctx, n * 4u, max_active))
+    if (!room(ctx, n * 4u))
         return 0;
     ctx->arena_pool -= n * 4u;
     p = (uint32_t *)(void *)(ctx->arena + ctx->arena_pool);
@@ -212,9 +212,9 @@ static FX_INLINE int append_prim(fx_context *ctx, int kind, int size, int row0, 
                                  const fx_raster_vertex *const *v, int nv, const int wide)
 {
     rec_prim *r;
-    uint16_t *counts, *tails;
-    unsigned max_active = ctx->bin_max_active, vref[3] = {0, 0, 0}, ref;
-    int i, b, b0, b1;
+    uint16_t *tails;
+    unsigned vref[3] = {0, 0, 0}, ref;
+    int i, b0;
     if (row0 < 0)
         row0 = 0;
     if (row1 > ctx->height)
@@ -223,18 +223,10 @@ static FX_INLINE int append_prim(fx_context *ctx, int kind, int size, int row0, 
         return 1; /* touches no row of the frame: nothing to keep */
     if (!ctx->arena_pool || (ctx->bin_state_dirty && !append_state(ctx)))
         return 0;
-    b0 = band_of(ctx, row0);
-    b1 = band_of(ctx, row1 - 1);
-    counts = band_array(ctx, 2);
-    for (b = b0; b <= b1; b++)
-        if (counts[b] >= max_active)
-            max_active = counts[b] + 1u;
-    if (max_active > 0xFFFFu)
-        return 0;
     for (i = 0; i < nv; i++)
-        if ((vref[i] = pool_vertex(ctx, v[i], wide, max_active)) == 0)
+        if ((vref[i] = pool_vertex(ctx, v[i], wide)) == 0)
             return 0;
-    if (!room(ctx, sizeof *r, max_active))
+    if (!room(ctx, sizeof *r))
         return 0;
     ref = (unsigned)(ctx->arena_used / 4);
     r = (rec_prim *)(void *)(ctx->arena + ctx->arena_used);
@@ -244,16 +236,46 @@ static FX_INLINE int append_prim(fx_context *ctx, int kind, int size, int row0, 
     r->row1 = (uint16_t)row1;
     r->v[0] = (uint16_t)vref[0], r->v[1] = (uint16_t)vref[1], r->v[2] = (uint16_t)vref[2];
     ctx->arena_used += sizeof *r;
+    b0 = band_of(ctx, row0);
     tails = band_array(ctx, 1);
     if (tails[b0])
         ((rec_prim *)(void *)at_ref(ctx, tails[b0]))->next = (uint16_t)ref;
     else
         band_array(ctx, 0)[b0] = (uint16_t)ref;
     tails[b0] = (uint16_t)ref;
-    for (b = b0; b <= b1; b++)
-        counts[b]++;
-    ctx->bin_max_active = (uint16_t)max_active;
     return 1;
+}
+
+/* The most primitives any band holds: the replay's lists are that long. Counted once the
+ * frame is recorded, not per primitive (the record path is the hot one). */
+static void count_active(fx_context *ctx)
+{
+    const unsigned bands = ctx->bin_bands;
+    const uint16_t *heads = band_array(ctx, 0);
+    uint16_t *counts = band_array(ctx, 2); /* zero since fx__bin_begin */
+    unsigned b, most = 0;
+    for (b = 0; b < bands; b++) {
+        unsigned ref = heads[b];
+        while (ref) {
+            const rec_prim *r = (const rec_prim *)(const void *)at_ref(ctx, ref);
+            const unsigned b1 = (unsigned)band_of(ctx, r->row1 - 1);
+            unsigned k;
+            for (k = b; k <= b1; k++)
+                counts[k]++; /* fewer primitives than 2^16: no overflow */
+            ref = r->next;
+        }
+    }
+    for (b = 0; b < bands; b++)
+        most = counts[b] > most ? counts[b] : most;
+    ctx->bin_max_active = (uint16_t)most;
+}
+
+int fx__bin_close(fx_context *ctx)
+{
+    if (!ctx->arena_pool)
+        return 1; /* nothing recorded: empty bands */
+    count_active(ctx);
+    return ACTIVE_BYTES(ctx->bin_max_active) <= ctx->arena_pool - ctx->arena_used;
 }
 
 static int32_t min3(int32_t a, int32_t b, int32_t c)

@@ -25,6 +25,9 @@ int fx__bin_line(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_ve
 int fx__bin_point(fx_context *ctx, const fx_raster_vertex *v, int size);
 /* A new frame: empty records, pool and dedupe table. */
 void fx__bin_begin(fx_context *ctx);
+/* The recording done: sizes the replay's lists; 0 when they do not fit (the frame then
+ * falls back to the picture loop, as with a full arena). */
+int fx__bin_close(fx_context *ctx);
 
 /* The texture binding (fx_bind_texture, fx_bind_colormap), as bin mode keeps it with each
  * state record and the replay gives the app back. */
