@@ -146,6 +146,7 @@ TEST(RasterBands, ArenaUseIsBoundedAndReported) {
     Target t3(W, H, 20, FX_FMT_RGB565_LE, false, used - 4);
     t3.run([&](fx_context *ctx) { sc.draw(ctx); });
     EXPECT_EQ(fx_frame_status(&t3.ctx), FX_ERR_ARENA_FULL);
+    EXPECT_LE(fx_context_arena_used(&t3.ctx), used - 4);  // the records fit, the replay's lists not
     EXPECT_EQ(t3.frame, t.frame);
     EXPECT_TRUE(t3.guards_ok());
 }

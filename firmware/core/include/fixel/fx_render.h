@@ -20,9 +20,10 @@
  * every band from the arena, walking the primitives that touch it in the order they were
  * drawn, and returns 0. The arena's free space keeps the set-up of the triangles that go
  * on below their band (about 230 bytes each; without room a triangle is set up again per
- * band: the same pixels), so each is set up once. fx_context_arena_used() is what a frame
- * needed (records, vertices, and 8 bytes for each primitive of the fullest band); 16-bit
- * references reach 256 KB of arena, more is not used.
+ * band: the same pixels), so each is set up once. fx_context_arena_used() after a frame is
+ * what it needed: records, vertices, and 8 bytes for each primitive of the fullest band
+ * (the replay's lists; a frame whose lists did not fit falls back too, and reports the
+ * records and vertices only). 16-bit references reach 256 KB of arena, more is not used.
  * If the arena filled up, fx_frame_status() is FX_ERR_ARENA_FULL and fx_frame_next()
  * falls back to the picture loop for this frame: it returns 1 and the app's draw calls
  * run once per band, so the frame is still complete. Nothing is ever written past the arena.
@@ -54,7 +55,7 @@
  *   pixels from each span's first pixel (the last sample at its last pixel), linear
  *   between, with a 16-bit reciprocal (fx_arith.h, the same bits on every core). persp_step
  *   1 is exact mode: a divide per pixel with the exact reciprocal (colour within half an
- *   8-bit step, texel coordinates within 1/500 texel of a double reference in the tests).
+ *   8-bit step, texel coordinates within 1/500 texel of the reference in the tests).
  *   persp_step 0 is affine (colour too, even with state.perspective; the w-buffer then
  *   divides every 8 pixels). With state.wbuffer the stored depth is (w - near) / (far -
  *   near) * 65535 (fx_set_wbuffer_range), from runs that are also cut where 1/w changes

@@ -465,9 +465,14 @@ void fx__bin_replay_end(fx_bin_replay *R)
 
 size_t fx_context_arena_used(const fx_context *ctx)
 {
+    size_t top, kept;
     if (!ctx->arena_pool)
         return 0;
-    return ctx->arena_used + (arena_top(ctx) - ctx->arena_pool) + ACTIVE_BYTES(ctx->bin_max_active);
+    /* records and vertices, and the replay's lists when they fitted (a frame that fell
+     * back uses no more than the arena either) */
+    top = arena_top(ctx);
+    kept = ctx->arena_used + (top - ctx->arena_pool);
+    return kept + ACTIVE_BYTES(ctx->bin_max_active) <= top ? kept + ACTIVE_BYTES(ctx->bin_max_active) : kept;
 }
 
 #else
