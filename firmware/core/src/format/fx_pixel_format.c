@@ -62,7 +62,8 @@ typedef uint64_t FX_MAY_ALIAS fx_fill_word;
 typedef uint32_t fx_fill_word;
 #endif
 
-/* Fill n uint16 at p (2-aligned) with v: word-wide stores, four per iteration. */
+/* Fill n uint16 at p (2-aligned) with v: word-wide stores, sixteen per iteration (the
+ * clear is a frame's longest loop: the loop overhead is then 2 of 18 instructions). */
 void fx__fill16(uint16_t *p, size_t n, uint16_t v)
 {
     fx_fill_word w = (fx_fill_word)v * (fx_fill_word)0x0001000100010001ull;
@@ -74,11 +75,10 @@ void fx__fill16(uint16_t *p, size_t n, uint16_t v)
     }
     q = (fx_fill_word *)(void *)p;
     m = n / (sizeof(fx_fill_word) / 2);
-    for (i = 0; i + 4 <= m; i += 4) {
-        q[i] = w;
-        q[i + 1] = w;
-        q[i + 2] = w;
-        q[i + 3] = w;
+    for (i = 0; i + 16 <= m; i += 16) {
+        fx_fill_word *o = q + i;
+        o[0] = w, o[1] = w, o[2] = w, o[3] = w, o[4] = w, o[5] = w, o[6] = w, o[7] = w;
+        o[8] = w, o[9] = w, o[10] = w, o[11] = w, o[12] = w, o[13] = w, o[14] = w, o[15] = w;
     }
     for (; i < m; i++)
         q[i] = w;

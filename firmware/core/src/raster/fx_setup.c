@@ -52,6 +52,37 @@ static void constant(fx_span *S, fx_tri *T, int i, uint32_t value)
     T->c[i] = value;
 }
 
+/* Slot i's gradients and its constant from the value base at the top vertex (whose pixel
+ * centre is (ex, ey) / 16 px from it). */
+static FX_INLINE void plane_store(fx_span *S, fx_tri *T, int i, int64_t gx, int64_t gy, uint32_t base)
+{
+    const uint32_t gxu = (uint32_t)gx, gyu = (uint32_t)gy;
+    /* floor((gx ex + gy ey + 8) / 16) modulo 2^32, with gx = 16 (gx >> 4) + (gx & 15) */
+    const uint32_t t = (uint32_t)(gx >> 4) * (uint32_t)T->ex + (uint32_t)(gy >> 4) * (uint32_t)T->ey +
+                       (uint32_t)(((int32_t)(gxu & 15u) * T->ex + (int32_t)(gyu & 15u) * T->ey + 8) >> 4);
+    S->gx[i] = gxu;
+    S->gy[i] = gyu;
+    T->c[i] = base + t - gxu * (uint32_t)T->px0 - gyu * (uint32_t)T->py0;
+}
+
+/* fx__grad_scaled for a shift sh = 59 + ea - scale known to lie in [2, 31] (the 8-bit
+ * channels of any triangle below about 2^20 px^2): the same bits, in 32-bit halves with no
+ * range tests. */
+static FX_INLINE int grad_sh31(const fx_area_recip *r, int32_t m, int sh, int64_t *g)
+{
+    const uint64_t p = fx__umul(m < 0 ? 0u - (uint32_t)m : (uint32_t)m, r->ra);
+    const uint32_t hi = (uint32_t)(p >> 32), lo = (uint32_t)p;
+    const uint32_t bit = (lo >> (sh - 1)) & 1u;
+    const uint32_t rlo = ((lo >> sh) | (hi << (32 - sh))) + bit;
+    const uint32_t rhi = (hi >> sh) + (rlo < bit);
+    int64_t mag;
+    if (rhi >> 8) /* 2^40 or more: a sliver */
+        return 0;
+    mag = (int64_t)(((uint64_t)rhi << 32) | rlo);
+    *g = (m < 0) != r->negative ? -mag : mag;
+    return 1;
+}
+
 /* The plane of slot i through the vertex values (sorted order) a_k 2^scale + bias; |a_k
  * 2^scale| < 2^31, so the differences fit int32. prov: the provoking vertex's a, for
  * slivers. Small differences (the 8-bit channels) take the one-product path. */
@@ -60,7 +91,6 @@ static void plane(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t 
 {
     const int32_t d1 = (int32_t)((uint32_t)a1 - (uint32_t)a0), d2 = (int32_t)((uint32_t)a2 - (uint32_t)a0);
     int64_t gx, gy;
-    uint32_t gxu, gyu, t;
     int ok;
     if ((uint32_t)(d1 + 4096) < 8192u && (uint32_t)(d2 + 4096) < 8192u) {
         /* |d| < 2^12, |dx|, |dy| < 2^19: the cross products fit int32 */
@@ -77,14 +107,7 @@ static void plane(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t 
         constant(S, T, i, ((uint32_t)prov << scale) + bias);
         return;
     }
-    gxu = (uint32_t)gx;
-    gyu = (uint32_t)gy;
-    /* floor((gx ex + gy ey + 8) / 16) modulo 2^32, with gx = 16 (gx >> 4) + (gx & 15) */
-    t = (uint32_t)(gx >> 4) * (uint32_t)T->ex + (uint32_t)(gy >> 4) * (uint32_t)T->ey +
-        (uint32_t)(((int32_t)(gxu & 15u) * T->ex + (int32_t)(gyu & 15u) * T->ey + 8) >> 4);
-    S->gx[i] = gxu;
-    S->gy[i] = gyu;
-    T->c[i] = ((uint32_t)a0 << scale) + bias + t - gxu * (uint32_t)T->px0 - gyu * (uint32_t)T->py0;
+    plane_store(S, T, i, gx, gy, ((uint32_t)a0 << scale) + bias);
 }
 
 
@@ -130,7 +153,23 @@ static void channel_planes(fx_span *S, fx_tri *T, uint32_t key, const fx_raster_
                            const int32_t q[3], const fx_raster_vertex *prov)
 {
     const int nch = FX__USE_A(key) ? 4 : 3;
+    const int sh = 59 + T->rc.ea - 23;
     int ch, k;
+    if (!(key & FX_K_PCOL) && sh >= 2 && sh <= 31) {
+        /* the common case, straight: 8-bit differences, one shift for every gradient */
+        for (ch = 0; ch < nch; ch++) {
+            const int32_t c0 = (&v[0]->r)[ch], d1 = (&v[1]->r)[ch] - c0, d2 = (&v[2]->r)[ch] - c0;
+            int64_t gx, gy;
+            if (grad_sh31(&T->rc, d1 * T->dy2 - d2 * T->dy1, sh, &gx) &&
+                grad_sh31(&T->rc, d2 * T->dx1 - d1 * T->dx2, sh, &gy))
+                plane_store(S, T, FX_AR + ch, gx, gy, ((uint32_t)c0 << 23) + (1u << 22));
+            else
+                constant(S, T, FX_AR + ch, ((uint32_t)(&prov->r)[ch] << 23) + (1u << 22));
+        }
+        if (nch == 3)
+            constant(S, T, FX_AA, ((uint32_t)prov->a << 23) + (1u << 22));
+        return;
+    }
     for (ch = 0; ch < nch; ch++) {
         int32_t c[3];
         const int32_t pc = (&prov->r)[ch];
