@@ -230,11 +230,19 @@ inline void check_scenes(fx_pipeline &p, std::mt19937 &rng, int scenes)
         fx_vertex_arrays va = {pos.data(), nullptr, nullptr, nullptr, count};
         spy().clear();
         ASSERT_EQ(fx_draw_triangles(&p, &va, idx.data(), (uint32_t)idx.size()), FX_OK);
-        ASSERT_EQ(spy().tris.size(), idx.size() / 3) << "scene " << sc;
+        // the pipeline hands over every triangle but those of zero area on screen (the
+        // sphere's poles): it culls them itself (fx__culled) before the raster stage
+        std::vector<size_t> kept;
+        for (size_t t = 0; t < idx.size() / 3; t++) {
+            const Out &a = want[idx[3 * t]], &b = want[idx[3 * t + 1]], &c = want[idx[3 * t + 2]];
+            if ((int64_t)(b.x - a.x) * (c.y - a.y) - (int64_t)(c.x - a.x) * (b.y - a.y) != 0)
+                kept.push_back(t);
+        }
+        ASSERT_EQ(spy().tris.size(), kept.size()) << "scene " << sc;
         for (size_t t = 0; t < spy().tris.size(); t++)
             for (int k = 0; k < 3; k++) {
                 const fx_raster_vertex &v = spy().tris[t].v[k];
-                const Out &e = want[idx[3 * t + k]];
+                const Out &e = want[idx[3 * kept[t] + k]];
                 ASSERT_TRUE(v.x == e.x && v.y == e.y && v.z == e.z)
                     << "scene " << sc << " triangle " << t << " vertex " << k;
             }

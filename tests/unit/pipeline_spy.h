@@ -1,6 +1,7 @@
 // pipeline_spy.h — for the vertex-stage tests (test_pipeline_*.cpp): stands in for the
-// rasteriser. It defines fx_raster_triangle / line / point, so the linker takes these
-// instead of libfixel's, and records what the vertex stage hands over. A test that
+// rasteriser. It defines fx_raster_triangle / line / point and fx__raster_triangle_kept
+// (where the pipeline's trivially accepted triangles go after its culling test), so the
+// linker takes these instead of libfixel's, and records what the vertex stage hands over. A test that
 // includes it must not call anything else of the rasteriser (fx_context_init, frames):
 // the context is a zeroed struct with only width, height and state.shade set.
 #ifndef FIXEL_TESTS_PIPELINE_SPY_H
@@ -26,6 +27,11 @@ inline Spy &spy() { static Spy s; return s; }
 
 extern "C" void fx_raster_triangle(fx_context *, const fx_raster_vertex *v0,
                                    const fx_raster_vertex *v1, const fx_raster_vertex *v2)
+{
+    spy().tris.push_back(SpyTri{{*v0, *v1, *v2}});
+}
+extern "C" void fx__raster_triangle_kept(fx_context *, const fx_raster_vertex *v0,
+                                         const fx_raster_vertex *v1, const fx_raster_vertex *v2, int64_t)
 {
     spy().tris.push_back(SpyTri{{*v0, *v1, *v2}});
 }

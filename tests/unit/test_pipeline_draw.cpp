@@ -211,7 +211,7 @@ TEST_F(PipelineDraw, OutOfRangeIndicesDrawNothing)
     EXPECT_TRUE(spy().lines.empty());
     EXPECT_TRUE(spy().points.empty());
     // The index just inside the range is fine.
-    const uint16_t ok[] = {0, 4, 8};
+    const uint16_t ok[] = {0, 2, 8};   // (0, 4, 8) is a diagonal: zero area, culled
     EXPECT_EQ(fx_draw_triangles(&p, &va, ok, 3), FX_OK);
     EXPECT_EQ(spy().tris.size(), 1u);
     // Bad arguments.

@@ -14,6 +14,12 @@ enum { FX_MODE_IDLE = 0, FX_MODE_PICTURE, FX_MODE_RECORD, FX_MODE_REPLAY };
 void fx__band_start(fx_context *ctx, int band);
 void fx__band_finish(fx_context *ctx);
 
+/* A triangle of fx_raster_triangle() already inside the guard band and not culled
+ * (fx__culled), with its doubled area (fx__area2): recorded or drawn. The pipeline calls it
+ * for the triangles it accepts trivially, whose vertices are inside the guard band. */
+void fx__raster_triangle_kept(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
+                              const fx_raster_vertex *v2, int64_t area2);
+
 /* The loops for the state and binding (fx_context.c); FX_ERR_FORMAT when this build has
  * none for them. */
 fx_status fx__state_changed(fx_context *ctx);

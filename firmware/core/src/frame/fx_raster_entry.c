@@ -15,21 +15,10 @@ static void arena_full(fx_context *ctx)
 }
 #endif
 
-void fx_raster_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
-                        const fx_raster_vertex *v2)
+void fx__raster_triangle_kept(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
+                              const fx_raster_vertex *v2, int64_t area2)
 {
-    int64_t area;
-    uint8_t cull;
     if (ctx->mode == FX_MODE_IDLE)
-        return;
-    if ((fx__guard_bits(v0) | fx__guard_bits(v1) | fx__guard_bits(v2)) >> 18) {
-        ctx->rejected++;
-        return;
-    }
-    /* Shoelace sign on screen, y down: negative is counter-clockwise = front. */
-    area = fx__area2(v0, v1, v2);
-    cull = ctx->state.cull;
-    if (area == 0 || (cull == FX_CULL_BACK && area > 0) || (cull == FX_CULL_FRONT && area < 0))
         return;
 #if FX_CONFIG_BIN
     if (ctx->mode == FX_MODE_RECORD) {
@@ -38,7 +27,22 @@ void fx_raster_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_ra
         return;
     }
 #endif
-    fx__draw_triangle(ctx, v0, v1, v2, area);
+    fx__draw_triangle(ctx, v0, v1, v2, area2);
+}
+
+void fx_raster_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
+                        const fx_raster_vertex *v2)
+{
+    int64_t area;
+    if (ctx->mode == FX_MODE_IDLE)
+        return;
+    if ((fx__guard_bits(v0) | fx__guard_bits(v1) | fx__guard_bits(v2)) >> 18) {
+        ctx->rejected++;
+        return;
+    }
+    area = fx__area2(v0, v1, v2);
+    if (!fx__culled(ctx, area))
+        fx__raster_triangle_kept(ctx, v0, v1, v2, area);
 }
 
 void fx_raster_line(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1)

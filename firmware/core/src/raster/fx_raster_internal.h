@@ -83,10 +83,21 @@ static inline int64_t fx__area2(const fx_raster_vertex *a, const fx_raster_verte
                                 const fx_raster_vertex *c)
 {
     const int32_t dx1 = b->x - a->x, dy1 = b->y - a->y, dx2 = c->x - a->x, dy2 = c->y - a->y;
+#if FX_MUL_HALVES
+    /* (a 64-bit product costs four multiplies here: 32 bits when the differences allow) */
     if (((uint32_t)(dx1 + 32768) | (uint32_t)(dy1 + 32768) | (uint32_t)(dx2 + 32768) |
          (uint32_t)(dy2 + 32768)) >> 16 == 0)
         return (int64_t)(dx1 * dy2 - dx2 * dy1);
+#endif
     return fx__smul(dx1, dy2) - fx__smul(dx2, dy1);
+}
+
+/* 1 when a triangle of doubled area area2 (fx__area2) is not drawn: degenerate, or culled
+ * by the state (shoelace sign on screen, y down: negative is counter-clockwise = front). */
+static inline int fx__culled(const fx_context *ctx, int64_t area2)
+{
+    const uint8_t cull = ctx->state.cull;
+    return area2 == 0 || (cull == FX_CULL_BACK && area2 > 0) || (cull == FX_CULL_FRONT && area2 < 0);
 }
 
 #endif

@@ -71,14 +71,21 @@ static FX_INLINE void plane_store(fx_span *S, fx_tri *T, int i, int64_t gx, int6
 static FX_INLINE int grad_sh31(const fx_area_recip *r, int32_t m, int sh, int64_t *g)
 {
     const uint64_t p = fx__umul(m < 0 ? 0u - (uint32_t)m : (uint32_t)m, r->ra);
+    int64_t mag;
+#if UINTPTR_MAX > 0xFFFFFFFFu && !FX_MUL_HALVES
+    const uint64_t u = (p + ((uint64_t)1 << (sh - 1))) >> sh; /* p < 2^64 - 2^33: no carry out */
+    if (u >> 40) /* 2^40 or more: a sliver */
+        return 0;
+    mag = (int64_t)u;
+#else
     const uint32_t hi = (uint32_t)(p >> 32), lo = (uint32_t)p;
     const uint32_t bit = (lo >> (sh - 1)) & 1u;
     const uint32_t rlo = ((lo >> sh) | (hi << (32 - sh))) + bit;
     const uint32_t rhi = (hi >> sh) + (rlo < bit);
-    int64_t mag;
     if (rhi >> 8) /* 2^40 or more: a sliver */
         return 0;
     mag = (int64_t)(((uint64_t)rhi << 32) | rlo);
+#endif
     *g = (m < 0) != r->negative ? -mag : mag;
     return 1;
 }

@@ -13,7 +13,9 @@
  */
 #include <string.h>
 
+#include "frame/fx_frame_internal.h"
 #include "math/fx_arith.h"
+#include "raster/fx_raster_internal.h"
 #include "vertex/fx_pipeline_internal.h"
 
 static void mat_identity(fx_mat4 *m)
@@ -582,6 +584,16 @@ static const fx_pipeline_vertex *direct(fetcher *f, uint32_t i)
     return e;
 }
 
+/* A trivially accepted triangle: its vertices are inside the guard band (no clip bit), so
+ * only culling is left before the raster stage; most triangles culled end here. */
+static FX_INLINE void accept(fx_context *ctx, const fx_pipeline_vertex *a, const fx_pipeline_vertex *b,
+                             const fx_pipeline_vertex *c)
+{
+    const int64_t area2 = fx__area2(&a->out, &b->out, &c->out);
+    if (!fx__culled(ctx, area2))
+        fx__raster_triangle_kept(ctx, &a->out, &b->out, &c->out, area2);
+}
+
 static void emit_triangle(fetcher *f, uint32_t ka, uint32_t kb, uint32_t kc)
 {
     const fx_pipeline_vertex *a, *b, *c;
@@ -600,7 +612,7 @@ static void emit_triangle(fetcher *f, uint32_t ka, uint32_t kb, uint32_t kc)
     }
     /* Trivial accept inline (most triangles); clipping and rejects in fx_clip.c. */
     if (!((a->outcode | b->outcode | c->outcode) & (FX_CLIP_MASK | FX_VIEW_ALL)))
-        fx_raster_triangle(f->p->ctx, &a->out, &b->out, &c->out);
+        accept(f->p->ctx, a, b, c);
     else
         fx__pipe_triangle(f->p, a, b, c);
 }
@@ -639,7 +651,7 @@ static FX_INLINE void draw_indexed(fetcher *f, const uint16_t *ix, uint32_t coun
             const uint32_t k = (uint32_t)(ix - first);
             emit_triangle(f, k, k + 1, k + 2);
         } else if (!((a->outcode | b->outcode | c->outcode) & (FX_CLIP_MASK | FX_VIEW_ALL)))
-            fx_raster_triangle(ctx, &a->out, &b->out, &c->out);
+            accept(ctx, a, b, c);
         else
             fx__pipe_triangle(p, a, b, c);
     }
