@@ -489,9 +489,15 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
     }
 }
 
+/* The rows a trapezoid's edges are walked ahead of its spans: the edge walk then stays in
+ * registers apart from the pixel loop (64 bytes of stack). */
+#define FX__WALK_ROWS 16
+
 /* The trapezoid: rows [S->y, S->yend) between S->l and S->r. A row's values come straight
  * from the planes, value = c + gx x0 + gy y (the same bits as any other path to that pixel:
- * fx_setup.c), so the walk keeps no values from row to row: only the edges and pointers. */
+ * fx_setup.c), so the walk keeps no values from row to row: only the edges and pointers.
+ * The edges are walked FX__WALK_ROWS rows at a time into the span bounds, then those rows
+ * drawn. */
 static FX_INLINE void fx__walk(fx_span *S, uint32_t key)
 {
     const int w = S->width, mono = FX__FMT(key) == FX_FMT_MONO1_PAGE;
@@ -501,6 +507,7 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key)
     uint16_t *drow = S->drow;
     int y = S->y;
     const int yend = S->yend;
+    int16_t xs[2 * FX__WALK_ROWS]; /* each row's first pixel and end, clamped to [0, w] */
     fx_tview tv;
 #if FX_CONFIG_TEXTURE
     if (key & FX_K_TEX) {
@@ -514,32 +521,45 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key)
         tv.texels = NULL;
         tv.lw = tv.lh = tv.wrap_u = tv.wrap_v = 0;
     }
-    for (; y < yend; y++) {
-        const int xl = S->l.x, x0 = xl < 0 ? 0 : xl, x1 = S->r.x > w ? w : S->r.x;
-        if (x0 < x1) {
-            const uint32_t ux = (uint32_t)x0, uy = (uint32_t)y;
-            fx_px pv, g;
-            g.z = S->gx[FX_AZ], g.r = S->gx[FX_AR], g.g = S->gx[FX_AG], g.b = S->gx[FX_AB];
-            g.a = S->gx[FX_AA], g.u = S->gx[FX_AU], g.v = S->gx[FX_AV];
-#define FX__AT(i) (S->c[i] + S->gx[i] * ux + S->gy[i] * uy)
-            pv.z = FX__USE_Z(key) ? FX__AT(FX_AZ) : S->c[FX_AZ];
-            pv.r = FX__USE_RGB(key) ? FX__AT(FX_AR) : S->c[FX_AR];
-            pv.g = FX__USE_RGB(key) ? FX__AT(FX_AG) : S->c[FX_AG];
-            pv.b = FX__USE_RGB(key) ? FX__AT(FX_AB) : S->c[FX_AB];
-            pv.a = FX__USE_A(key) ? FX__AT(FX_AA) : S->c[FX_AA];
-            pv.u = FX__USE_UV(key) ? FX__AT(FX_AU) : 0u;
-            pv.v = FX__USE_UV(key) ? FX__AT(FX_AV) : 0u;
-            fx__row(S, &tv, key, row + (size_t)x0 * (size_t)bpp, FX__USE_Z(key) ? drow + x0 : NULL,
-                    x1 - x0, x0, y, pv, FX__USE_Q(key) ? FX__AT(FX_AQ) : 0u, g);
-#undef FX__AT
+    while (y < yend) {
+        const int n = yend - y < FX__WALK_ROWS ? yend - y : FX__WALK_ROWS;
+        int k;
+        {
+            fx_edge l = S->l, r = S->r;
+            for (k = 0; k < n; k++) {
+                xs[2 * k] = (int16_t)(l.x < 0 ? 0 : l.x);
+                xs[2 * k + 1] = (int16_t)(r.x > w ? w : r.x);
+                fx__edge_step(&l);
+                fx__edge_step(&r);
+            }
+            S->l.x = l.x, S->l.e = l.e; /* (q, r, d do not change) */
+            S->r.x = r.x, S->r.e = r.e;
         }
-        /* one row down */
-        fx__edge_step(&S->l);
-        fx__edge_step(&S->r);
-        if (!mono || ((y + 1 - S->band_y0) & 7) == 0)
-            row += stride;
-        if (FX__USE_Z(key))
-            drow += w;
+        for (k = 0; k < n; k++, y++) {
+            const int x0 = xs[2 * k], x1 = xs[2 * k + 1];
+            if (x0 < x1) {
+                const uint32_t ux = (uint32_t)x0, uy = (uint32_t)y;
+                fx_px pv, g;
+                g.z = S->gx[FX_AZ], g.r = S->gx[FX_AR], g.g = S->gx[FX_AG], g.b = S->gx[FX_AB];
+                g.a = S->gx[FX_AA], g.u = S->gx[FX_AU], g.v = S->gx[FX_AV];
+#define FX__AT(i) (S->c[i] + S->gx[i] * ux + S->gy[i] * uy)
+                pv.z = FX__USE_Z(key) ? FX__AT(FX_AZ) : S->c[FX_AZ];
+                pv.r = FX__USE_RGB(key) ? FX__AT(FX_AR) : S->c[FX_AR];
+                pv.g = FX__USE_RGB(key) ? FX__AT(FX_AG) : S->c[FX_AG];
+                pv.b = FX__USE_RGB(key) ? FX__AT(FX_AB) : S->c[FX_AB];
+                pv.a = FX__USE_A(key) ? FX__AT(FX_AA) : S->c[FX_AA];
+                pv.u = FX__USE_UV(key) ? FX__AT(FX_AU) : 0u;
+                pv.v = FX__USE_UV(key) ? FX__AT(FX_AV) : 0u;
+                fx__row(S, &tv, key, row + (size_t)x0 * (size_t)bpp, FX__USE_Z(key) ? drow + x0 : NULL,
+                        x1 - x0, x0, y, pv, FX__USE_Q(key) ? FX__AT(FX_AQ) : 0u, g);
+#undef FX__AT
+            }
+            /* one row down */
+            if (!mono || ((y + 1 - S->band_y0) & 7) == 0)
+                row += stride;
+            if (FX__USE_Z(key))
+                drow += w;
+        }
     }
     S->y = y;
     S->row = row;
