@@ -155,6 +155,30 @@ static int append_state(fx_context *ctx)
     return 1;
 }
 
+
+/* A vertex's colour as one word, r | g << 8 | b << 16 | a << 24: one load or store where
+ * the target is little-endian (the four bytes are a word at offset 16), else byte by byte. */
+#if FX_HAVE_MAY_ALIAS && FX_LITTLE_ENDIAN
+typedef uint32_t FX_MAY_ALIAS fx_rgba_word;
+typedef char fx__rgba_is_a_word[offsetof(fx_raster_vertex, r) % 4 == 0 ? 1 : -1];
+static FX_INLINE uint32_t rgba_of(const fx_raster_vertex *v)
+{
+    return *(const fx_rgba_word *)(const void *)&v->r;
+}
+static FX_INLINE void rgba_set(fx_raster_vertex *v, uint32_t c)
+{
+    *(fx_rgba_word *)(void *)&v->r = c;
+}
+#else
+static FX_INLINE uint32_t rgba_of(const fx_raster_vertex *v)
+{
+    return (uint32_t)v->r | (uint32_t)v->g << 8 | (uint32_t)v->b << 16 | (uint32_t)v->a << 24;
+}
+static FX_INLINE void rgba_set(fx_raster_vertex *v, uint32_t c)
+{
+    v->r = (uint8_t)c, v->g = (uint8_t)(c >> 8), v->b = (uint8_t)(c >> 16), v->a = (uint8_t)(c >> 24);
+}
+#endif
 /* The pool reference of a vertex equal to *v (stored now if it is not there), 0 if full. */
 static FX_INLINE unsigned pool_vertex(fx_context *ctx, const fx_raster_vertex *v, int wide)
 {
@@ -165,7 +189,7 @@ static FX_INLINE unsigned pool_vertex(fx_context *ctx, const fx_raster_vertex *v
     const uint32_t e = *slot;
     const unsigned n = wide ? 7u : 4u;
     unsigned ref;
-    rgba = (uint32_t)v->r | (uint32_t)v->g << 8 | (uint32_t)v->b << 16 | (uint32_t)v->a << 24;
+    rgba = rgba_of(v);
     if ((e >> 16) == (uint32_t)wide + 1u) {
         p = (uint32_t *)(void *)at_ref(ctx, e & 0xFFFFu);
         if (p[0] == (uint32_t)v->x && p[1] == (uint32_t)v->y && p[2] == v->z && p[3] == rgba &&
@@ -196,14 +220,12 @@ static FX_INLINE void pool_load(const fx_context *ctx, unsigned ref, int wide, f
     v->x = (int32_t)p[0];
     v->y = (int32_t)p[1];
     v->z = p[2];
-    v->r = (uint8_t)p[3], v->g = (uint8_t)(p[3] >> 8), v->b = (uint8_t)(p[3] >> 16), v->a = (uint8_t)(p[3] >> 24);
+    rgba_set(v, p[3]);
     if (wide) {
         v->w = (fx32)p[4];
         v->u = (fx32)p[5];
         v->v = (fx32)p[6];
-    } else {
-        v->w = v->u = v->v = 0; /* the state reads none of them */
-    }
+    } /* else w, u, v as they were: a narrow state reads none of them */
 }
 
 /* A state record first when the state changed, the vertices, then the primitive record
@@ -212,9 +234,9 @@ static FX_INLINE int append_prim(fx_context *ctx, int kind, int size, int row0, 
                                  const fx_raster_vertex *const *v, int nv, const int wide)
 {
     rec_prim *r;
-    uint16_t *tails;
+    uint16_t *tails, *counts;
     unsigned vref[3] = {0, 0, 0}, ref;
-    int i, b0;
+    int i, b0, b1;
     if (row0 < 0)
         row0 = 0;
     if (row1 > ctx->height)
@@ -237,6 +259,13 @@ static FX_INLINE int append_prim(fx_context *ctx, int kind, int size, int row0, 
     r->v[0] = (uint16_t)vref[0], r->v[1] = (uint16_t)vref[1], r->v[2] = (uint16_t)vref[2];
     ctx->arena_used += sizeof *r;
     b0 = band_of(ctx, row0);
+    b1 = band_of(ctx, row1 - 1);
+    /* the primitives per band as differences: +1 at its first band, -1 after its last
+     * (modulo 2^16; their sums, below 2^16 primitives, are taken at the close) */
+    counts = band_array(ctx, 2);
+    counts[b0]++;
+    if ((unsigned)b1 + 1u < ctx->bin_bands)
+        counts[b1 + 1]--;
     tails = band_array(ctx, 1);
     if (tails[b0])
         ((rec_prim *)(void *)at_ref(ctx, tails[b0]))->next = (uint16_t)ref;
@@ -246,27 +275,16 @@ static FX_INLINE int append_prim(fx_context *ctx, int kind, int size, int row0, 
     return 1;
 }
 
-/* The most primitives any band holds: the replay's lists are that long. Counted once the
- * frame is recorded, not per primitive (the record path is the hot one). */
+/* The most primitives any band holds (the replay's lists are that long): the sums of the
+ * differences append_prim counted. */
 static void count_active(fx_context *ctx)
 {
-    const unsigned bands = ctx->bin_bands;
-    const uint16_t *heads = band_array(ctx, 0);
-    uint16_t *counts = band_array(ctx, 2); /* zero since fx__bin_begin */
-    unsigned b, most = 0;
-    for (b = 0; b < bands; b++) {
-        unsigned ref = heads[b];
-        while (ref) {
-            const rec_prim *r = (const rec_prim *)(const void *)at_ref(ctx, ref);
-            const unsigned b1 = (unsigned)band_of(ctx, r->row1 - 1);
-            unsigned k;
-            for (k = b; k <= b1; k++)
-                counts[k]++; /* fewer primitives than 2^16: no overflow */
-            ref = r->next;
-        }
+    const uint16_t *counts = band_array(ctx, 2);
+    unsigned b, most = 0, active = 0;
+    for (b = 0; b < ctx->bin_bands; b++) {
+        active = (active + counts[b]) & 0xFFFFu;
+        most = active > most ? active : most;
     }
-    for (b = 0; b < bands; b++)
-        most = counts[b] > most ? counts[b] : most;
     ctx->bin_max_active = (uint16_t)most;
 }
 
@@ -355,7 +373,7 @@ static FX_INLINE int draw(replay *R, active *e)
 {
     fx_context *ctx = R->ctx;
     const rec_prim *r;
-    fx_raster_vertex v[3];
+    fx_raster_vertex *const v = R->v;
     int keep, wide;
     if (e->rec > R->state_next) /* a state record lies between: the chain decides */
         state_for(R, e->rec);
@@ -428,6 +446,7 @@ void fx__bin_replay_begin(fx_context *ctx, fx_bin_replay *R)
         R->free_slot = nslots;
     }
     R->state_applied = 0;
+    memset(R->v, 0, sizeof R->v);
 }
 
 void fx__bin_replay_band(fx_bin_replay *R)

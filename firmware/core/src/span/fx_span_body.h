@@ -489,25 +489,47 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
     }
 }
 
-/* The rows a trapezoid's edges are walked ahead of its spans: the edge walk then stays in
- * registers apart from the pixel loop (64 bytes of stack). */
+/* One row's span [x0, x1) of the trapezoid: its values straight from the planes, value =
+ * c + gx x0 + gy y (the same bits as any other path to that pixel: fx_setup.c), so the
+ * walk keeps no values from row to row, only the edges and pointers. */
+static FX_INLINE void fx__span_row(const fx_span *S, const fx_tview *tv, uint32_t key, uint8_t *row,
+                                   uint16_t *drow, int y, int x0, int x1)
+{
+    const uint32_t ux = (uint32_t)x0, uy = (uint32_t)y;
+    fx_px pv, g;
+    if (x0 >= x1)
+        return;
+    g.z = S->gx[FX_AZ], g.r = S->gx[FX_AR], g.g = S->gx[FX_AG], g.b = S->gx[FX_AB];
+    g.a = S->gx[FX_AA], g.u = S->gx[FX_AU], g.v = S->gx[FX_AV];
+#define FX__AT(i) (S->c[i] + S->gx[i] * ux + S->gy[i] * uy)
+    pv.z = FX__USE_Z(key) ? FX__AT(FX_AZ) : S->c[FX_AZ];
+    pv.r = FX__USE_RGB(key) ? FX__AT(FX_AR) : S->c[FX_AR];
+    pv.g = FX__USE_RGB(key) ? FX__AT(FX_AG) : S->c[FX_AG];
+    pv.b = FX__USE_RGB(key) ? FX__AT(FX_AB) : S->c[FX_AB];
+    pv.a = FX__USE_A(key) ? FX__AT(FX_AA) : S->c[FX_AA];
+    pv.u = FX__USE_UV(key) ? FX__AT(FX_AU) : 0u;
+    pv.v = FX__USE_UV(key) ? FX__AT(FX_AV) : 0u;
+    fx__row(S, tv, key, row + (size_t)x0 * (size_t)fx__bpp(key), FX__USE_Z(key) ? drow + x0 : NULL, x1 - x0,
+            x0, y, pv, FX__USE_Q(key) ? FX__AT(FX_AQ) : 0u, g);
+#undef FX__AT
+}
+
+/* The rows a perspective trapezoid's edges are walked ahead of its spans: the edge walk
+ * then stays in registers apart from the chunk loop (64 bytes of stack). */
 #define FX__WALK_ROWS 16
 
-/* The trapezoid: rows [S->y, S->yend) between S->l and S->r. A row's values come straight
- * from the planes, value = c + gx x0 + gy y (the same bits as any other path to that pixel:
- * fx_setup.c), so the walk keeps no values from row to row: only the edges and pointers.
- * The edges are walked FX__WALK_ROWS rows at a time into the span bounds, then those rows
- * drawn. */
+/* The trapezoid: rows [S->y, S->yend) between S->l and S->r. An affine state steps the
+ * edges row by row around its spans; a perspective one, whose spans need many registers,
+ * walks the edges FX__WALK_ROWS rows at a time into the span bounds, then draws those rows
+ * (the same rows either way). */
 static FX_INLINE void fx__walk(fx_span *S, uint32_t key)
 {
     const int w = S->width, mono = FX__FMT(key) == FX_FMT_MONO1_PAGE;
     const size_t stride = (size_t)S->stride;
-    const int bpp = mono ? 1 : fx__bpp(key);
     uint8_t *row = S->row;
     uint16_t *drow = S->drow;
     int y = S->y;
     const int yend = S->yend;
-    int16_t xs[2 * FX__WALK_ROWS]; /* each row's first pixel and end, clamped to [0, w] */
     fx_tview tv;
 #if FX_CONFIG_TEXTURE
     if (key & FX_K_TEX) {
@@ -521,8 +543,24 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key)
         tv.texels = NULL;
         tv.lw = tv.lh = tv.wrap_u = tv.wrap_v = 0;
     }
+#define FX__ROW_DOWN()                                                                              \
+    do {                                                                                            \
+        if (!mono || ((y + 1 - S->band_y0) & 7) == 0)                                               \
+            row += stride;                                                                          \
+        if (FX__USE_Z(key))                                                                         \
+            drow += w;                                                                              \
+    } while (0)
+    if (!FX__USE_Q(key)) {
+        for (; y < yend; y++) {
+            fx__span_row(S, &tv, key, row, drow, y, S->l.x < 0 ? 0 : S->l.x, S->r.x > w ? w : S->r.x);
+            fx__edge_step(&S->l);
+            fx__edge_step(&S->r);
+            FX__ROW_DOWN();
+        }
+    }
     while (y < yend) {
         const int n = yend - y < FX__WALK_ROWS ? yend - y : FX__WALK_ROWS;
+        int16_t xs[2 * FX__WALK_ROWS]; /* each row's first pixel and end, clamped to [0, w] */
         int k;
         {
             fx_edge l = S->l, r = S->r;
@@ -532,35 +570,15 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key)
                 fx__edge_step(&l);
                 fx__edge_step(&r);
             }
-            S->l.x = l.x, S->l.e = l.e; /* (q, r, d do not change) */
-            S->r.x = r.x, S->r.e = r.e;
+            S->l = l;
+            S->r = r;
         }
         for (k = 0; k < n; k++, y++) {
-            const int x0 = xs[2 * k], x1 = xs[2 * k + 1];
-            if (x0 < x1) {
-                const uint32_t ux = (uint32_t)x0, uy = (uint32_t)y;
-                fx_px pv, g;
-                g.z = S->gx[FX_AZ], g.r = S->gx[FX_AR], g.g = S->gx[FX_AG], g.b = S->gx[FX_AB];
-                g.a = S->gx[FX_AA], g.u = S->gx[FX_AU], g.v = S->gx[FX_AV];
-#define FX__AT(i) (S->c[i] + S->gx[i] * ux + S->gy[i] * uy)
-                pv.z = FX__USE_Z(key) ? FX__AT(FX_AZ) : S->c[FX_AZ];
-                pv.r = FX__USE_RGB(key) ? FX__AT(FX_AR) : S->c[FX_AR];
-                pv.g = FX__USE_RGB(key) ? FX__AT(FX_AG) : S->c[FX_AG];
-                pv.b = FX__USE_RGB(key) ? FX__AT(FX_AB) : S->c[FX_AB];
-                pv.a = FX__USE_A(key) ? FX__AT(FX_AA) : S->c[FX_AA];
-                pv.u = FX__USE_UV(key) ? FX__AT(FX_AU) : 0u;
-                pv.v = FX__USE_UV(key) ? FX__AT(FX_AV) : 0u;
-                fx__row(S, &tv, key, row + (size_t)x0 * (size_t)bpp, FX__USE_Z(key) ? drow + x0 : NULL,
-                        x1 - x0, x0, y, pv, FX__USE_Q(key) ? FX__AT(FX_AQ) : 0u, g);
-#undef FX__AT
-            }
-            /* one row down */
-            if (!mono || ((y + 1 - S->band_y0) & 7) == 0)
-                row += stride;
-            if (FX__USE_Z(key))
-                drow += w;
+            fx__span_row(S, &tv, key, row, drow, y, xs[2 * k], xs[2 * k + 1]);
+            FX__ROW_DOWN();
         }
     }
+#undef FX__ROW_DOWN
     S->y = y;
     S->row = row;
     S->drow = drow;
