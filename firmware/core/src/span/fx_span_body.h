@@ -518,11 +518,12 @@ static FX_INLINE void fx__span_row(const fx_span *S, const fx_tview *tv, uint32_
  * then stays in registers apart from the chunk loop (64 bytes of stack). */
 #define FX__WALK_ROWS 16
 
-/* The trapezoid: rows [S->y, S->yend) between S->l and S->r. An affine state steps the
- * edges row by row around its spans; a perspective one, whose spans need many registers,
- * walks the edges FX__WALK_ROWS rows at a time into the span bounds, then draws those rows
- * (the same rows either way). */
-static FX_INLINE void fx__walk(fx_span *S, uint32_t key)
+/* The trapezoid: rows [S->y, S->yend) between S->l and S->r. With ahead 0 the edges are
+ * stepped row by row around the spans; with ahead 1 (the specialised perspective loops,
+ * whose spans need many registers) they are walked FX__WALK_ROWS rows at a time into the
+ * span bounds, then those rows drawn. The same rows either way; the generic loops take the
+ * compact first form. */
+static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
 {
     const int w = S->width, mono = FX__FMT(key) == FX_FMT_MONO1_PAGE;
     const size_t stride = (size_t)S->stride;
@@ -550,7 +551,7 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key)
         if (FX__USE_Z(key))                                                                         \
             drow += w;                                                                              \
     } while (0)
-    if (!FX__USE_Q(key)) {
+    if (!ahead) {
         for (; y < yend; y++) {
             fx__span_row(S, &tv, key, row, drow, y, S->l.x < 0 ? 0 : S->l.x, S->r.x > w ? w : S->r.x);
             fx__edge_step(&S->l);

@@ -47,7 +47,7 @@ typedef struct fx_span_entry {
 } fx_span_entry;
 
 #define FX__SPAN_DEFINE(name, key) \
-    static void name(fx_span *s) { fx__walk(s, (key)); }
+    static void name(fx_span *s) { fx__walk(s, (key), FX__USE_Q(key)); }
 #define FX__SPAN_ENTRY(name, key) {(key), name},
 
 /* The generic loops take the key at run time, but for the bits their family fixes: the
@@ -58,7 +58,7 @@ typedef struct fx_span_entry {
 #define FX__FAMILY_KEY_tex(k) ((k) | FX_K_TEX)
 #if FX_CONFIG_GENERIC
 #define FX__SPAN_GENERIC(family) \
-    static void fx__span_generic_##family(fx_span *s) { fx__walk(s, FX__FAMILY_KEY_##family(s->key)); }
+    static void fx__span_generic_##family(fx_span *s) { fx__walk(s, FX__FAMILY_KEY_##family(s->key), 0); }
 #define FX__SPAN_GENERIC_LOOP(family) fx__span_generic_##family
 #else
 #define FX__SPAN_GENERIC(family)
