@@ -34,6 +34,8 @@ from typing import Dict, List, Optional
 
 import numpy as np
 
+from . import gltf_check
+
 try:
     from . import _gltf
 except ImportError as exc:  # pragma: no cover - only when the package was not built
@@ -287,6 +289,7 @@ class Model:
     scene: int
     scene_roots: List[int]
     notes: List[str] = field(default_factory=list)
+    json: dict = field(default_factory=dict, repr=False)
 
     @property
     def primitives(self) -> List[Primitive]:
@@ -360,17 +363,33 @@ def supported_extensions() -> List[str]:
     return list(_gltf.supported_extensions())
 
 
-def load(path) -> Model:
+def load(path, allow_external_uris: bool = False,
+         max_image_pixels: int = gltf_check.DEFAULT_MAX_IMAGE_PIXELS) -> Model:
     """Imports a .gltf (external or data-URI buffers) or .glb file (detected from its bytes).
 
-    Raises GltfError (one-line message, ``.path`` set) for anything malformed or unsupported,
-    and OSError is never raised for a missing file: that is a GltfError too.
+    Before the importer runs, gltf_check checks the container, the schema's JSON types and
+    index ranges, the URIs (relative ones inside the model's folder unless
+    ``allow_external_uris``) and image sizes (at most ``max_image_pixels``, read from the
+    PNG/JPEG header). Raises GltfError (one-line message, ``.path`` set) for anything malformed
+    or unsupported, and OSError is never raised for a missing file: that is a GltfError too.
+    ``Model.json`` is the file's JSON document (for what the Model does not carry).
     """
     path = os.fspath(path)
     try:
-        d = _gltf.load(path)
-    except _gltf.GltfError as exc:
-        raise GltfError(str(exc), path) from None
+        with open(path, "rb") as fh:
+            data = fh.read()
+    except OSError as exc:
+        raise GltfError(f"cannot open {path} ({exc.strerror or exc})", path) from None
+    if not data:
+        raise GltfError("file is empty", path)
+    try:
+        prep = gltf_check.prepare(path, data, allow_external_uris, max_image_pixels)
+        d = _gltf.load_memory(prep.data, os.path.dirname(os.path.abspath(path)))
+    except (gltf_check.CheckError, _gltf.GltfError) as exc:
+        msg = str(exc)
+        if "could not be loaded or decoded" in msg:  # the header was fine, the pixels are not
+            msg = msg.replace("could not be loaded or decoded", "corrupt image data (cannot decode)")
+        raise GltfError(msg, path) from None
     return Model(
         path=path,
         generator=d["generator"],
@@ -390,4 +409,5 @@ def load(path) -> Model:
         scene=d["scene"],
         scene_roots=list(d["scene_roots"]),
         notes=list(d["notes"]),
+        json=prep.doc,
     )

@@ -279,5 +279,18 @@ PYBIND11_MODULE(_gltf, m) {
         return to_python(model);
       },
       py::arg("path"), "Imports a .gltf or .glb file; returns dicts of lists and numpy arrays.");
+  m.def(
+      "load_memory",
+      [](py::bytes data, const std::string &base_dir) {
+        const std::string bytes = data;  // a copy: the GIL is released while importing
+        fxgltf::Model model;
+        {
+          py::gil_scoped_release release;
+          model = fxgltf::load_memory(reinterpret_cast<const uint8_t *>(bytes.data()), bytes.size(), base_dir);
+        }
+        return to_python(model);
+      },
+      py::arg("data"), py::arg("base_dir"),
+      "Imports .gltf or .glb bytes; relative URIs resolve against base_dir.");
   m.def("supported_extensions", &fxgltf::supported_extensions);
 }

@@ -106,12 +106,12 @@ BOX_CASES = {
     "unknown primitive mode": (lambda d, b: d["meshes"][0]["primitives"][0].update(mode=9), ["mode"]),
     "material that does not exist": (lambda d, b: d["meshes"][0]["primitives"][0].update(material=5),
                                      ["material 5"]),
-    "node mesh that does not exist": (lambda d, b: d["nodes"][1].update(mesh=3), ["node 1", "mesh 3"]),
-    "node child that does not exist": (lambda d, b: d["nodes"][0].update(children=[1, 7]), ["node 0", "child 7"]),
+    "node mesh that does not exist": (lambda d, b: d["nodes"][1].update(mesh=3), ["/nodes/1/mesh", "mesh 3"]),
+    "node child that does not exist": (lambda d, b: d["nodes"][0].update(children=[1, 7]), ["/nodes/0/children/1", "node 7"]),
     "node hierarchy cycle": (lambda d, b: d["nodes"][1].update(children=[0]), ["cycle"]),
     "node with two parents": (lambda d, b: d["nodes"].append({"children": [1]}), ["node 1", "two parents"]),
     "node that is its own child": (lambda d, b: d["nodes"][1].update(children=[1]), ["node 1", "own child"]),
-    "scene root that does not exist": (lambda d, b: d["scenes"][0].update(nodes=[0, 4]), ["scene 0", "node 4"]),
+    "scene root that does not exist": (lambda d, b: d["scenes"][0].update(nodes=[0, 4]), ["/scenes/0/nodes/1", "node 4"]),
     "matrix with 15 values": (lambda d, b: d["nodes"][0].update(matrix=[1.0] * 15), ["matrix"]),
     "no POSITION attribute": (lambda d, b: d["meshes"][0]["primitives"][0]["attributes"].pop("POSITION") and None,
                               ["POSITION"]),
@@ -246,7 +246,7 @@ def test_zero_weight_joint_out_of_range_is_set_to_zero(tmp_path):
 def test_skin_joint_node_that_does_not_exist(tmp_path):
     doc, files, write = copy_gltf("RiggedSimple", tmp_path)
     doc["skins"][0]["joints"] = [3, 40]
-    expect_error(write(), "skin 0", "40")
+    expect_error(write(), "/skins/0/joints/1", "node 40")
 
 
 @needs_shared
@@ -268,10 +268,10 @@ def test_animation_output_count_mismatch(tmp_path):
 def test_animation_bad_references(tmp_path):
     doc, files, write = copy_gltf("RiggedSimple", tmp_path)
     doc["animations"][0]["channels"][0]["sampler"] = 99
-    expect_error(write(), "animation 0 channel 0", "sampler 99")
+    expect_error(write(), "/animations/0/channels/0/sampler", "sampler 99")
     doc, files, write = copy_gltf("RiggedSimple", tmp_path)
     doc["animations"][0]["channels"][0]["target"]["node"] = 99
-    expect_error(write(), "animation 0 channel 0", "node 99")
+    expect_error(write(), "/animations/0/channels/0/target/node", "node 99")
     doc, files, write = copy_gltf("RiggedSimple", tmp_path)
     doc["animations"][0]["samplers"][0]["interpolation"] = "SMOOTH"
     expect_error(write(), "interpolation", "SMOOTH")
@@ -296,14 +296,14 @@ def test_undecodable_image(tmp_path):
 @needs_shared
 def test_missing_image_file(tmp_path):
     doc, files, write = copy_gltf("BoxTextured", tmp_path)
-    expect_error(write(drop=("CesiumLogoFlat.png",)), "image 0", "CesiumLogoFlat.png")
+    expect_error(write(drop=("CesiumLogoFlat.png",)), "/images/0/uri", "CesiumLogoFlat.png", "not found")
 
 
 @needs_shared
 def test_texture_source_that_does_not_exist(tmp_path):
     doc, files, write = copy_gltf("BoxTextured", tmp_path)
     doc["textures"][0]["source"] = 4
-    expect_error(write(), "texture 0", "image 4")
+    expect_error(write(), "/textures/0/source", "image 4")
 
 
 @needs_shared
@@ -358,7 +358,7 @@ def test_sparse_values_beyond_their_bufferView(tmp_path):
 SHARED_MALFORMED = {
     # Their .bin is not shipped: the first problem is the missing buffer file.
     "integer-out-of-bounds.gltf": ["simpleTriangle.bin"],
-    "invalid-buffer-index.gltf": ["simpleTriangle.bin"],
+    "invalid-buffer-index.gltf": ["/bufferViews/1/buffer", "buffer 1"],  # checked before the file
     "invalid-buffer-view-index.gltf": ["bufferView"],
     "invalid-primitive-indices.gltf": ["indices"],
 }
