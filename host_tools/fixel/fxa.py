@@ -26,7 +26,7 @@ from typing import Dict, Iterable, List, Optional, Sequence, Tuple
 
 MAGIC = b"FXAS"
 VERSION_MAJOR = 1
-VERSION_MINOR = 0
+VERSION_MINOR = 1                 # the newest minor this module writes (when the data needs it)
 HEADER_SIZE = 32
 ENTRY_SIZE = 24
 SECTION_ALIGN = 16
@@ -107,14 +107,28 @@ RECORDS: Dict[str, List[Tuple[str, str]]] = {
              ("znear", "i"), ("zfar", "i")],
 }
 
+# Fields appended in .fxa 1.1 (spec 6: item_size grows; a 1.0 reader skips them by the stride).
+# A record section is written with them only when one of its records needs them, and the file
+# is 1.1 only then (the lowest version that expresses the data).
+MATL_SLOTS = ("base", "emissive", "normal", "occlusion", "metallic_roughness")  # uv1/transform bits
+RECORDS_1_1: Dict[str, List[Tuple[str, str]]] = {
+    "PRIM": [("uv1", "I")],
+    "MATL": _slot("occlusion_") + _slot("metallic_roughness_") +
+            [("uv1_slots", "B"), ("transform_slots", "B"), ("occlusion_strength", "B"),
+             ("reserved_1_1", "B"), ("normal_scale", "i"), ("transforms", "25i")],
+}
+UV_TRANSFORM_IDENTITY = (0, 0, 0, 65536, 65536)   # offset u, v; rotation; scale u, v (fx32)
+
 # Fields whose absence means NONE rather than 0.
 _NONE_DEFAULTS = {
     "name", "material", "texture", "base_texture", "emissive_texture", "normal_texture",
     "palette", "colormap", "blend_table", "parent", "mesh", "skin", "camera", "skeleton",
-    "normals", "uv0", "colors0", "joints0", "weights0", "indices", "positions", "inverse_bind",
+    "normals", "uv0", "uv1", "colors0", "joints0", "weights0", "indices", "positions", "inverse_bind",
 }
 RECORD_SIZES = {}
+RECORD_SIZES_1_1 = {}
 _RECORD_STRUCTS = {}
+_RECORD_STRUCTS_1_1 = {}
 
 
 def _count(code: str) -> int:
@@ -125,6 +139,10 @@ for _t, _fields in RECORDS.items():
     _fmt = "<" + "".join(code for _, code in _fields)
     _RECORD_STRUCTS[_t] = struct.Struct(_fmt)
     RECORD_SIZES[_t] = _RECORD_STRUCTS[_t].size
+for _t, _fields in RECORDS_1_1.items():
+    _RECORD_STRUCTS_1_1[_t] = struct.Struct(_RECORD_STRUCTS[_t].format + "".join(c for _, c in _fields))
+    RECORD_SIZES_1_1[_t] = _RECORD_STRUCTS_1_1[_t].size
+assert RECORD_SIZES_1_1 == {"PRIM": 52, "MATL": 172}, RECORD_SIZES_1_1
 assert RECORD_SIZES == {"MESH": 80, "PRIM": 48, "MRPH": 28, "MATL": 48, "TEXR": 56, "PALT": 12,
                         "CMAP": 16, "BLND": 12, "NODE": 56, "SKIN": 16, "ANIM": 16, "CHAN": 8,
                         "SAMP": 16, "CAMR": 24}, RECORD_SIZES
@@ -148,6 +166,8 @@ _SPECIAL_DEFAULTS = {
     ("PRIM", "attributes"): ATTR_POSITION, ("PRIM", "first_target"): 0,
     ("MATL", "base_color"): (255, 255, 255, 255), ("MATL", "alpha_cutoff"): 128,
     ("MATL", "roughness"): 255, ("MATL", "metallic"): 255,
+    ("MATL", "occlusion_strength"): 255, ("MATL", "normal_scale"): 65536,
+    ("MATL", "transforms"): UV_TRANSFORM_IDENTITY * 5,
 }
 
 
@@ -164,9 +184,21 @@ def _default(name: str, code: str, rtype: str = ""):
     return (v,) * n if n > 1 else v
 
 
-def pack_record(rtype: str, values: dict) -> bytes:
-    """One record of type rtype from a dict of its fields (missing ones take defaults)."""
-    fields = RECORDS[rtype]
+def _fields(rtype: str, v11: bool) -> List[Tuple[str, str]]:
+    return RECORDS[rtype] + (RECORDS_1_1.get(rtype, []) if v11 else [])
+
+
+def needs_1_1(rtype: str, values: dict) -> bool:
+    """Whether a record holds a 1.1 field with other than its default value."""
+    return any(name in values and _default(name, code, rtype) != (tuple(values[name]) if _count(code) > 1
+                                                                  else values[name])
+               for name, code in RECORDS_1_1.get(rtype, []))
+
+
+def pack_record(rtype: str, values: dict, v11: bool = False) -> bytes:
+    """One record of type rtype from a dict of its fields (missing ones take defaults); with
+    v11 in the 1.1 layout (the 1.0 fields, then RECORDS_1_1's)."""
+    fields = _fields(rtype, v11 or needs_1_1(rtype, values))
     unknown = set(values) - {name for name, _ in fields}
     if unknown:
         raise FxaError(f"{rtype}: unknown record field(s) {sorted(unknown)}")
@@ -182,19 +214,23 @@ def pack_record(rtype: str, values: dict) -> bytes:
         else:
             flat.append(v)
     try:
-        return _RECORD_STRUCTS[rtype].pack(*flat)
+        return struct.pack("<" + "".join(c for _, c in fields), *flat)
     except struct.error as exc:
         raise FxaError(f"{rtype}: {exc}") from None
 
 
-def unpack_record(rtype: str, data: bytes, offset: int = 0) -> dict:
-    """The fields of one record (arrays as tuples)."""
-    raw = _RECORD_STRUCTS[rtype].unpack_from(data, offset)
+def unpack_record(rtype: str, data: bytes, offset: int = 0, item_size: int = 0) -> dict:
+    """The fields of one record (arrays as tuples); the 1.1 fields are read when item_size
+    holds them, and are their defaults otherwise (a 1.0 file)."""
+    v11 = rtype in RECORDS_1_1 and item_size >= RECORD_SIZES_1_1[rtype]
+    raw = (_RECORD_STRUCTS_1_1 if v11 else _RECORD_STRUCTS)[rtype].unpack_from(data, offset)
     out, i = {}, 0
-    for name, code in RECORDS[rtype]:
+    for name, code in _fields(rtype, v11):
         n = _count(code)
         out[name] = raw[i] if n == 1 else tuple(raw[i:i + n])
         i += n
+    for name, code in ([] if v11 else RECORDS_1_1.get(rtype, [])):
+        out[name] = _default(name, code, rtype)
     return out
 
 
@@ -216,8 +252,8 @@ class Section:
 class FxaWriter:
     """Collects sections and writes a complete .fxa image (spec sections 1-2)."""
 
-    def __init__(self, version: Tuple[int, int] = (VERSION_MAJOR, VERSION_MINOR)):
-        self.version = version
+    def __init__(self, version: Optional[Tuple[int, int]] = None):
+        self.version = version      # None: the lowest that expresses the records (1.0 or 1.1)
         self._blobs: Dict[str, bytearray] = {}
         self._strings: Dict[str, int] = {}
         self._sections: Dict[str, Section] = {}
@@ -251,8 +287,11 @@ class FxaWriter:
 
     def records(self, rtype: str, items: Iterable[dict]) -> int:
         """Sets section rtype to these records; returns the count."""
-        packed = [pack_record(rtype, it) for it in items]
-        self._sections[rtype] = Section(rtype, b"".join(packed), len(packed), RECORD_SIZES[rtype])
+        items = list(items)
+        v11 = any(needs_1_1(rtype, it) for it in items)
+        packed = [pack_record(rtype, it, v11) for it in items]
+        size = (RECORD_SIZES_1_1 if v11 else RECORD_SIZES)[rtype]
+        self._sections[rtype] = Section(rtype, b"".join(packed), len(packed), size)
         return len(packed)
 
     def raw_section(self, stype: str, data: bytes, count: int, item_size: int,
@@ -267,10 +306,15 @@ class FxaWriter:
         return sorted(out, key=lambda s: order.get(s.type, len(order)))
 
     def build(self) -> bytes:
-        return build_fxa(self.sections(), self.version)
+        version = self.version
+        if version is None:
+            v11 = any(s.type in RECORDS_1_1 and s.item_size >= RECORD_SIZES_1_1[s.type]
+                      for s in self._sections.values())
+            version = (VERSION_MAJOR, 1 if v11 else 0)
+        return build_fxa(self.sections(), version)
 
 
-def build_fxa(sections: Sequence[Section], version=(VERSION_MAJOR, VERSION_MINOR)) -> bytes:
+def build_fxa(sections: Sequence[Section], version=(VERSION_MAJOR, 0)) -> bytes:
     """Lays out sections after the header and table, each aligned, and fills in the CRC."""
     if len(sections) > MAX_SECTIONS:
         raise FxaError(f"{len(sections)} sections (at most {MAX_SECTIONS})")
@@ -309,7 +353,7 @@ class FxaFile:
         s = self.sections.get(rtype)
         if s is None:
             return []
-        return [unpack_record(rtype, s.data, i * s.item_size) for i in range(s.count)]
+        return [unpack_record(rtype, s.data, i * s.item_size, s.item_size) for i in range(s.count)]
 
     def count(self, rtype: str) -> int:
         s = self.sections.get(rtype)

@@ -27,7 +27,7 @@ extern "C" {
 #endif
 
 #define FX_ASSET_VERSION_MAJOR 1
-#define FX_ASSET_VERSION_MINOR 0
+#define FX_ASSET_VERSION_MINOR 1 /* the newest minor this loader reads all fields of */
 #define FX_ASSET_HEADER_SIZE 32
 #define FX_ASSET_ENTRY_SIZE 24
 #define FX_ASSET_MAX_SECTIONS 64
@@ -179,6 +179,7 @@ typedef struct fx_asset_primitive_view {
     const int16_t *positions;   /* 3 per vertex */
     const int8_t *normals;      /* 4 per vertex (x, y, z, 0), or 2 with NORMAL_OCT; NULL if absent */
     const int16_t *uv0;         /* 2 per vertex or NULL */
+    const int16_t *uv1;         /* TEXCOORD_1, 2 per vertex (the mesh's uv_offset/scale), or NULL (1.1) */
     const uint8_t *colors0;     /* RGBA per vertex or NULL */
     const uint8_t *joints0;     /* 4 per vertex or NULL */
     const uint8_t *weights0;    /* 4 per vertex (sum 255) or NULL */
@@ -197,15 +198,23 @@ typedef struct fx_asset_morph_view {
 
 typedef struct fx_asset_texture_slot {
     uint16_t texture;           /* FX_ASSET_NONE16 if none */
-    uint8_t texcoord;
+    uint8_t texcoord;           /* 0: uv0, 1: uv1 (1.1 uv1_slots) */
     uint8_t wrap_s, wrap_t;     /* FX_ASSET_WRAP_* */
     uint8_t mag_filter, min_filter; /* FX_ASSET_FILTER_* */
+    uint8_t has_transform;      /* KHR_texture_transform (1.1); else the identity below */
+    fx32 transform_offset[2];   /* uv' = offset + R(rotation) * (scale * uv), as the extension */
+    fx32 transform_rotation;    /* radians */
+    fx32 transform_scale[2];
 } fx_asset_texture_slot;
 
 typedef struct fx_asset_material_view {
     const char *name;
     uint8_t base_color[4];      /* RGBA8 */
     fx_asset_texture_slot base, emissive_texture, normal_texture;
+    fx_asset_texture_slot occlusion_texture;          /* R channel (1.1; NONE in 1.0) */
+    fx_asset_texture_slot metallic_roughness_texture; /* G roughness, B metallic (1.1) */
+    uint8_t occlusion_strength; /* 0..255 = 0..1 (255 in 1.0) */
+    fx32 normal_scale;          /* normalTexture.scale (1.0 in 1.0 files) */
     uint8_t emissive[3];
     uint8_t alpha_mode;         /* FX_ASSET_ALPHA_* */
     uint8_t alpha_cutoff;       /* 0..255 */

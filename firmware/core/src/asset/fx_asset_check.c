@@ -224,6 +224,26 @@ static fx_asset_status check_slot(const fx_asset *a, const uint8_t *s)
     return FX_ASSET_OK;
 }
 
+/* The 1.1 fields of a material (spec 2.5): the two new slots; UV1 and transform bits only for
+ * slots 0..4 that have a texture; a slot without the transform bit holds the identity. */
+static fx_asset_status check_material_1_1(const fx_asset *a, const uint8_t *r)
+{
+    uint32_t uv1 = fxa_u8(r, FXA_MATL_UV1_SLOTS), xf = fxa_u8(r, FXA_MATL_TRANSFORM_SLOTS), k;
+    TRY(check_slot(a, r + fxa_matl_slot(3)));
+    TRY(check_slot(a, r + fxa_matl_slot(4)));
+    if ((uv1 | xf) & ~((1u << FXA_MATL_SLOTS) - 1u))
+        return FX_ASSET_ERR_VALUE;
+    for (k = 0; k < FXA_MATL_SLOTS; k++) {
+        const uint8_t *t = r + FXA_MATL_TRANSFORMS + 20u * k;
+        if ((((uv1 | xf) >> k) & 1u) && fxa_u16(r, fxa_matl_slot(k)) == NONE16)
+            return FX_ASSET_ERR_VALUE;
+        if (!((xf >> k) & 1u) && (fxa_u32(t, 0) != 0 || fxa_u32(t, 4) != 0 || fxa_u32(t, 8) != 0 ||
+                                  fxa_u32(t, 12) != 65536u || fxa_u32(t, 16) != 65536u))
+            return FX_ASSET_ERR_VALUE;
+    }
+    return FX_ASSET_OK;
+}
+
 static fx_asset_status check_materials(const fx_asset *a)
 {
     uint32_t i;
@@ -233,6 +253,8 @@ static fx_asset_status check_materials(const fx_asset *a)
         TRY(check_slot(a, r + 8));
         TRY(check_slot(a, r + 16));
         TRY(check_slot(a, r + 24));
+        if (a->section[FX_ASSET_MATERIALS].stride >= FXA_MATL_SIZE_1_1)
+            TRY(check_material_1_1(a, r));
         if (fxa_u8(r, 35) > FX_ASSET_ALPHA_BLEND ||
             (fxa_u8(r, 37) & ~(uint32_t)(FX_ASSET_MATERIAL_DOUBLE_SIDED | FX_ASSET_MATERIAL_UNLIT)))
             return FX_ASSET_ERR_VALUE;
@@ -377,6 +399,8 @@ static fx_asset_status check_primitive(const fx_asset *a, const uint8_t *r)
     if (!ref_ok(a, FX_ASSET_MATERIALS, fxa_u16(r, 4)))
         return FX_ASSET_ERR_REF;
     TRY(check_streams(a, r, attr, vc));
+    if (a->section[FX_ASSET_PRIMITIVES].stride >= FXA_PRIM_SIZE_1_1 && fxa_u32(r, FXA_PRIM_UV1) != NONE32)
+        TRY(blob_array(a, FX_ASSET_VERTEX_DATA, fxa_u32(r, FXA_PRIM_UV1), (uint64_t)vc * 4u));
     if (isz == 0 ? (ic != 0 || ioff != NONE32) : (ic == 0 || ioff == NONE32))
         return FX_ASSET_ERR_PRIMITIVE;
     if (!count_ok(mode, isz ? ic : vc))

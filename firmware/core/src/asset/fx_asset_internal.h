@@ -33,6 +33,20 @@ typedef struct fxa_kind_info {
 } fxa_kind_info;
 extern const fxa_kind_info fx__asset_kinds[FX_ASSET_KIND_COUNT];
 
+/* Record sizes of .fxa 1.1 (fields appended to 1.0's): a section whose item_size is at least
+ * this holds them; a shorter one (1.0) reads as their defaults. */
+#define FXA_PRIM_SIZE_1_1 52u
+#define FXA_MATL_SIZE_1_1 172u
+#define FXA_MATL_SLOTS 5u
+/* Offset of material texture slot k: base, emissive, normal (1.0), occlusion, metallic-roughness. */
+static inline uint32_t fxa_matl_slot(uint32_t k) { return k < 3u ? 8u + 8u * k : 48u + 8u * (k - 3u); }
+#define FXA_MATL_UV1_SLOTS 64u
+#define FXA_MATL_TRANSFORM_SLOTS 65u
+#define FXA_MATL_OCCLUSION_STRENGTH 66u
+#define FXA_MATL_NORMAL_SCALE 68u
+#define FXA_MATL_TRANSFORMS 72u /* 5 x (offset fx32[2], rotation fx32, scale fx32[2]) */
+#define FXA_PRIM_UV1 48u
+
 static inline int fxa_is_blob(int kind) { return kind <= FX_ASSET_ANIM_DATA; }
 
 /* Record i of a kind (the caller has checked i < count). */

@@ -75,6 +75,8 @@ fx_asset_status fx_asset_primitive(const fx_asset *a, uint32_t i, fx_asset_primi
     view->positions = (const int16_t *)vtx(a, fxa_u32(r, 16));
     view->normals = (const int8_t *)vtx(a, fxa_u32(r, 20));
     view->uv0 = (const int16_t *)vtx(a, fxa_u32(r, 24));
+    view->uv1 = a->section[FX_ASSET_PRIMITIVES].stride >= FXA_PRIM_SIZE_1_1
+                    ? (const int16_t *)vtx(a, fxa_u32(r, FXA_PRIM_UV1)) : NULL;
     view->colors0 = (const uint8_t *)vtx(a, fxa_u32(r, 28));
     view->joints0 = (const uint8_t *)vtx(a, fxa_u32(r, 32));
     view->weights0 = (const uint8_t *)vtx(a, fxa_u32(r, 36));
@@ -113,14 +115,47 @@ static fx_asset_texture_slot slot_at(const uint8_t *s)
     return t;
 }
 
+/* Slot k of material record r: its 1.1 UV set and transform when the records hold them. */
+static fx_asset_texture_slot material_slot(const fx_asset *a, const uint8_t *r, uint32_t k)
+{
+    fx_asset_texture_slot t;
+    int v11 = a->section[FX_ASSET_MATERIALS].stride >= FXA_MATL_SIZE_1_1;
+    if (k >= 3u && !v11) {
+        memset(&t, 0, sizeof t);
+        t.texture = FX_ASSET_NONE16;
+    } else {
+        t = slot_at(r + fxa_matl_slot(k));
+    }
+    t.has_transform = 0;
+    t.transform_offset[0] = t.transform_offset[1] = t.transform_rotation = 0;
+    t.transform_scale[0] = t.transform_scale[1] = 65536;
+    if (v11) {
+        const uint8_t *x = r + FXA_MATL_TRANSFORMS + 20u * k;
+        t.texcoord = (uint8_t)((fxa_u8(r, FXA_MATL_UV1_SLOTS) >> k) & 1u);
+        t.has_transform = (uint8_t)((fxa_u8(r, FXA_MATL_TRANSFORM_SLOTS) >> k) & 1u);
+        t.transform_offset[0] = fxa_i32(x, 0);
+        t.transform_offset[1] = fxa_i32(x, 4);
+        t.transform_rotation = fxa_i32(x, 8);
+        t.transform_scale[0] = fxa_i32(x, 12);
+        t.transform_scale[1] = fxa_i32(x, 16);
+    }
+    return t;
+}
+
 fx_asset_status fx_asset_material(const fx_asset *a, uint32_t i, fx_asset_material_view *view)
 {
+    int v11;
     VIEW_BEGIN(FX_ASSET_MATERIALS);
+    v11 = a->section[FX_ASSET_MATERIALS].stride >= FXA_MATL_SIZE_1_1;
     view->name = fx_asset_name(a, fxa_u32(r, 0));
     memcpy(view->base_color, r + 4, 4);
-    view->base = slot_at(r + 8);
-    view->emissive_texture = slot_at(r + 16);
-    view->normal_texture = slot_at(r + 24);
+    view->base = material_slot(a, r, 0);
+    view->emissive_texture = material_slot(a, r, 1);
+    view->normal_texture = material_slot(a, r, 2);
+    view->occlusion_texture = material_slot(a, r, 3);
+    view->metallic_roughness_texture = material_slot(a, r, 4);
+    view->occlusion_strength = v11 ? (uint8_t)fxa_u8(r, FXA_MATL_OCCLUSION_STRENGTH) : 255u;
+    view->normal_scale = v11 ? fxa_i32(r, FXA_MATL_NORMAL_SCALE) : 65536;
     memcpy(view->emissive, r + 32, 3);
     view->alpha_mode = r[35];
     view->alpha_cutoff = r[36];
