@@ -75,6 +75,19 @@ def _add_convert(sub):
                         "mesh (default: no limit)")
     p.add_argument("--progress", action="store_true",
                    help="show a progress bar on stderr even when it is not a terminal")
+    p.add_argument("--strict", action="store_true",
+                   help="treat every warning (each part of the glTF the asset does not store, "
+                        "normals that are not unit length, a scene without nodes) as an error: "
+                        "nothing is written")
+    p.add_argument("--allow-external-uris", action="store_true",
+                   help="let buffer and image URIs name absolute paths, file:// URIs and files "
+                        "outside the model's folder (default: refused)")
+    p.add_argument("--max-image-pixels", default=str(16 * 1024 * 1024), metavar="N",
+                   help="refuse an image with more than N pixels, read from its PNG/JPEG header "
+                        "before decoding (default 16777216 = 4096x4096)")
+    p.add_argument("--flash-budget", default="2M", metavar="SIZE",
+                   help="warn when the asset is larger: bytes, or with K/M (1024-based), e.g. "
+                        "512K, 2M (default 2M)")
     p.set_defaults(run=_run_convert)
 
 
@@ -122,7 +135,7 @@ def _convert_options(args):
                    progress=args.progress or sys.stderr.isatty())
 
 
-def _load_model(path):
+def _load_model(path, **load_options):
     from . import gltf
 
     if os.path.isdir(path):
@@ -132,7 +145,7 @@ def _load_model(path):
     if not os.access(path, os.R_OK):
         raise CliError(f"{path}: cannot read (permission denied)")
     try:
-        return gltf.load(path)
+        return gltf.load(path, **load_options)
     except gltf.GltfError as exc:
         raise CliError(f"{path}: {exc.message}") from None
 
@@ -148,15 +161,33 @@ def _run_convert(args):
     outdir = os.path.dirname(os.path.abspath(out))
     if not os.path.isdir(outdir):
         raise CliError(f"{out}: output directory {os.path.dirname(out) or '.'} does not exist")
-    model = _load_model(args.input)
+    from . import bake_report
+
     try:
-        data = convert.bake(model, opt)
+        budget = bake_report.parse_size(args.flash_budget)
+    except ValueError:
+        raise CliError(f"{args.input}: --flash-budget must be a size in bytes, K or M "
+                       f"(e.g. 512K, 2M), got {args.flash_budget!r}") from None
+    load = dict(allow_external_uris=args.allow_external_uris,
+                max_image_pixels=_int_option(args, "max_image_pixels", 1, 1 << 40))
+    if opt.progress:  # decoding large images is the slow part of the import
+        print(f"importing {args.input} ...", file=sys.stderr, flush=True)
+    model = _load_model(args.input, **load)
+    try:
+        result = convert.bake_result(model, opt)
     except convert.ConvertError as exc:
         raise CliError(f"{args.input}: {exc}") from None
+    for w in result.warnings:
+        print(f"warning: {args.input}: {w}", file=sys.stderr)
+    if args.strict and result.warnings:
+        raise CliError(f"{args.input}: {len(result.warnings)} warning(s) and --strict: {out} not written")
     try:
-        convert.write_output(data, out, args.input)
+        convert.write_output(result.data, out, args.input)
     except OSError as exc:
         raise CliError(f"{out}: cannot write ({exc.strerror or exc})") from None
+    for line in bake_report.summary(args.input, os.path.getsize(args.input), out, result.data, result.stats,
+                                    result.textures, len(result.warnings), budget):
+        print(line, file=sys.stderr)
 
 
 def _add_inspect(sub):

@@ -9,12 +9,14 @@ from __future__ import annotations
 
 import os
 import sys
+import urllib.parse
 from dataclasses import dataclass
 from typing import Dict, List, Optional
 
 import numpy as np
 
 from . import bake_animation as banim
+from . import bake_report as report
 from . import bake_quantise as bq
 from . import bake_textures as btex
 from . import fxa, gltf
@@ -42,8 +44,36 @@ class Options:
     progress: bool = False
 
 
-def _name(m, kind, i):
-    return m.name if getattr(m, "name", "") else None
+# Material texture slots in .fxa order (fxa.MATL_SLOTS): record prefix, Material attribute,
+# JSON Pointer below /materials/i, and what the texels are (colour, data, red = one channel).
+SLOTS = (("base", "base_color_texture", "/pbrMetallicRoughness/baseColorTexture", "colour"),
+         ("emissive", "emissive_texture", "/emissiveTexture", "colour"),
+         ("normal", "normal_texture", "/normalTexture", "data"),
+         ("occlusion", "occlusion_texture", "/occlusionTexture", "red"),
+         ("metallic_roughness", "metallic_roughness_texture",
+          "/pbrMetallicRoughness/metallicRoughnessTexture", "data"))
+assert tuple(s[0] for s in SLOTS) == fxa.MATL_SLOTS
+
+
+def _uri_name(uri: str) -> Optional[str]:
+    """The file name of an external image URI (a texture's name when the glTF gives none)."""
+    if not uri or uri.startswith("data:"):
+        return None
+    return urllib.parse.unquote(uri.rsplit("/", 1)[-1]) or None
+
+
+def _json_at(doc, pointer: str):
+    """The value at a JSON Pointer of doc, or None."""
+    v = doc
+    for part in pointer.split("/")[1:]:
+        part = part.replace("~1", "/").replace("~0", "~")
+        if isinstance(v, list) and part.isdigit() and int(part) < len(v):
+            v = v[int(part)]
+        elif isinstance(v, dict) and part in v:
+            v = v[part]
+        else:
+            return None
+    return v
 
 
 def _prim_triangles(mode: int, n: int) -> int:
@@ -101,7 +131,11 @@ class _Baker:
     def __init__(self, model: gltf.Model, opt: Options):
         self.m, self.opt = model, opt
         self.w = fxa.FxaWriter()
-        self.report: Dict[str, object] = {}
+        self.warnings: List[str] = []
+        self.texture_report: List[dict] = []
+
+    def warn(self, pointer: str, message: str) -> None:
+        self.warnings.append(f"{pointer}: {message}")
 
     # ---------------------------------------------------------------- nodes
     def node_order(self) -> List[int]:
@@ -138,7 +172,8 @@ class _Baker:
             try:
                 lo, hi = allpos.min(axis=0), allpos.max(axis=0)
                 off, sc = bq.quant_params(lo, hi, f"{what} positions")
-                uvs = [p[0].uv0 for p in parts if p[0].uv0 is not None]
+                # One uv_offset/uv_scale per mesh decodes both stored UV sets.
+                uvs = [t for p in parts for t in p[0].texcoords[:2] if t is not None]
                 if uvs:
                     alluv = np.concatenate(uvs).astype(np.float64)
                     uoff, usc = bq.quant_params(alluv.min(axis=0), alluv.max(axis=0), f"{what} UVs")
@@ -147,7 +182,10 @@ class _Baker:
             except bq.QuantiseError as exc:
                 raise ConvertError(str(exc)) from None
             first = len(prims)
-            for prim, mat, targets_w in parts:
+            for pi, (prim, mat, targets_w) in enumerate(parts):
+                if prim.vertex_count > 65536:
+                    raise ConvertError(f"{what} primitive {pi}: {prim.vertex_count} vertices, more than the "
+                                       f"65536 that the core's 16-bit indices address; split the mesh")
                 prims.append(self.prim_record(prim, mat, off, sc, uoff, usc, morphs, targets_w, what))
             dec = bq.dequantise(bq.quantise(allpos, off, sc), off, sc)
             recs.append(dict(name=w.string(name), first_prim=first, prim_count=len(parts),
@@ -176,6 +214,8 @@ class _Baker:
         if p.uv0 is not None:
             rec["uv0"] = w.blob("VTXD", bq.quantise(p.uv0, uoff, usc).astype("<i2").tobytes())
             attrs |= fxa.ATTR_UV0
+        if len(p.texcoords) > 1 and p.texcoords[1] is not None:
+            rec["uv1"] = w.blob("VTXD", bq.quantise(p.texcoords[1], uoff, usc).astype("<i2").tobytes())
         if p.colors is not None:
             c = np.clip(np.rint(np.asarray(p.colors, dtype=np.float64) * 255), 0, 255).astype(np.uint8)
             if c.shape[1] == 3:
@@ -191,7 +231,7 @@ class _Baker:
             rec["weights0"] = w.blob("VTXD", w4.tobytes())
             attrs |= fxa.ATTR_JOINTS0 | fxa.ATTR_WEIGHTS0
         if p.indexed:
-            isize = 4 if p.vertex_count > 65536 else 2
+            isize = 2
             rec["index_size"] = isize
             rec["index_count"] = len(p.indices)
             rec["indices"] = w.blob("VTXD", np.asarray(p.indices).astype("<u4" if isize == 4 else "<u2").tobytes())
@@ -219,19 +259,34 @@ class _Baker:
         return rec
 
     # ---------------------------------------------------------------- materials, textures
+    def texture_uses(self):
+        """{image: set of roles} and {image: slot names} over every material slot that has a
+        texture with an image."""
+        m, roles, slots = self.m, {}, {}
+        for mt in m.materials:
+            for name, attr, _, role in SLOTS:
+                ref = getattr(mt, attr)
+                if ref.index >= 0 and m.textures[ref.index].source >= 0:
+                    roles.setdefault(m.textures[ref.index].source, set()).add(role)
+                    slots.setdefault(m.textures[ref.index].source, set()).add(name)
+        return roles, slots
+
     def textures(self, progress):
+        """One TEXR per image (textures sharing an image share its record and levels): colour
+        images in --texture-format, normal / metallic-roughness data in the automatic colour
+        format, occlusion-only images as L8 of their R channel."""
         m, opt, w = self.m, self.opt, self.w
-        used = sorted({ref.index for mat in m.materials
-                       for ref in (mat.base_color_texture, mat.emissive_texture, mat.normal_texture)
-                       if ref.index >= 0 and m.textures[ref.index].source >= 0})
-        imgs, by_source = {}, {}
-        for ti in used:
-            source = m.textures[ti].source       # textures sharing an image share its levels
-            if source not in by_source:
-                by_source[source] = btex.mip_chain(btex.resize_pot(m.images[source].rgba, opt.max_texture),
-                                                   opt.mips)
-            imgs[ti] = by_source[source]
-        fmts = {ti: btex.format_for(opt.texture_format, imgs[ti][0]) for ti in used}
+        roles, slot_names = self.texture_uses()
+        used = sorted(roles)
+        imgs, fmts = {}, {}
+        for src in used:
+            rgba = m.images[src].rgba
+            if roles[src] == {"red"}:
+                rgba = np.repeat(rgba[..., :1], 3, axis=2)
+                rgba = np.concatenate([rgba, np.full(rgba.shape[:2] + (1,), 255, np.uint8)], axis=2)
+            imgs[src] = btex.mip_chain(btex.resize_pot(rgba, opt.max_texture), opt.mips)
+            fmts[src] = fxa.TEX_L8 if roles[src] == {"red"} else \
+                btex.format_for(opt.texture_format if "colour" in roles[src] else "auto", imgs[src][0])
         indexed = any(f in btex.INDEXED for f in fmts.values()) or \
             opt.texture_format in ("i8", "i4")
         want_palette = indexed or opt.palette_given or opt.blend_table
@@ -241,7 +296,8 @@ class _Baker:
             n = 16 if opt.texture_format == "i4" else 256
             if opt.palette in ("median-cut", "kmeans"):
                 colours = [np.rint(np.asarray(mt.base_color_factor[:3]) * 255) for mt in m.materials]
-                pal_entries = btex.model_palette([imgs[t][0] for t in used], colours, opt.palette, n)
+                pal_entries = btex.model_palette([imgs[s][0] for s in used if "colour" in roles[s]], colours,
+                                                 opt.palette, n)
             else:
                 try:
                     pal_entries = btex.load_palette_file(opt.palette)
@@ -261,28 +317,36 @@ class _Baker:
                 w.records("BLND", [dict(name=w.string("alpha50"), palette=0, kind=fxa.BLEND_ALPHA,
                                         alpha=pal.BLEND_HALF, data=w.blob("IMGD", bt.tobytes()))])
         recs, remap = [], {}
-        for ti in used:
-            levels = imgs[ti]
-            fmt = fmts[ti]
-            offs = []
-            for lv in levels:
-                offs.append(w.blob("IMGD", btex.encode(lv, fmt, pal_entries)))
+        for src in used:
+            levels, fmt = imgs[src], fmts[src]
+            encoded = [btex.encode(lv, fmt, pal_entries) for lv in levels]
+            offs = [w.blob("IMGD", e) for e in encoded]
             h, wd = levels[0].shape[:2]
-            remap[ti] = len(recs)
-            recs.append(dict(name=w.string(m.textures[ti].name or None), format=fmt,
+            remap[src] = len(recs)
+            name = m.images[src].name or next((t.name for t in m.textures if t.source == src and t.name), None) \
+                or _uri_name(m.images[src].uri)
+            recs.append(dict(name=w.string(name or None), format=fmt,
                              log2_width=wd.bit_length() - 1, log2_height=h.bit_length() - 1,
                              level_count=len(levels),
                              palette=palette_idx if fmt in btex.INDEXED else fxa.NONE16,
                              levels=tuple(offs + [fxa.NONE32] * (fxa.TEX_MAX_LEVELS - len(offs)))))
+            im = m.images[src]
+            self.texture_report.append(dict(
+                name=name or None, image=src, format=fxa.TEX_FORMAT_NAMES[fmt],
+                source_size=(im.width, im.height), size=(wd, h), levels=len(levels),
+                bytes=sum(len(e) for e in encoded),
+                slots=[n for n, _, _, _ in SLOTS if n in slot_names[src]]))
             progress.update(1)
         if recs:
             w.records("TEXR", recs)
         return remap, palette_idx != fxa.NONE16
 
-    def slot(self, prefix, ref, remap):
-        if ref.index < 0 or ref.index not in remap:
-            return {}
-        s = self.m.textures[ref.index].resolved_sampler
+    def slot(self, prefix, ref, remap, where):
+        """The slot fields, and (uv set, transform or None) for the 1.1 fields."""
+        tex = self.m.textures[ref.index] if ref.index >= 0 else None
+        if tex is None or tex.source not in remap:
+            return {}, 0, None
+        s = tex.resolved_sampler
         wrap = {gltf.REPEAT: fxa.WRAP_REPEAT, gltf.CLAMP_TO_EDGE: fxa.WRAP_CLAMP,
                 gltf.MIRRORED_REPEAT: fxa.WRAP_MIRROR}
         minf = {gltf.NEAREST: 0, gltf.LINEAR: 1, gltf.NEAREST_MIPMAP_NEAREST: 2,
@@ -290,25 +354,53 @@ class _Baker:
                 gltf.LINEAR_MIPMAP_LINEAR: 5}.get(s.min_filter, 5)
         if not self.opt.mips and minf >= 2:
             minf = 0 if minf in (2, 4) else 1
-        return {prefix + "texture": remap[ref.index], prefix + "texcoord": 0,
-                prefix + "wrap": wrap.get(s.wrap_s, 0) | (wrap.get(s.wrap_t, 0) << 2),
-                prefix + "mag_filter": 0 if s.mag_filter == gltf.NEAREST else 1,
-                prefix + "min_filter": minf}
+        info = _json_at(self.m.json, where) or {}
+        xf = (info.get("extensions") or {}).get("KHR_texture_transform")
+        texcoord = xf.get("texCoord", ref.texcoord) if xf else ref.texcoord
+        if texcoord > 1:
+            self.warn(where + "/texCoord", f"TEXCOORD_{texcoord} is not stored (fixel stores TEXCOORD_0 "
+                                           f"and TEXCOORD_1); the slot samples TEXCOORD_0")
+            texcoord = 0
+        transform = None
+        if xf:
+            try:
+                transform = _fx(list(xf.get("offset", (0, 0))) + [xf.get("rotation", 0)] +
+                                list(xf.get("scale", (1, 1))), where + "/extensions/KHR_texture_transform")
+            except bq.QuantiseError as exc:
+                raise ConvertError(str(exc)) from None
+        return ({prefix + "texture": remap[tex.source], prefix + "texcoord": 0,
+                 prefix + "wrap": wrap.get(s.wrap_s, 0) | (wrap.get(s.wrap_t, 0) << 2),
+                 prefix + "mag_filter": 0 if s.mag_filter == gltf.NEAREST else 1,
+                 prefix + "min_filter": minf}, texcoord, transform)
 
     def materials(self, remap, has_palette):
         w, recs = self.w, []
         u8 = lambda v: int(np.clip(np.rint(float(v) * 255), 0, 255))  # noqa: E731
-        for mt in self.m.materials:
+        for mi, mt in enumerate(self.m.materials):
             r = dict(name=w.string(mt.name or None), base_color=tuple(u8(c) for c in mt.base_color_factor),
                      emissive=tuple(u8(c) for c in mt.emissive_factor[:3]),
                      alpha_mode={"OPAQUE": 0, "MASK": 1, "BLEND": 2}.get(mt.alpha_mode, 0),
                      alpha_cutoff=u8(mt.alpha_cutoff),
                      flags=(fxa.MATERIAL_DOUBLE_SIDED if mt.double_sided else 0) |
                            (fxa.MATERIAL_UNLIT if mt.unlit else 0),
-                     metallic=u8(mt.metallic_factor), roughness=u8(mt.roughness_factor))
-            r.update(self.slot("base_", mt.base_color_texture, remap))
-            r.update(self.slot("emissive_", mt.emissive_texture, remap))
-            r.update(self.slot("normal_", mt.normal_texture, remap))
+                     metallic=u8(mt.metallic_factor), roughness=u8(mt.roughness_factor),
+                     occlusion_strength=u8(mt.occlusion_texture.scale) if mt.occlusion_texture.index >= 0 else 255)
+            if mt.normal_texture.index >= 0:
+                try:
+                    r["normal_scale"] = int(bq.to_fx32(mt.normal_texture.scale, f"/materials/{mi}/normalTexture/scale"))
+                except bq.QuantiseError as exc:
+                    raise ConvertError(str(exc)) from None
+            transforms = list(fxa.UV_TRANSFORM_IDENTITY * 5)
+            uv1 = xfbits = 0
+            for k, (prefix, attr, where, _) in enumerate(SLOTS):
+                fields, texcoord, transform = self.slot(prefix + "_", getattr(mt, attr), remap,
+                                                        f"/materials/{mi}{where}")
+                r.update(fields)
+                uv1 |= (1 << k) if fields and texcoord == 1 else 0
+                if fields and transform is not None:
+                    xfbits |= 1 << k
+                    transforms[5 * k:5 * k + 5] = transform
+            r.update(uv1_slots=uv1, transform_slots=xfbits, transforms=tuple(transforms))
             if has_palette:
                 r["colormap"] = 0
                 if self.opt.blend_table and mt.alpha_mode == "BLEND":
@@ -428,17 +520,41 @@ def _progress(total, enabled):
     return _Null()
 
 
+@dataclass
+class Result:
+    """What bake_result made: the .fxa bytes, the warnings (one line each, 'POINTER: what'),
+    the textures as stored (name, image, format, source_size, size, levels, bytes, slots) and
+    the asset's figures (fxa.summarize)."""
+    data: bytes
+    warnings: List[str]
+    textures: List[dict]
+    stats: dict
+
+
 def bake(model: gltf.Model, opt: Options) -> bytes:
     """The .fxa image of model for the options."""
+    return bake_result(model, opt).data
+
+
+def bake_result(model: gltf.Model, opt: Options) -> Result:
+    """The .fxa image of model, with what was left out and what was stored."""
+    try:
+        return _bake(model, opt)
+    except bq.QuantiseError as exc:  # a value too large for fx32 anywhere
+        raise ConvertError(str(exc)) from None
+
+
+def _bake(model: gltf.Model, opt: Options) -> Result:
     _check_limits(model, opt)
     b = _Baker(model, opt)
     if opt.flatten and (model.skins or model.animations):
         raise ConvertError(f"--flatten bakes node transforms into the meshes, which loses the "
                            f"{len(model.skins)} skin(s) and {len(model.animations)} animation(s); "
                            f"convert without --flatten")
+    instances = model.mesh_instances() if opt.flatten else []
     if opt.flatten:
         meshes = []
-        for inst in model.mesh_instances():
+        for inst in instances:
             mesh = model.meshes[inst.mesh]
             wm = inst.world_matrix
             nm = np.linalg.inv(wm[:3, :3]).T
@@ -454,8 +570,9 @@ def bake(model: gltf.Model, opt: Options) -> bytes:
     else:
         meshes = [(m.name or None, [(p, p.material, list(m.weights)) for p in m.primitives])
                   for m in model.meshes]
-    steps = len(meshes) + len(model.textures) + len(model.animations)
+    steps = len(meshes) + len(model.images) + len(model.animations)
     progress = _progress(steps, opt.progress)
+    order = []
     try:
         if meshes:
             b.mesh_records(meshes, progress)
@@ -463,12 +580,16 @@ def bake(model: gltf.Model, opt: Options) -> bytes:
         b.materials(remap, has_palette)
         cam_ok = b.cameras()
         if not opt.flatten:
-            new = b.nodes(b.node_order(), cam_ok)
+            order = b.node_order()
+            new = b.nodes(order, cam_ok)
             b.skins(new)
             b.animations(new, progress)
-        return b.w.build()
+        data = b.w.build()
     finally:
         progress.close()
+    warnings = report.unstored(model, opt.flatten, remap, order, {i.mesh for i in instances}) + \
+        report.data_warnings(model) + b.warnings
+    return Result(data, warnings, b.texture_report, fxa.summarize(fxa.read_fxa(data)))
 
 
 def write_output(data: bytes, out: str, source: str) -> None:

@@ -199,7 +199,7 @@ def pack_record(rtype: str, values: dict, v11: bool = False) -> bytes:
     """One record of type rtype from a dict of its fields (missing ones take defaults); with
     v11 in the 1.1 layout (the 1.0 fields, then RECORDS_1_1's)."""
     fields = _fields(rtype, v11 or needs_1_1(rtype, values))
-    unknown = set(values) - {name for name, _ in fields}
+    unknown = set(values) - {name for name, _ in _fields(rtype, True)}
     if unknown:
         raise FxaError(f"{rtype}: unknown record field(s) {sorted(unknown)}")
     flat = []
