@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import os
 import sys
-import urllib.parse
 from dataclasses import dataclass
 from typing import Dict, List, Optional
 
@@ -53,13 +52,6 @@ SLOTS = (("base", "base_color_texture", "/pbrMetallicRoughness/baseColorTexture"
          ("metallic_roughness", "metallic_roughness_texture",
           "/pbrMetallicRoughness/metallicRoughnessTexture", "data"))
 assert tuple(s[0] for s in SLOTS) == fxa.MATL_SLOTS
-
-
-def _uri_name(uri: str) -> Optional[str]:
-    """The file name of an external image URI (a texture's name when the glTF gives none)."""
-    if not uri or uri.startswith("data:"):
-        return None
-    return urllib.parse.unquote(uri.rsplit("/", 1)[-1]) or None
 
 
 def _json_at(doc, pointer: str):
@@ -323,8 +315,7 @@ class _Baker:
             offs = [w.blob("IMGD", e) for e in encoded]
             h, wd = levels[0].shape[:2]
             remap[src] = len(recs)
-            name = m.images[src].name or next((t.name for t in m.textures if t.source == src and t.name), None) \
-                or _uri_name(m.images[src].uri)
+            name = m.image_label(src)
             recs.append(dict(name=w.string(name or None), format=fmt,
                              log2_width=wd.bit_length() - 1, log2_height=h.bit_length() - 1,
                              level_count=len(levels),

@@ -29,6 +29,7 @@ column-major; ``M @ [x, y, z, 1]`` transforms a point). Quaternions are ``(x, y,
 from __future__ import annotations
 
 import os
+import urllib.parse
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional
 
@@ -308,6 +309,15 @@ class Model:
     @property
     def joint_count(self) -> int:
         return sum(len(s.joints) for s in self.skins)
+
+    def image_label(self, image: int) -> Optional[str]:
+        """The name of an image for tools: its glTF name, else the name of the first texture
+        that uses it, else its file name (external URIs); None when there is none."""
+        im = self.images[image]
+        name = im.name or next((t.name for t in self.textures if t.source == image and t.name), "")
+        if not name and im.uri and not im.uri.startswith("data:"):
+            name = urllib.parse.unquote(im.uri.rsplit("/", 1)[-1])
+        return name or None
 
     def scene_nodes(self) -> List[int]:
         """Nodes of the default scene, parents before children (depth first from the roots)."""

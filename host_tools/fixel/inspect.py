@@ -87,7 +87,8 @@ def summary_gltf(path: str) -> dict:
     textures = []
     for t in m.textures:
         im = m.images[t.source] if t.source >= 0 else None
-        textures.append({"name": t.name, "format": "RGBA8", "width": im.width if im else 0,
+        name = m.image_label(t.source) if im else (t.name or None)  # as convert names it; null if none
+        textures.append({"name": name, "format": "RGBA8", "width": im.width if im else 0,
                          "height": im.height if im else 0, "levels": 1,
                          "bytes": im.width * im.height * 4 if im else 0})
     prims = m.primitives

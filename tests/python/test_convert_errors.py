@@ -201,7 +201,9 @@ def test_help_explains_every_option():
 
 def test_progress_bar_only_when_asked(tmp_path):
     quiet = run("convert", "models/teapot.gltf", "-o", tmp_path / "a.fxa")
-    assert quiet.returncode == 0 and quiet.stderr == ""
+    # Not a terminal: the warnings and the summary, no progress.
+    assert quiet.returncode == 0 and "baking" not in quiet.stderr and "importing" not in quiet.stderr
+    assert "left out: 2" in quiet.stderr
     loud = run("convert", "models/teapot.gltf", "-o", tmp_path / "b.fxa", "--progress")
     assert loud.returncode == 0 and "baking" in loud.stderr
     assert (tmp_path / "a.fxa").read_bytes() == (tmp_path / "b.fxa").read_bytes()
