@@ -29,6 +29,7 @@ column-major; ``M @ [x, y, z, 1]`` transforms a point). Quaternions are ``(x, y,
 from __future__ import annotations
 
 import os
+import re
 import urllib.parse
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional
@@ -397,7 +398,11 @@ def load(path, allow_external_uris: bool = False,
         d = _gltf.load_memory(prep.data, os.path.dirname(os.path.abspath(path)))
     except (gltf_check.CheckError, _gltf.GltfError) as exc:
         msg = str(exc)
-        if "could not be loaded or decoded" in msg:  # the header was fine, the pixels are not
+        # The header was sound (gltf_check read it), so what tinygltf cannot decode is damaged.
+        stb = re.search(r"STB cannot decode image data for image\[(\d+)\]", msg)
+        if stb:
+            msg = f"/images/{stb.group(1)}: image {stb.group(1)}: corrupt image data (cannot decode)"
+        elif "could not be loaded or decoded" in msg:
             msg = msg.replace("could not be loaded or decoded", "corrupt image data (cannot decode)")
         raise GltfError(msg, path) from None
     return Model(

@@ -13,7 +13,6 @@ model's folder) and the parsed JSON document.
 from __future__ import annotations
 
 import base64
-import io
 import json
 import os
 import struct
@@ -297,16 +296,32 @@ def resolve_uri(uri: str, base_dir: str, where: str, allow_external: bool) -> st
     return path
 
 
-def image_size(head: bytes):
-    """(width, height) from a PNG or JPEG header without decoding, or None."""
-    from PIL import Image as PILImage
-    try:
-        with PILImage.open(io.BytesIO(head)) as im:
-            if im.format not in ("PNG", "JPEG"):
-                return None
-            return im.size
-    except Exception:  # PIL raises many kinds for what is not an image
+def image_size(data: bytes):
+    """(width, height) from a PNG IHDR or a JPEG SOF marker, without decoding; None if the
+    bytes are neither."""
+    if data[:8] == b"\x89PNG\r\n\x1a\n" and data[12:16] == b"IHDR" and len(data) >= 24:
+        return struct.unpack_from(">II", data, 16)
+    if data[:2] != b"\xff\xd8":
         return None
+    at = 2
+    while at + 4 <= len(data):
+        if data[at] != 0xFF:
+            return None
+        marker = data[at + 1]
+        if marker == 0xFF:            # fill byte
+            at += 1
+            continue
+        if marker in (0xD8, 0x01) or 0xD0 <= marker <= 0xD7:
+            at += 2
+            continue
+        length = struct.unpack_from(">H", data, at + 2)[0]
+        if 0xC0 <= marker <= 0xCF and marker not in (0xC4, 0xC8, 0xCC):
+            if at + 9 > len(data):
+                return None
+            h, w = struct.unpack_from(">HH", data, at + 5)
+            return (w, h)
+        at += 2 + length
+    return None
 
 
 def _data_uri(uri: str, where: str) -> bytes:
