@@ -56,16 +56,16 @@ def assert_figure(measured_bytes, kb, what):
 
 
 def test_asset_loader_code_size_matches_the_asset_format_doc(tmp_path):
-    quoted("asset-format.md", "for a Cortex-M0+: 10.8 KB at -Os, 13.3 KB at -O2")
+    quoted("asset-format.md", "for a Cortex-M0+: 11.5 KB at -Os, 14.4 KB at -O2")
     lib = lib_sizes()
     o2 = sum(lib[n.replace(".c", ".o")] for n in ASSET_SOURCES)
-    assert_figure(o2, 13.3, "loader at -O2")  # measured 13308
+    assert_figure(o2, 14.4, "loader at -O2")  # measured 14360 (.fxa 1.1)
     os_total = 0
     for n in ASSET_SOURCES:
         obj = tmp_path / n.replace(".c", ".o")
         subprocess.run([PREFIX + "gcc", *M0_FLAGS, "-Os", "-c", str(source(n)), "-o", str(obj)], check=True)
         os_total += sum(sizes(obj).values())
-    assert_figure(os_total, 10.8, "loader at -Os")  # measured 10823
+    assert_figure(os_total, 11.5, "loader at -Os")  # measured 11543 (.fxa 1.1)
 
 
 def test_texture_code_sizes_match_the_textures_doc(tmp_path):
