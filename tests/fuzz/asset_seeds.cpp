@@ -1,5 +1,5 @@
 // fixel-asset-seeds DIR — writes the fuzz seed corpus for fuzz_asset: the loader tests'
-// sample model (with and without its blend table), an empty asset, a minimal triangle, and
+// sample model (with and without its blend table), an empty asset, a minimal triangle, the .fxa 1.1 sample, and
 // a few near-misses (each one rule broken), all built by tests/unit/test_asset_builder.h.
 #include <cstdio>
 #include <string>
@@ -53,6 +53,7 @@ int main(int argc, char **argv)
     bool ok = write(dir, "sample_small.fxa", s) && write(dir, "sample.fxa", sample_image()) &&
               write(dir, "empty.fxa", FxaBuilder().build()) &&
               write(dir, "triangle.fxa", minimal_triangle()) &&
+              write(dir, "sample_v11.fxa", sample_v11_image()) &&
               write(dir, "bad_index.fxa", patched_blob(s, "VTXD", get(s, record_pos(s, "PRIM", 0) + 40, 4), 9, 2)) &&
               write(dir, "bad_parent.fxa", patched(s, "NODE", 1, 4, 1, 2)) &&
               write(dir, "bad_texture.fxa", patched(s, "TEXR", 0, 5, 11, 1)) &&

@@ -384,6 +384,60 @@ inline Bytes sample_image(FxaBuilder *out = nullptr, const SampleSpec &sp = Samp
     return b.build();
 }
 
+constexpr uint32_t kMatl11 = 172, kPrim11 = 52; // .fxa 1.1 record sizes
+
+// ---- a .fxa 1.1 sample: the fields 1.1 appends ------------------------------------------
+// One mesh with a 4-vertex primitive holding uv0 and uv1, one 1x1 RGB565 texture, one
+// material: base colour on UV1 with a transform, occlusion on UV0, metallic-roughness none.
+inline Bytes sample_v11_image()
+{
+    FxaBuilder b;
+    b.minor = 1;
+    std::vector<int16_t> pos = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};
+    std::vector<int16_t> uv0 = {0, 0, 1, 0, 0, 1, 1, 1};
+    std::vector<int16_t> uv1 = {5, 6, 7, 8, 9, 10, 11, 12};
+    uint32_t po = b.blob("VTXD", pos.data(), pos.size() * 2);
+    uint32_t u0 = b.blob("VTXD", uv0.data(), uv0.size() * 2);
+    uint32_t u1 = b.blob("VTXD", uv1.data(), uv1.size() * 2);
+    uint16_t texel = 0xF800;
+    uint32_t to = b.blob("IMGD", &texel, 2);
+
+    Rec mesh(80);
+    mesh.u32(0, NONE32).u16(4, 0).u16(6, 1);
+    for (int k = 0; k < 3; k++)
+        mesh.i32(20 + 4 * k, 1).i32(60 + 4 * k, 1);
+    mesh.i32(40, 1).i32(44, 1);
+    b.records("MESH", {mesh}, 80);
+
+    Rec p(kPrim11);
+    p.u8(0, 0).u8(1, 0).u16(2, 0x01 | 0x08).u16(4, 0).u32(8, 4).u32(12, 0).u32(16, po)
+        .u32(20, NONE32).u32(24, u0).u32(28, NONE32).u32(32, NONE32).u32(36, NONE32)
+        .u32(40, NONE32).u16(44, 0).u16(46, 0).u32(48, u1);
+    b.records("PRIM", {p}, kPrim11);
+
+    Rec t(56);
+    t.u32(0, NONE32).u8(4, 1).u8(5, 0).u8(6, 0).u8(7, 1).u16(8, NONE16).u32(12, to);
+    for (int l = 1; l < 11; l++)
+        t.u32(12 + 4 * l, NONE32);
+    b.records("TEXR", {t}, 56);
+
+    Rec m(kMatl11);
+    auto slot = [&m](size_t at, uint32_t tex) { m.u16(at, tex).u8(at + 2, 0).u8(at + 3, 0).u8(at + 4, 1).u8(at + 5, 5); };
+    m.u32(0, NONE32).u8(4, 255).u8(5, 255).u8(6, 255).u8(7, 255);
+    slot(8, 0);        // base
+    slot(16, NONE16);  // emissive
+    slot(24, NONE16);  // normal
+    slot(48, 0);       // occlusion
+    slot(56, NONE16);  // metallic-roughness
+    m.u8(36, 128).u16(40, NONE16).u16(42, NONE16);
+    m.u8(64, 0x01).u8(65, 0x01).u8(66, 128).i32(68, 32768);
+    for (int k = 0; k < 5; k++)
+        m.i32(72 + 20 * k, 0).i32(76 + 20 * k, 0).i32(80 + 20 * k, 0).i32(84 + 20 * k, 65536).i32(88 + 20 * k, 65536);
+    m.i32(72, 16384).i32(76, -8192).i32(80, 102944).i32(84, 131072).i32(88, 32768); // slot 0's transform
+    b.records("MATL", {m}, kMatl11);
+    return b.build();
+}
+
 } // namespace fxa_test
 
 #endif
