@@ -76,6 +76,49 @@ def _prim_triangles(mode: int, n: int) -> int:
     return 0
 
 
+MAX_PRIM_VERTICES = 65536     # what the core's 16-bit indices address
+
+
+def _split_large(p: gltf.Primitive) -> List[gltf.Primitive]:
+    """p, or p cut into primitives of at most MAX_PRIM_VERTICES vertices each: its triangles
+    (strips and fans as lists), lines or points in order, each piece indexed with the vertices
+    it uses (morph targets and every attribute taken along)."""
+    if p.vertex_count <= MAX_PRIM_VERTICES:
+        return [p]
+    if p.mode >= gltf.TRIANGLES:
+        elems, mode = np.asarray(p.triangles), gltf.TRIANGLES
+    elif p.mode == gltf.POINTS:
+        elems, mode = np.asarray(p.indices).reshape(-1, 1), gltf.POINTS
+    else:
+        elems, mode = np.asarray(p.lines), gltf.LINES
+    pieces, used, start = [], {}, 0
+    for i, e in enumerate(elems.tolist()):
+        fresh = {v for v in e if v not in used}
+        if len(used) + len(fresh) > MAX_PRIM_VERTICES:
+            pieces.append((start, i, list(used)))
+            used, start = {}, i
+        for v in e:
+            used.setdefault(v, len(used))
+    pieces.append((start, len(elems), list(used)))
+    out = []
+    for a, b, verts in pieces:
+        verts = np.asarray(verts, dtype=np.int64)
+        lookup = np.full(p.vertex_count, -1, dtype=np.int64)
+        lookup[verts] = np.arange(len(verts))
+        idx = lookup[elems[a:b].reshape(-1)].astype(np.uint32)
+        take = (lambda arr: None if arr is None else np.asarray(arr)[verts])  # noqa: E731
+        q = gltf.Primitive(
+            mode=mode, material=p.material, vertex_count=len(verts), positions=take(p.positions),
+            normals=take(p.normals), tangents=take(p.tangents), texcoords=[take(t) for t in p.texcoords],
+            colors=take(p.colors), joints=take(p.joints), weights=take(p.weights), indices=idx,
+            indexed=True, triangles=idx.reshape(-1, 3) if mode == gltf.TRIANGLES else np.zeros((0, 3), np.uint32),
+            lines=idx.reshape(-1, 2) if mode == gltf.LINES else np.zeros((0, 2), np.uint32),
+            targets=[gltf.MorphTarget(take(t.positions), take(t.normals), take(t.tangents)) for t in p.targets],
+            custom={k: take(v) for k, v in p.custom.items()})
+        out.append(q)
+    return out
+
+
 def _check_limits(model: gltf.Model, opt: Options) -> None:
     for si, skin in enumerate(model.skins):
         if len(skin.joints) > opt.max_joints:
@@ -175,9 +218,7 @@ class _Baker:
                 raise ConvertError(str(exc)) from None
             first = len(prims)
             for pi, (prim, mat, targets_w) in enumerate(parts):
-                if prim.vertex_count > 65536:
-                    raise ConvertError(f"{what} primitive {pi}: {prim.vertex_count} vertices, more than the "
-                                       f"65536 that the core's 16-bit indices address; split the mesh")
+                assert prim.vertex_count <= MAX_PRIM_VERTICES  # _split_large made it so
                 prims.append(self.prim_record(prim, mat, off, sc, uoff, usc, morphs, targets_w, what))
             dec = bq.dequantise(bq.quantise(allpos, off, sc), off, sc)
             recs.append(dict(name=w.string(name), first_prim=first, prim_count=len(parts),
@@ -556,11 +597,11 @@ def _bake(model: gltf.Model, opt: Options) -> Result:
                 if p.normals is not None:
                     q.normals = bq.unit(np.asarray(p.normals, dtype=np.float64) @ nm.T)
                 q.targets = []
-                parts.append((q, p.material, []))
+                parts += [(r, p.material, []) for r in _split_large(q)]
             meshes.append((mesh.name or model.nodes[inst.node].name or None, parts))
     else:
-        meshes = [(m.name or None, [(p, p.material, list(m.weights)) for p in m.primitives])
-                  for m in model.meshes]
+        meshes = [(m.name or None, [(r, p.material, list(m.weights)) for p in m.primitives
+                                    for r in _split_large(p)]) for m in model.meshes]
     steps = len(meshes) + len(model.images) + len(model.animations)
     progress = _progress(steps, opt.progress)
     order = []

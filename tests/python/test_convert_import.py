@@ -303,18 +303,52 @@ def test_a_texture_free_model_is_written_as_1_0_and_1_0_files_load(tmp_path):
     assert mat["transforms"] == fxa.UV_TRANSFORM_IDENTITY * 5 and mat["normal_scale"] == 65536
 
 
-def test_more_than_65536_vertices_is_refused_with_its_size(tmp_path):
-    n = 65537
+def big_model(n, mode, indices=None):
     pos = np.zeros((n, 3), np.float32)
     pos[:, 0] = np.arange(n) / n
+    pos[:, 1] = (np.arange(n) % 7) / 7
+    blob = pos.tobytes() + (indices.astype("<u4").tobytes() if indices is not None else b"")
     doc = {"asset": {"version": "2.0"},
-           "buffers": [{"byteLength": pos.nbytes, "uri": data_uri(pos.tobytes())}],
+           "buffers": [{"byteLength": len(blob), "uri": data_uri(blob)}],
            "bufferViews": [{"buffer": 0, "byteLength": pos.nbytes}],
            "accessors": [{"bufferView": 0, "componentType": 5126, "count": n, "type": "VEC3"}],
-           "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": 0}]}],
+           "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": mode}]}],
            "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]}
-    line = error_line(run("convert", write(tmp_path, doc), "-o", tmp_path / "a.fxa"))
-    assert "65537 vertices" in line and "16-bit" in line
+    if indices is not None:
+        doc["bufferViews"].append({"buffer": 0, "byteOffset": pos.nbytes, "byteLength": indices.size * 4})
+        doc["accessors"].append({"bufferView": 1, "componentType": 5125, "count": int(indices.size),
+                                 "type": "SCALAR"})
+        doc["meshes"][0]["primitives"][0]["indices"] = 1
+    return doc, pos
+
+
+def decoded_elements(f, per):
+    """Every primitive's elements (per vertices each) as decoded positions, in order."""
+    mesh, vtx, out = f.records("MESH")[0], f.blob("VTXD"), []
+    for p in f.records("PRIM"):
+        assert p["vertex_count"] <= 65536 and p["index_size"] == 2
+        q = np.frombuffer(vtx, "<i2", 3 * p["vertex_count"], p["positions"]).reshape(-1, 3)
+        pos = (np.asarray(mesh["pos_offset"]) + q * np.asarray(mesh["pos_scale"])) / 65536
+        idx = np.frombuffer(vtx, "<u2", p["index_count"], p["indices"])
+        out.append(pos[idx].reshape(-1, per, 3))
+    return np.concatenate(out)
+
+
+@pytest.mark.parametrize("mode,per", [(0, 1), (4, 3), (1, 2)])
+def test_more_than_65536_vertices_are_split(mode, per, tmp_path):
+    n = 65536 + 1000
+    rng = np.random.default_rng(9)
+    indices = None if mode == 0 else rng.permutation(n - n % per).astype(np.uint32)
+    doc, pos = big_model(n, mode, indices)
+    src = write(tmp_path, doc)
+    proc = run("convert", src, "-o", tmp_path / "a.fxa")
+    assert proc.returncode == 0, proc.stderr
+    board_accepts(tmp_path / "a.fxa")
+    f = fxa.read_fxa((tmp_path / "a.fxa").read_bytes())
+    assert f.count("PRIM") == 2 and f.records("MESH")[0]["prim_count"] == 2
+    want = pos[np.arange(n) if indices is None else indices].reshape(-1, per, 3)
+    step = np.asarray(f.records("MESH")[0]["pos_scale"]) / 65536
+    assert np.abs(decoded_elements(f, per) - want).max() <= step.max() / 2 + 1e-9
 
 
 # ------------------------------------------------------------------ warnings and --strict
