@@ -606,3 +606,12 @@ def test_inspect_names_textures_the_same_for_gltf_and_fxa(tmp_path):
     assert run("convert", box, "-o", tmp_path / "b.fxa").returncode == 0
     for p in (box, tmp_path / "b.fxa"):
         assert [t["name"] for t in json.loads(run("inspect", "--json", p).stdout)["texture_list"]] == [None]
+
+
+def test_the_cli_docs_summary_example_is_what_convert_prints(tmp_path, monkeypatch):
+    doc = (ROOT / "docs" / "fixel-cli.md").read_text()
+    block = doc.split("$ fixel convert models/cube.gltf -o cube.fxa\n", 1)[1].split("```", 1)[0]
+    monkeypatch.chdir(ROOT)
+    proc = run("convert", "models/cube.gltf", "-o", tmp_path / "cube.fxa")
+    assert proc.returncode == 0
+    assert proc.stderr.replace(str(tmp_path / "cube.fxa"), "cube.fxa") == block
