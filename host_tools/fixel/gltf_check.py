@@ -37,6 +37,7 @@ def ptr(*parts) -> str:
 # A spec is a type name, ("idx", top-level array), ("enum", values), ("arr", elem, min, max)
 # or ("obj", {property: spec}); a property name starting with "!" is required.
 INT, UINT, POS, NUM, BOOL, STR, ANY = "int", "uint", "pos", "num", "bool", "str", "any"
+STRIDE = "stride"   # 4..252, a multiple of 4
 
 
 def IDX(name):
@@ -55,12 +56,20 @@ def ENUM(*values):
     return ("enum", values)
 
 
+def RANGE(lo, hi, exclusive_lo=False):
+    """A number in [lo, hi] (None: unbounded), (lo, hi] with exclusive_lo."""
+    return ("range", lo, hi, exclusive_lo)
+
+
+UNIT = RANGE(0, 1)
+
+
 def _req(**props):  # keys given as name_ (trailing underscore) are required
     return {("!" + k[:-1] if k.endswith("_") else k): v for k, v in props.items()}
 
 
-NUMS = lambda n: ARR(NUM, n, n)  # noqa: E731
-TEXINFO = ("obj", _req(index_=IDX("textures"), texCoord=UINT, scale=NUM, strength=NUM))
+NUMS = lambda n, elem=NUM: ARR(elem, n, n)  # noqa: E731
+TEXINFO = ("obj", _req(index_=IDX("textures"), texCoord=UINT, scale=NUM, strength=UNIT))
 FILTERS = ENUM(9728, 9729, 9984, 9985, 9986, 9987)
 WRAPS = ENUM(33071, 33648, 10497)
 COMPONENT_TYPES = ENUM(5120, 5121, 5122, 5123, 5125, 5126)
@@ -77,7 +86,7 @@ SCHEMA: Dict[str, tuple] = {
     "extensionsRequired": ARR(STR),
     "scene": IDX("scenes"),
     "buffers": ARR(OBJ(**_req(byteLength_=POS, uri=STR, name=STR))),
-    "bufferViews": ARR(OBJ(**_req(buffer_=IDX("buffers"), byteOffset=UINT, byteLength_=POS, byteStride=POS,
+    "bufferViews": ARR(OBJ(**_req(buffer_=IDX("buffers"), byteOffset=UINT, byteLength_=POS, byteStride=STRIDE,
                                   target=ENUM(34962, 34963), name=STR))),
     "accessors": ARR(OBJ(**_req(bufferView=IDX("bufferViews"), byteOffset=UINT, componentType_=COMPONENT_TYPES,
                                 normalized=BOOL, count_=POS,
@@ -91,10 +100,10 @@ SCHEMA: Dict[str, tuple] = {
     "samplers": ARR(OBJ(magFilter=ENUM(9728, 9729), minFilter=FILTERS, wrapS=WRAPS, wrapT=WRAPS, name=STR)),
     "textures": ARR(OBJ(sampler=IDX("samplers"), source=IDX("images"), name=STR)),
     "materials": ARR(OBJ(name=STR, pbrMetallicRoughness=OBJ(
-        baseColorFactor=NUMS(4), baseColorTexture=TEXINFO, metallicFactor=NUM, roughnessFactor=NUM,
+        baseColorFactor=NUMS(4, UNIT), baseColorTexture=TEXINFO, metallicFactor=UNIT, roughnessFactor=UNIT,
         metallicRoughnessTexture=TEXINFO), normalTexture=TEXINFO, occlusionTexture=TEXINFO,
-        emissiveTexture=TEXINFO, emissiveFactor=NUMS(3), alphaMode=ENUM("OPAQUE", "MASK", "BLEND"),
-        alphaCutoff=NUM, doubleSided=BOOL)),
+        emissiveTexture=TEXINFO, emissiveFactor=NUMS(3, UNIT), alphaMode=ENUM("OPAQUE", "MASK", "BLEND"),
+        alphaCutoff=RANGE(0, None), doubleSided=BOOL)),
     "meshes": ARR(OBJ(**_req(name=STR, weights=ARR(NUM), primitives_=ARR(OBJ(**_req(
         attributes_=("map", IDX("accessors")), indices=IDX("accessors"), material=IDX("materials"),
         mode=ENUM(0, 1, 2, 3, 4, 5, 6), targets=ARR(("map", IDX("accessors")), 1))), 1)))),
@@ -105,8 +114,10 @@ SCHEMA: Dict[str, tuple] = {
                             joints_=ARR(IDX("nodes"), 1), name=STR))),
     "animations": ARR(OBJ(**_req(name=STR, channels_=ARR(CHANNEL, 1), samplers_=ARR(ANIM_SAMPLER, 1)))),
     "cameras": ARR(OBJ(**_req(type_=ENUM("perspective", "orthographic"), name=STR,
-                              perspective=OBJ(**_req(aspectRatio=NUM, yfov_=NUM, zfar=NUM, znear_=NUM)),
-                              orthographic=OBJ(**_req(xmag_=NUM, ymag_=NUM, zfar_=NUM, znear_=NUM))))),
+                              perspective=OBJ(**_req(aspectRatio=RANGE(0, None, True), yfov_=RANGE(0, None, True),
+                                                     zfar=RANGE(0, None, True), znear_=RANGE(0, None, True))),
+                              orthographic=OBJ(**_req(xmag_=NUM, ymag_=NUM, zfar_=RANGE(0, None, True),
+                                                      znear_=RANGE(0, None)))))),
     "scenes": ARR(OBJ(nodes=ARR(IDX("nodes"), 1), name=STR)),
 }
 
@@ -114,7 +125,7 @@ SCHEMA: Dict[str, tuple] = {
 EXTENSION_SCHEMA = {
     "KHR_texture_transform": OBJ(offset=NUMS(2), rotation=NUM, scale=NUMS(2), texCoord=UINT),
     "KHR_materials_unlit": OBJ(),
-    "KHR_materials_emissive_strength": OBJ(emissiveStrength=NUM),
+    "KHR_materials_emissive_strength": OBJ(emissiveStrength=RANGE(0, None)),
 }
 
 _TYPE_NAMES = {dict: "object", list: "array", str: "string", bool: "boolean", int: "integer",
@@ -136,12 +147,14 @@ class _Checker:
         kind = spec if isinstance(spec, str) else spec[0]
         if kind == ANY:
             return
-        if kind in (INT, UINT, POS, "idx", "local"):
+        if kind in (INT, UINT, POS, STRIDE, "idx", "local"):
             if isinstance(v, bool) or not (isinstance(v, int) or (isinstance(v, float) and v.is_integer())):
                 self.fail(path, f"{_jtype(v)} {json.dumps(v)[:40]}, integer expected")
             v = int(v)
             if kind == UINT and v < 0 or kind == POS and v < 1:
                 self.fail(path, f"{v} is out of range (at least {0 if kind == UINT else 1})")
+            if kind == STRIDE and not (4 <= v <= 252 and v % 4 == 0):
+                self.fail(path, f"{v} is not a byteStride (4..252, a multiple of 4)")
             if kind in ("idx", "local"):
                 target = spec[1]
                 n = len(local or []) if kind == "local" else len(self.doc.get(target) or [])
@@ -151,6 +164,13 @@ class _Checker:
         elif kind == NUM:
             if isinstance(v, bool) or not isinstance(v, (int, float)):
                 self.fail(path, f"{_jtype(v)} {json.dumps(v)[:40]}, number expected")
+        elif kind == "range":
+            _, lo, hi, open_lo = spec
+            if isinstance(v, bool) or not isinstance(v, (int, float)):
+                self.fail(path, f"{_jtype(v)} {json.dumps(v)[:40]}, number expected")
+            if (lo is not None and (v <= lo if open_lo else v < lo)) or (hi is not None and v > hi):
+                want = f"{'(' if open_lo else '['}{lo}, {'inf)' if hi is None else f'{hi}]'}"
+                self.fail(path, f"{v} is outside {want}")
         elif kind == BOOL:
             if not isinstance(v, bool):
                 self.fail(path, f"{_jtype(v)}, boolean expected")

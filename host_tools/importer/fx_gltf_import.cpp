@@ -299,7 +299,8 @@ std::vector<float> to_floats(const Decoded &d) {
   return std::vector<float>(d.values.begin(), d.values.end());
 }
 
-const std::vector<std::string> kSupported = {"KHR_mesh_quantization", "KHR_materials_unlit"};
+// Extensions a file may require: their data is read (KHR_texture_transform by fixel.convert from the JSON).
+const std::vector<std::string> kSupported = {"KHR_mesh_quantization", "KHR_materials_unlit", "KHR_texture_transform"};
 
 constexpr int kU8 = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
 constexpr int kI8 = TINYGLTF_COMPONENT_TYPE_BYTE;

@@ -433,6 +433,15 @@ SCHEMA_CASES = {
         "/materials/0/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform/offset: "
         "string, array expected"),
     "images is an object": (lambda d: d.update(images={}), "/images: object, array expected"),
+    "metallicFactor 2": (lambda d: d["materials"][0]["pbrMetallicRoughness"].update(metallicFactor=2),
+                         "/materials/0/pbrMetallicRoughness/metallicFactor: 2 is outside [0, 1]"),
+    "byteStride 3": (lambda d: d["bufferViews"][0].update(byteStride=3),
+                     "/bufferViews/0/byteStride: 3 is not a byteStride (4..252, a multiple of 4)"),
+    "mode 7": (lambda d: d["meshes"][0]["primitives"][0].update(mode=7),
+               "/meshes/0/primitives/0/mode: 7 is not one of 0, 1, 2, 3, 4, 5, 6"),
+    "attribute accessor 9": (lambda d: d["meshes"][0]["primitives"][0]["attributes"].update(NORMAL=9),
+                             "/meshes/0/primitives/0/attributes/NORMAL: accessor 9 does not exist (the file has 4)"),
+    "asset missing version": (lambda d: d["asset"].pop("version"), "/asset: required property version is missing"),
 }
 
 

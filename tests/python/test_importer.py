@@ -463,7 +463,8 @@ def test_cameras_and_a_file_without_scenes(tmp_path):
     mt = m.materials[0]
     assert mt.unlit and mt.alpha_mode == "BLEND" and mt.double_sided and mt.emissive_factor.tolist() == [0.5, 0.25, 0]
     assert mt.base_color_factor.tolist() == [1, 1, 1, 1] and mt.base_color_texture.index == -1
-    assert any("KHR_texture_transform" in n for n in m.notes)
+    assert not any("KHR_texture_transform" in n for n in m.notes)  # read by convert (issue 9)
+    assert "KHR_texture_transform" in gltf.supported_extensions()
     assert not any("KHR_materials_unlit" in n for n in m.notes)
     assert "KHR_mesh_quantization" in gltf.supported_extensions()
 
