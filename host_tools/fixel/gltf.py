@@ -405,7 +405,7 @@ def load(path, allow_external_uris: bool = False,
         elif "could not be loaded or decoded" in msg:
             msg = msg.replace("could not be loaded or decoded", "corrupt image data (cannot decode)")
         raise GltfError(msg, path) from None
-    return Model(
+    model = Model(
         path=path,
         generator=d["generator"],
         extensions_used=list(d["extensions_used"]),
@@ -426,3 +426,6 @@ def load(path, allow_external_uris: bool = False,
         notes=list(d["notes"]),
         json=prep.doc,
     )
+    for im, src in zip(model.images, prep.doc.get("images", [])):
+        im.uri = src.get("uri", "")  # as in the file (the importer was given it inline)
+    return model

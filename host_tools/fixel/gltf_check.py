@@ -5,9 +5,9 @@ tinygltf skips a value of the wrong JSON type (and the material or texture with 
 word, resolves URIs anywhere on the disk and decodes an image of any size; so these checks run
 on the JSON first and every problem is one line naming its JSON Pointer (RFC 6901, as
 glTF-Validator prints paths), e.g. ``/materials/0/pbrMetallicRoughness: array, object
-expected``. ``prepare(path, ...)`` returns the bytes the importer then reads (external URIs
-that ``allow_external`` admits are inlined as data URIs, so tinygltf never looks outside the
-model's folder) and the parsed JSON document.
+expected``. ``prepare(path, ...)`` returns the bytes the importer then reads (every external
+URI that passed the checks is inlined as a data URI, so the importer reads exactly the bytes
+checked here and never the disk) and the parsed JSON document.
 """
 
 from __future__ import annotations
@@ -386,15 +386,11 @@ def prepare(path: str, data: bytes, allow_external: bool = False,
             return None
         if uri.startswith("data:"):
             return _data_uri(uri, where)
-        file = resolve_uri(uri, base_dir, where, allow_external)
-        blob = read_file(file, where, kind)
-        inside = os.path.commonpath([os.path.realpath(file), os.path.realpath(base_dir)]) == \
-            os.path.realpath(base_dir)
-        if not inside or os.path.isabs(urllib.parse.unquote(uri)) or uri.startswith("file:"):
-            # An allowed external file: inlined, so the importer reads only what was checked.
-            mime = "application/octet-stream" if kind == "buffer" else obj.get("mimeType", "image/png")
-            obj["uri"] = f"data:{mime};base64," + base64.b64encode(blob).decode("ascii")
-            inlined = True
+        blob = read_file(resolve_uri(uri, base_dir, where, allow_external), where, kind)
+        # Inlined: the importer reads exactly the bytes checked here and never the disk.
+        mime = "application/octet-stream" if kind == "buffer" else obj.get("mimeType", "image/png")
+        obj["uri"] = f"data:{mime};base64," + base64.b64encode(blob).decode("ascii")
+        inlined = True
         return blob
 
     for i, b in enumerate(doc.get("buffers", [])):
