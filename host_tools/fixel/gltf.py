@@ -2,7 +2,9 @@
 
 There is one glTF parser in fixel: the C++ importer in host_tools/importer (on tinygltf and
 GLM), built into the extension module ``fixel._gltf`` by the package's own build and linked
-into the C++ host programs as libfxgltf.a. This module only gives its result Python classes.
+into the C++ host programs as libfxgltf.a. This module gives its result Python classes, and
+first runs fixel.gltf_check on the file (container, schema types and indices by JSON Pointer,
+URIs, image sizes), which tinygltf does not.
 
 What the importer guarantees (so that consumers need no checks of their own):
 
