@@ -77,6 +77,22 @@ def gltf_json(path):
     return json.loads(data)
 
 
+def decode_level0(f, t):
+    """Level 0 of a TEXR as (h, w, 4) ints (RGB565, ARGB4444: channels scaled to 0..255; L8: grey)."""
+    w, h = 1 << t["log2_width"], 1 << t["log2_height"]
+    blob = f.blob("IMGD")
+    if t["format"] == fxa.TEX_L8:
+        v = np.frombuffer(blob, np.uint8, w * h, t["levels"][0]).astype(int).reshape(h, w)
+        return np.stack([v, v, v, np.full_like(v, 255)], axis=-1)
+    v = np.frombuffer(blob, "<u2", w * h, t["levels"][0]).astype(int).reshape(h, w)
+    if t["format"] == fxa.TEX_RGB565:
+        c = [(v >> 11) * 255 / 31, ((v >> 5) & 63) * 255 / 63, (v & 31) * 255 / 31, np.full(v.shape, 255)]
+    else:
+        assert t["format"] == fxa.TEX_ARGB4444, t["format"]
+        c = [((v >> s) & 15) * 17 for s in (8, 4, 0, 12)]
+    return np.rint(np.stack(c, axis=-1)).astype(int)
+
+
 @needs_shared
 @pytest.mark.parametrize("model", shared_models())
 def test_every_slot_uv_set_and_image_is_stored_or_named(model, tmp_path):
@@ -122,8 +138,20 @@ def test_every_slot_uv_set_and_image_is_stored_or_named(model, tmp_path):
                 want = list(xf.get("offset", [0, 0])) + [xf.get("rotation", 0)] + list(xf.get("scale", [1, 1]))
                 got = np.asarray(rec["transforms"][5 * k:5 * k + 5]) / 65536
                 assert np.allclose(got, want, atol=1 / 65536), (got, want)
-    # Every image is a TEXR (once) or named as left out; nothing else is in TEXR.
+    # Every image is a TEXR (once) or named as left out; nothing else is in TEXR; its texels
+    # are the image's, resized, within the format's rounding.
     assert len(texr) == len(stored_images)
+    for src, tex in stored_images.items():
+        t = texr[tex]
+        rgba = m.images[src].rgba.copy()
+        if t["format"] == fxa.TEX_L8:
+            rgba[..., 1] = rgba[..., 2] = rgba[..., 0]
+            rgba[..., 3] = 255
+        want = btex.resize_pot(rgba, 32).astype(int)
+        got = decode_level0(f, t)
+        channels = 1 if t["format"] == fxa.TEX_L8 else (4 if t["format"] == fxa.TEX_ARGB4444 else 3)
+        assert np.abs(got[..., :channels] - want[..., :channels]).max() <= (9 if channels == 4 else 5), \
+            f"{model}: image {src}"
     for i in range(len(doc.get("images", []))):
         assert i in stored_images or f"/images/{i}:" in warned, f"{model}: image {i}"
     # UV sets: TEXCOORD_0 / _1 stored, others named.
