@@ -163,6 +163,16 @@ def test_every_slot_uv_set_and_image_is_stored_or_named(model, tmp_path):
             assert (prims[k]["uv0"] != fxa.NONE32) == ("TEXCOORD_0" in attrs)
             assert (prims[k]["uv1"] != fxa.NONE32) == ("TEXCOORD_1" in attrs)
             assert (prims[k]["colors0"] != fxa.NONE32) == ("COLOR_0" in attrs)
+            mesh_rec = f.records("MESH")[mi]
+            for uv_set, field in ((0, "uv0"), (1, "uv1")):
+                if prims[k][field] == fxa.NONE32:
+                    continue
+                n = prims[k]["vertex_count"]
+                q = np.frombuffer(f.blob("VTXD"), "<i2", 2 * n, prims[k][field]).reshape(n, 2)
+                scale = np.asarray(mesh_rec["uv_scale"])
+                uv = (np.asarray(mesh_rec["uv_offset"]) + q * scale) / 65536
+                want = m.meshes[mi].primitives[pi].texcoords[uv_set]
+                assert np.abs(uv - want).max() <= scale.max() / 65536 / 2 + 1e-6, (model, mi, pi, field)
             for name in attrs:
                 if name not in bake_report.STORED_ATTRIBUTES:
                     assert f"/meshes/{mi}/primitives/{pi}/attributes/{name}:" in warned
