@@ -2,7 +2,9 @@
 
 There is one glTF parser in fixel: the C++ importer in host_tools/importer (on tinygltf and
 GLM), built into the extension module ``fixel._gltf`` by the package's own build and linked
-into the C++ host programs as libfxgltf.a. This module only gives its result Python classes.
+into the C++ host programs as libfxgltf.a. This module gives its result Python classes, and
+first runs fixel.gltf_check on the file (container, schema types and indices by JSON Pointer,
+URIs, image sizes), which tinygltf does not.
 
 What the importer guarantees (so that consumers need no checks of their own):
 
@@ -29,10 +31,14 @@ column-major; ``M @ [x, y, z, 1]`` transforms a point). Quaternions are ``(x, y,
 from __future__ import annotations
 
 import os
+import re
+import urllib.parse
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional
 
 import numpy as np
+
+from . import gltf_check
 
 try:
     from . import _gltf
@@ -287,6 +293,7 @@ class Model:
     scene: int
     scene_roots: List[int]
     notes: List[str] = field(default_factory=list)
+    json: dict = field(default_factory=dict, repr=False)
 
     @property
     def primitives(self) -> List[Primitive]:
@@ -305,6 +312,15 @@ class Model:
     @property
     def joint_count(self) -> int:
         return sum(len(s.joints) for s in self.skins)
+
+    def image_label(self, image: int) -> Optional[str]:
+        """The name of an image for tools: its glTF name, else the name of the first texture
+        that uses it, else its file name (external URIs); None when there is none."""
+        im = self.images[image]
+        name = im.name or next((t.name for t in self.textures if t.source == image and t.name), "")
+        if not name and im.uri and not im.uri.startswith("data:"):
+            name = urllib.parse.unquote(im.uri.rsplit("/", 1)[-1])
+        return name or None
 
     def scene_nodes(self) -> List[int]:
         """Nodes of the default scene, parents before children (depth first from the roots)."""
@@ -360,18 +376,38 @@ def supported_extensions() -> List[str]:
     return list(_gltf.supported_extensions())
 
 
-def load(path) -> Model:
+def load(path, allow_external_uris: bool = False,
+         max_image_pixels: int = gltf_check.DEFAULT_MAX_IMAGE_PIXELS) -> Model:
     """Imports a .gltf (external or data-URI buffers) or .glb file (detected from its bytes).
 
-    Raises GltfError (one-line message, ``.path`` set) for anything malformed or unsupported,
-    and OSError is never raised for a missing file: that is a GltfError too.
+    Before the importer runs, gltf_check checks the container, the schema's JSON types and
+    index ranges, the URIs (relative ones inside the model's folder unless
+    ``allow_external_uris``) and image sizes (at most ``max_image_pixels``, read from the
+    PNG/JPEG header). Raises GltfError (one-line message, ``.path`` set) for anything malformed
+    or unsupported, and OSError is never raised for a missing file: that is a GltfError too.
+    ``Model.json`` is the file's JSON document (for what the Model does not carry).
     """
     path = os.fspath(path)
     try:
-        d = _gltf.load(path)
-    except _gltf.GltfError as exc:
-        raise GltfError(str(exc), path) from None
-    return Model(
+        with open(path, "rb") as fh:
+            data = fh.read()
+    except OSError as exc:
+        raise GltfError(f"cannot open {path} ({exc.strerror or exc})", path) from None
+    if not data:
+        raise GltfError("file is empty", path)
+    try:
+        prep = gltf_check.prepare(path, data, allow_external_uris, max_image_pixels)
+        d = _gltf.load_memory(prep.data, os.path.dirname(os.path.abspath(path)))
+    except (gltf_check.CheckError, _gltf.GltfError) as exc:
+        msg = str(exc)
+        # The header was sound (gltf_check read it), so what tinygltf cannot decode is damaged.
+        stb = re.search(r"STB cannot decode image data for image\[(\d+)\]", msg)
+        if stb:
+            msg = f"/images/{stb.group(1)}: image {stb.group(1)}: corrupt image data (cannot decode)"
+        elif "could not be loaded or decoded" in msg:
+            msg = msg.replace("could not be loaded or decoded", "corrupt image data (cannot decode)")
+        raise GltfError(msg, path) from None
+    model = Model(
         path=path,
         generator=d["generator"],
         extensions_used=list(d["extensions_used"]),
@@ -390,4 +426,8 @@ def load(path) -> Model:
         scene=d["scene"],
         scene_roots=list(d["scene_roots"]),
         notes=list(d["notes"]),
+        json=prep.doc,
     )
+    for im, src in zip(model.images, prep.doc.get("images", [])):
+        im.uri = src.get("uri", "")  # as in the file (the importer was given it inline)
+    return model
