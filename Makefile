@@ -18,6 +18,14 @@ ARM_PREFIX ?= arm-none-eabi-
 C99_STRICT := -std=c99 -Wall -Wextra -Wpedantic -Werror
 CORE_INC   := -Ifirmware/core/include
 
+# The project's version, written once in host_tools/fixel/__init__.py (pyproject.toml reads it
+# too); the host programs print it for --version through sim/common/fx_cli.c, whose objects
+# depend on that file.
+FX_VERSION_FILE := host_tools/fixel/__init__.py
+FX_VERSION := $(shell sed -n 's/^__version__ = "\(.*\)"$$/\1/p' $(FX_VERSION_FILE))
+FX_CLI_SRC := sim/common/fx_cli.c
+FX_CLI_FLAGS := -DFX_VERSION='"$(FX_VERSION)"'
+
 # Build profiles. host: what users run; san: ASan + UBSan with signed-overflow trapping
 # and no recovery, so any undefined behaviour fails the test that triggers it.
 HOST_OPT := -O2 -g

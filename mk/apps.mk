@@ -27,8 +27,11 @@ $(eval $(call apps_profile,m0plus,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OPT),$(
 
 # Host runners: C99 with POSIX, warnings as errors, linked with the host profile.
 RUNNER_CFLAGS := $(HOST_OPT) -std=c99 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Werror \
-                 $(CORE_INC) $(APPS_INC) -I/usr/include/stb
+                 $(CORE_INC) $(APPS_INC) -I/usr/include/stb $(FX_CLI_FLAGS)
 FX_PNG_SRC := $(wildcard sim/common/fx_png.c)
+# Every runner's command line: sim/common/fx_cli.c (the conventions, the version).
+RUNNER_CLI_OBJ := $(FX_CLI_SRC:sim/%.c=$(B)/host/runners/%.o)
+$(RUNNER_CLI_OBJ): $(FX_VERSION_FILE)
 
 $(B)/host/runners/%.o: sim/%.c
 	@mkdir -p $(@D)
@@ -38,12 +41,12 @@ $(B)/host/runners/%.o: sim/%.c
 # -z now: symbols bound at load, so the first libc call inside the frame does not run the
 # dynamic linker's lazy resolver on the measured stack (--stack: 2.4 KB of saved registers).
 $(B)/bin/fixel-bench: $(B)/host/runners/headless/fixel_bench.o $(B)/host/runners/headless/tri_count.o \
-                      $(B)/host/libfxapps.a $(B)/host/libfixel.a
+                      $(RUNNER_CLI_OBJ) $(B)/host/libfxapps.a $(B)/host/libfixel.a
 	@mkdir -p $(@D)
 	$(HOST_CC) $(HOST_OPT) -o $@ $^ -pthread -Wl,-z,now
 
 $(B)/bin/fixel-demo: $(B)/host/runners/headless/fixel_demo.o $(B)/host/runners/headless/tri_count.o \
-                     $(FX_PNG_SRC:sim/%.c=$(B)/host/runners/%.o) \
+                     $(FX_PNG_SRC:sim/%.c=$(B)/host/runners/%.o) $(RUNNER_CLI_OBJ) \
                      $(B)/host/libfxapps.a $(B)/host/libfixel.a
 	@mkdir -p $(@D)
 	$(HOST_CC) $(HOST_OPT) -o $@ $^ -lstb -lm

@@ -44,7 +44,7 @@ $(B)/bench/qemu/libfxcount.so: tests/bench/qemu/fxcount.c tests/bench/qemu/fx_qe
 	$(HOST_CC) $(PLUGIN_CFLAGS) -o $@ $<
 
 $(B)/bin/fixel-bench-Os: $(B)/host/runners/headless/fixel_bench.o $(B)/host/runners/headless/tri_count.o \
-                         $(B)/host-Os/libfxapps.a $(B)/host-Os/libfixel.a
+                         $(RUNNER_CLI_OBJ) $(B)/host-Os/libfxapps.a $(B)/host-Os/libfixel.a
 	@mkdir -p $(@D)
 	$(HOST_CC) $(HOST_OPT) -o $@ $^ -pthread -Wl,-z,now
 

@@ -3,18 +3,18 @@
  * and writes a PNG: the conformance tool of issue 3. Format and options: docs/fixel-rast.md.
  *
  * Exit status: 0 done, 1 bad input (file content, unreadable or unwritable file),
- * 2 bad usage. Every error is one line on stderr: "fixel-rast: error: ...".
+ * 2 bad usage. Every error is one line on stderr, "error: ..." (sim/common/fx_cli.h).
  */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "fixel/fx_render.h"
+#include "../common/fx_cli.h"
 #include "../common/fx_png.h"
 #include "tex_load.h"
 #include "tri_file.h"
@@ -25,7 +25,8 @@ static const char usage_text[] =
     "usage: fixel-rast [options] FILE\n"
     "Renders the triangles of FILE (one a line: 3 vertices of `x y z w r g b a u v`;\n"
     "x, y in pixels with y down, z in [0,1], w > 0, colour 0-255; `#` comments) with\n"
-    "fixel's rasteriser, in file order. FILE `-` reads standard input.\n"
+    "fixel's rasteriser, in file order. FILE `-` reads standard input. Options take\n"
+    "`--name value` or `--name=value`; the folders of --out and --depth-out are created.\n"
     "\n"
     "  --size WxH              target size (default 64x64, at most 4096x4096)\n"
     "  --blend off|alpha|add   blending (default off)\n"
@@ -48,20 +49,9 @@ static const char usage_text[] =
     "  --mode M                modulate (default: texel x vertex colour) replace\n"
     "  --persp-step N          0 affine, 1 exact, 8 (default) or 16 pixels per divide\n"
     "  --help                  this text\n"
+    "  --version               the version\n"
     "\n"
     "Prints one summary line: triangles, covered pixels, rejected primitives, bands.\n";
-
-static const char *prog = "fixel-rast";
-
-static void die(int status, const char *fmt, ...) {
-    va_list ap;
-    fprintf(stderr, "%s: error: ", prog);
-    va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
-    va_end(ap);
-    fputc('\n', stderr);
-    exit(status);
-}
 
 /* ---- options ---- */
 
@@ -76,55 +66,45 @@ typedef struct options {
     int filter, wrap, mode, persp_step; /* indices into the option names */
 } options;
 
-static int pick(const char *opt, const char *val, const char *const *names, int n) {
-    for (int i = 0; i < n; ++i)
-        if (strcmp(val, names[i]) == 0) return i;
-    char list[256] = "";
-    for (int i = 0; i < n; ++i) {
-        strncat(list, names[i], sizeof list - strlen(list) - 1);
-        if (i + 1 < n) strncat(list, "|", sizeof list - strlen(list) - 1);
-    }
-    die(2, "%s: expected %s, got '%s'", opt, list, val);
-    return -1;
-}
-
-static long parse_int(const char *opt, const char *s, long lo, long hi) {
-    char *end = NULL;
-    errno = 0;
-    long v = strtol(s, &end, 10);
-    if (end == s || *end || errno || v < lo || v > hi)
-        die(2, "%s: expected an integer in [%ld, %ld], got '%s'", opt, lo, hi, s);
-    return v;
-}
-
-static void parse_size(const char *s, int *w, int *h) {
-    char *end = NULL;
-    long a = strtol(s, &end, 10), b = 0;
-    int ok = end != s && (*end == 'x' || *end == 'X');
-    if (ok) {
-        const char *p = end + 1;
-        b = strtol(p, &end, 10);
-        ok = end != p && *end == '\0';
-    }
-    if (!ok || a < 1 || b < 1 || a > MAX_SIZE || b > MAX_SIZE)
-        die(2, "--size: expected WxH with 1 <= W, H <= %d, got '%s'", MAX_SIZE, s);
-    *w = (int)a;
-    *h = (int)b;
-}
-
 static void parse_clear(const char *s, int rgb[3]) {
     const char *p = s;
     for (int k = 0; k < 3; ++k) {
         char *end = NULL;
         long v = strtol(p, &end, 10);
         if (end == p || v < 0 || v > 255 || (k < 2 ? *end != ',' : *end != '\0'))
-            die(2, "--clear: expected R,G,B with each in 0..255, got '%s'", s);
+            fx_cli_usage_error("--clear: expected R,G,B with each in 0..255, got '%s'", s);
         rgb[k] = (int)v;
         p = end + 1;
     }
 }
 
+enum {
+    OPT_SIZE = FX_CLI_OPT, OPT_BLEND, OPT_DEPTH, OPT_DEPTH_WRITE, OPT_CULL, OPT_SHADE, OPT_BAND_HEIGHT,
+    OPT_BIN, OPT_FORMAT, OPT_DITHER, OPT_CLEAR, OPT_OUT, OPT_DEPTH_OUT, OPT_TEXTURE, OPT_FILTER, OPT_WRAP,
+    OPT_MODE, OPT_PERSP_STEP
+};
+
 static void parse_args(int argc, char **argv, options *o) {
+    static const struct option opts[] = {
+        {"size", required_argument, NULL, OPT_SIZE},
+        {"blend", required_argument, NULL, OPT_BLEND},
+        {"depth", required_argument, NULL, OPT_DEPTH},
+        {"depth-write", required_argument, NULL, OPT_DEPTH_WRITE},
+        {"cull", required_argument, NULL, OPT_CULL},
+        {"shade", required_argument, NULL, OPT_SHADE},
+        {"band-height", required_argument, NULL, OPT_BAND_HEIGHT},
+        {"bin", required_argument, NULL, OPT_BIN},
+        {"format", required_argument, NULL, OPT_FORMAT},
+        {"dither", required_argument, NULL, OPT_DITHER},
+        {"clear", required_argument, NULL, OPT_CLEAR},
+        {"out", required_argument, NULL, OPT_OUT},
+        {"depth-out", required_argument, NULL, OPT_DEPTH_OUT},
+        {"texture", required_argument, NULL, OPT_TEXTURE},
+        {"filter", required_argument, NULL, OPT_FILTER},
+        {"wrap", required_argument, NULL, OPT_WRAP},
+        {"mode", required_argument, NULL, OPT_MODE},
+        {"persp-step", required_argument, NULL, OPT_PERSP_STEP},
+        FX_CLI_STANDARD_OPTIONS};
     static const char *const blends[] = {"off", "alpha", "add"};
     static const char *const depths[] = {"off", "never", "less", "equal", "lequal",
                                          "greater", "notequal", "gequal", "always"};
@@ -148,65 +128,41 @@ static void parse_args(int argc, char **argv, options *o) {
     o->format = FX_FMT_RGB888;
     o->depth_func = -1;
     o->depth_write = 1;
-    for (int i = 1; i < argc; ++i) {
-        char *arg = argv[i];
-        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
-            fputs(usage_text, stdout);
-            exit(0);
-        }
-        if (arg[0] != '-' || strcmp(arg, "-") == 0) {
-            if (o->in) die(2, "more than one input file ('%s' and '%s')", o->in, arg);
-            o->in = arg;
-            continue;
-        }
-        /* --name value or --name=value */
-        char name[32];
-        const char *val = NULL, *eq = strchr(arg, '=');
-        size_t nlen = eq ? (size_t)(eq - arg) : strlen(arg);
-        if (nlen >= sizeof name) die(2, "unknown option '%s' (try --help)", arg);
-        memcpy(name, arg, nlen);
-        name[nlen] = '\0';
-        static const char *const known[] = {"--size", "--blend", "--depth", "--depth-write", "--cull",
-                                            "--shade", "--band-height", "--bin", "--format", "--dither",
-                                            "--clear", "--out", "--depth-out", "--texture", "--filter",
-                                            "--wrap", "--mode", "--persp-step"};
-        int k = -1;
-        for (int j = 0; j < (int)(sizeof known / sizeof known[0]); ++j)
-            if (strcmp(name, known[j]) == 0) k = j;
-        if (k < 0) die(2, "unknown option '%s' (try --help)", arg);
-        if (eq) val = eq + 1;
-        else if (i + 1 < argc) val = argv[++i];
-        else die(2, "%s needs a value", name);
-        switch (k) {
-        case 0: parse_size(val, &o->width, &o->height); break;
-        case 1: o->blend = pick(name, val, blends, 3); break;
-        case 2: {
-            int d = pick(name, val, depths, 9);
+    for (int c; (c = fx_cli_getopt(argc, argv, opts)) != -1;) {
+        const char *val = optarg;
+        switch (c) {
+        case OPT_SIZE: fx_cli_size(val, MAX_SIZE, MAX_SIZE, &o->width, &o->height); break;
+        case OPT_BLEND: o->blend = fx_cli_pick(val, blends, 3); break;
+        case OPT_DEPTH: {
+            int d = fx_cli_pick(val, depths, 9);
             o->depth_func = d == 0 ? -1 : (int)depth_enum[d];
             break;
         }
-        case 3: o->depth_write = pick(name, val, onoff, 2); break;
-        case 4: o->cull = pick(name, val, culls, 3); break;
-        case 5: o->shade = pick(name, val, shades, 2); break;
-        case 6: o->band_height = (int)parse_int(name, val, 1, MAX_SIZE); break;
-        case 7: o->bin_bytes = parse_int(name, val, 0, 1L << 30); break;
-        case 8: o->format = format_enum[pick(name, val, formats, 7)]; break;
-        case 9: o->dither = pick(name, val, onoff, 2); break;
-        case 10: parse_clear(val, o->clear); break;
-        case 11: o->out = val; break;
-        case 12: o->depth_out = val; break;
-        case 13: o->texture = val; break;
-        case 14: o->filter = pick(name, val, filters, 3); break;
-        case 15: o->wrap = pick(name, val, wraps, 3); break;
-        case 16: o->mode = pick(name, val, modes, 2); break;
-        case 17: o->persp_step = pick(name, val, steps, 4); break;
+        case OPT_DEPTH_WRITE: o->depth_write = fx_cli_pick(val, onoff, 2); break;
+        case OPT_CULL: o->cull = fx_cli_pick(val, culls, 3); break;
+        case OPT_SHADE: o->shade = fx_cli_pick(val, shades, 2); break;
+        case OPT_BAND_HEIGHT: o->band_height = (int)fx_cli_int(val, 1, MAX_SIZE); break;
+        case OPT_BIN: o->bin_bytes = fx_cli_int(val, 0, 1L << 30); break;
+        case OPT_FORMAT: o->format = format_enum[fx_cli_pick(val, formats, 7)]; break;
+        case OPT_DITHER: o->dither = fx_cli_pick(val, onoff, 2); break;
+        case OPT_CLEAR: parse_clear(val, o->clear); break;
+        case OPT_OUT: o->out = val; break;
+        case OPT_DEPTH_OUT: o->depth_out = val; break;
+        case OPT_TEXTURE: o->texture = val; break;
+        case OPT_FILTER: o->filter = fx_cli_pick(val, filters, 3); break;
+        case OPT_WRAP: o->wrap = fx_cli_pick(val, wraps, 3); break;
+        case OPT_MODE: o->mode = fx_cli_pick(val, modes, 2); break;
+        case OPT_PERSP_STEP: o->persp_step = fx_cli_pick(val, steps, 4); break;
         }
     }
-    if (!o->in) die(2, "no input file (try --help)");
+    if (optind == argc) fx_cli_usage_error("no input file");
+    if (argc - optind > 1) fx_cli_usage_error("more than one input file ('%s' and '%s')", argv[optind], argv[optind + 1]);
+    o->in = argv[optind];
     if (o->format == FX_FMT_MONO1_PAGE) {
         /* SSD1306 pages: bands of whole 8-row pages, no taller than the frame. */
-        if (o->height < 8) die(2, "--size: mono1 needs a height of at least 8 rows, got %d", o->height);
-        if (o->band_height % 8) die(2, "--band-height: mono1 needs a multiple of 8 rows, got %d", o->band_height);
+        if (o->height < 8) fx_cli_usage_error("--size: mono1 needs a height of at least 8 rows, got %d", o->height);
+        if (o->band_height % 8)
+            fx_cli_usage_error("--band-height: mono1 needs a multiple of 8 rows, got %d", o->band_height);
         if (o->band_height == 0 || o->band_height > o->height) o->band_height = o->height / 8 * 8;
     }
     if (o->band_height == 0 || o->band_height > o->height) o->band_height = o->height;
@@ -313,7 +269,7 @@ static int render(const options *o, const tri_list *list, const tex_image *tex, 
     void *c0 = calloc(1, color_bytes), *c1 = calloc(1, color_bytes);
     uint16_t *band_depth = calloc((size_t)oo.width * oo.band_height, sizeof(uint16_t));
     void *arena = oo.bin_bytes ? calloc(1, (size_t)oo.bin_bytes) : NULL;
-    if (!c0 || !c1 || !band_depth || (oo.bin_bytes && !arena)) die(1, "out of memory");
+    if (!c0 || !c1 || !band_depth || (oo.bin_bytes && !arena)) fx_cli_fail("out of memory");
 
     sink s = {&oo, rgb, depth, band_depth, palette, 0, 0};
     fx_target_config cfg;
@@ -333,7 +289,7 @@ static int render(const options *o, const tri_list *list, const tex_image *tex, 
     cfg.bin_arena_bytes = arena ? (size_t)oo.bin_bytes : 0;
     fx_context ctx;
     fx_status st = fx_context_init(&ctx, &cfg);
-    if (st != FX_OK) die(2, "the renderer refused this configuration: %s", fx_status_str(st));
+    if (st != FX_OK) fx_cli_usage_error("the renderer refused this configuration: %s", fx_status_str(st));
 
     fx_state state;
     fx_state_default(&state);
@@ -357,7 +313,7 @@ static int render(const options *o, const tri_list *list, const tex_image *tex, 
     fx_sampler sampler = {wrap_enum[oo.wrap], wrap_enum[oo.wrap], filter_enum[oo.filter], 0};
     if (tex && !coverage_pass) {
         st = fx_bind_texture(&ctx, &tex->tex, &sampler);
-        if (st != FX_OK) die(2, "the renderer refused the texture binding: %s", fx_status_str(st));
+        if (st != FX_OK) fx_cli_usage_error("the renderer refused the texture binding: %s", fx_status_str(st));
     }
     fx_set_clear_color(&ctx, (uint8_t)oo.clear[0], (uint8_t)oo.clear[1], (uint8_t)oo.clear[2]);
     fx_set_clear_depth(&ctx, 65535);
@@ -376,29 +332,34 @@ static int render(const options *o, const tri_list *list, const tex_image *tex, 
     free(c1);
     free(band_depth);
     free(arena);
-    if (s.bad_flush) die(1, "the renderer flushed a band outside the frame");
+    if (s.bad_flush) fx_cli_fail("the renderer flushed a band outside the frame");
     return s.bands;
+}
+
+static void write_failed(const char *path) {
+    fx_cli_fail("%s: cannot write the PNG: %s", path, errno ? strerror(errno) : "write error");
 }
 
 int main(int argc, char **argv) {
     options o;
+    fx_cli_init("fixel-rast", usage_text);
     parse_args(argc, argv, &o);
 
     FILE *f = strcmp(o.in, "-") == 0 ? stdin : fopen(o.in, "r");
-    if (!f) die(1, "%s: cannot open: %s", o.in, strerror(errno));
+    if (!f) fx_cli_fail("%s: cannot open: %s", o.in, strerror(errno));
     tri_list list = {0};
     char err[512];
     const char *name = f == stdin ? "<stdin>" : o.in;
     int rc = tri_file_read(f, name, &list, err, sizeof err);
     if (f != stdin) fclose(f);
-    if (rc) die(1, "%s", err);
+    if (rc) fx_cli_fail("%s", err);
     tex_image tex;
-    if (o.texture && tex_load_png(o.texture, o.filter == 2, &tex, err, sizeof err)) die(1, "%s", err);
+    if (o.texture && tex_load_png(o.texture, o.filter == 2, &tex, err, sizeof err)) fx_cli_fail("%s", err);
 
     size_t npx = (size_t)o.width * o.height;
     uint8_t *rgb = malloc(npx * 3), *cover = malloc(npx * 3);
     uint16_t *depth = malloc(npx * sizeof(uint16_t));
-    if (!rgb || !cover || !depth) die(1, "out of memory");
+    if (!rgb || !cover || !depth) fx_cli_fail("out of memory");
     uint32_t rejected = 0;
     fx_status frame_status = FX_OK;
     const tex_image *texp = o.texture ? &tex : NULL;
@@ -407,9 +368,16 @@ int main(int argc, char **argv) {
     long covered = 0;
     for (size_t i = 0; i < npx; ++i) covered += cover[3 * i] != 0;
 
-    if (o.out && fx_png_write_rgb8(o.out, o.width, o.height, rgb)) die(1, "%s: cannot write the PNG", o.out);
-    if (o.depth_out && fx_png_write_grey16(o.depth_out, o.width, o.height, depth))
-        die(1, "%s: cannot write the PNG", o.depth_out);
+    if (o.out) {
+        fx_cli_make_parent(o.out);
+        errno = 0;
+        if (fx_png_write_rgb8(o.out, o.width, o.height, rgb)) write_failed(o.out);
+    }
+    if (o.depth_out) {
+        fx_cli_make_parent(o.depth_out);
+        errno = 0;
+        if (fx_png_write_grey16(o.depth_out, o.width, o.height, depth)) write_failed(o.depth_out);
+    }
     printf("%zu triangles, %ld covered pixels, %u rejected, %d bands%s\n", list.count, covered, rejected, bands,
            frame_status == FX_ERR_ARENA_FULL ? " (bin arena full: fell back to the picture loop)" : "");
     free(rgb);

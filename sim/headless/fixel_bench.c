@@ -2,28 +2,20 @@
  * fixel-bench — the host side of `make bench`: renders the anchor scene
  * (shared/BENCH-SCENE.md, Gouraud variant) full-frame into a 320x240 RGB565 buffer with
  * a 16-bit depth buffer, one pose per run, through anchor_render_frame(), the function
- * scripts/bench_report.py counts with valgrind --toggle-collect.
- *
- *   fixel-bench --pose K [--json] [--frame-out FILE] [--band-height H] [--bin BYTES]
- *               [--config NAME] [--stack]               render pose K (0..7)
- *   fixel-bench --info                                  sizes, as JSON
- *   --textured [--persp-step N]   the textured variant (256x256 RGB565 checker, nearest,
- *                                 texture x vertex colour), N = 8 (default), 0 affine, 1, 16
- *   --config NAME   a memory configuration of firmware/apps/scenes/anchor_bench_config.h
- *                   (full, banded_32k: band height, colour buffers, bin arena, vertex
- *                   cache slots), the same the Cortex-M program draws
- *   --stack         run the frame on a thread whose stack was painted, and report the
- *                   frame's stack high-water mark (stack_bytes in --json)
+ * scripts/bench_report.py counts with valgrind --toggle-collect. Options: usage_text below
+ * (conventions: sim/common/fx_cli.h).
  *
  * The page's figure is the full frame (band height 240, the default). --band-height H
  * draws the same frame in H-row bands (one band buffer, flushed into the frame buffer):
  * the picture loop, or with --bin BYTES the bin mode with an arena of that size. Those
  * show what bands cost on a board without 300 KB of RAM.
  *
- * --json prints the frame's statistics; --frame-out writes the raw frame (320*240
- * little-endian RGB565 words) for tests. Buffers are static and aligned, so every run
- * executes exactly the same instructions (memset and friends branch on alignment).
+ * Without --json it prints one line of the frame's statistics; --json prints them all;
+ * --frame-out writes the raw frame (320*240 little-endian RGB565 words) for tests. Buffers
+ * are static and aligned, so every run executes exactly the same instructions (memset and
+ * friends branch on alignment).
  */
+#include <errno.h>
 #include <pthread.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -32,6 +24,7 @@
 
 #include "anchor_bench_config.h"
 #include "anchor_scene.h"
+#include "fx_cli.h"
 #include "fixel/fx_pipeline.h"
 #include "fixel/fx_render.h"
 #include "tri_count.h"
@@ -62,14 +55,28 @@ static void flush_band(void *user, int x, int y, int w, int h, const void *pixel
         memcpy(&color_buf[(y + j) * W + x], (const uint16_t *)pixels + j * w, (size_t)w * 2);
 }
 
-static int usage(void)
-{
-    fprintf(stderr, "usage: fixel-bench --pose K [--json] [--frame-out FILE] [--band-height H] "
-                    "[--bin BYTES] [--config full|banded_32k] [--stack] [--textured [--persp-step 0|1|8|16]] | --info\n");
-    return 2;
-}
+static const char usage_text[] =
+    "usage: fixel-bench [--pose K] [--json] [--frame-out FILE] [--band-height H] [--bin BYTES]\n"
+    "                   [--config full|banded_32k] [--stack] [--textured [--persp-step 0|1|8|16]]\n"
+    "       fixel-bench --info\n"
+    "Renders one frame of the anchor scene (docs/bench.md), 320x240 RGB565, through\n"
+    "anchor_render_frame, the function make bench counts, and prints its statistics.\n"
+    "\n"
+    "  --pose K          the pose, 0..7 (default 0)\n"
+    "  --json            every statistic as one JSON object\n"
+    "  --frame-out FILE  write the raw frame (320*240 little-endian RGB565 words)\n"
+    "  --band-height H   draw in H-row bands, 1..240 (default 240: the full frame)\n"
+    "  --bin BYTES       bin mode with an arena of BYTES, 0..262144 (default 0: picture loop)\n"
+    "  --config NAME     a memory configuration of anchor_bench_config.h: full, banded_32k\n"
+    "                    (band height, colour buffers, bin arena, vertex cache slots)\n"
+    "  --stack           run the frame on a painted thread stack; report its high-water mark\n"
+    "  --textured        the textured variant (256x256 RGB565 checker, nearest, modulate)\n"
+    "  --persp-step N    textured: pixels per perspective divide, 0 (affine), 1, 8 (default), 16\n"
+    "  --info            the sizes of the frame's buffers and the configurations, as JSON\n"
+    "  --help            this text\n"
+    "  --version         the version\n";
 
-static int setup(int band_h, size_t bin_bytes)
+static void setup(int band_h, size_t bin_bytes)
 {
     fx_target_config cfg;
     memset(&cfg, 0, sizeof cfg);
@@ -88,11 +95,8 @@ static int setup(int band_h, size_t bin_bytes)
     }
     if (fx_context_init(&ctx, &cfg) != FX_OK || fx_pipeline_init(&pipe, &ctx, cache, cache_slots) != FX_OK ||
         (textured ? anchor_setup_textured(&ctx, &tex, &sampler, tex_texels, persp_step)
-                  : anchor_setup(&ctx, &pipe, ANCHOR_GOURAUD)) != FX_OK) {
-        fprintf(stderr, "fixel-bench: set-up failed\n");
-        return -1;
-    }
-    return 0;
+                  : anchor_setup(&ctx, &pipe, ANCHOR_GOURAUD)) != FX_OK)
+        fx_cli_fail("the renderer refused the set-up (%d-row bands, %zu-byte bin arena)", band_h, bin_bytes);
 }
 
 static uint32_t crc32(const uint8_t *p, size_t n)
@@ -161,39 +165,58 @@ static long stack_used(int pose)
     return (long)(sizeof thread_stack - i);
 }
 
+enum {
+    OPT_POSE = FX_CLI_OPT, OPT_TEXTURED, OPT_PERSP_STEP, OPT_JSON, OPT_INFO, OPT_BAND_HEIGHT, OPT_BIN, OPT_CONFIG,
+    OPT_STACK, OPT_FRAME_OUT
+};
+
 int main(int argc, char **argv)
 {
-    int pose = -1, json = 0, info = 0, band_h = H, measure_stack = 0;
+    static const struct option opts[] = {{"pose", required_argument, NULL, OPT_POSE},
+                                         {"textured", no_argument, NULL, OPT_TEXTURED},
+                                         {"persp-step", required_argument, NULL, OPT_PERSP_STEP},
+                                         {"json", no_argument, NULL, OPT_JSON},
+                                         {"info", no_argument, NULL, OPT_INFO},
+                                         {"band-height", required_argument, NULL, OPT_BAND_HEIGHT},
+                                         {"bin", required_argument, NULL, OPT_BIN},
+                                         {"config", required_argument, NULL, OPT_CONFIG},
+                                         {"stack", no_argument, NULL, OPT_STACK},
+                                         {"frame-out", required_argument, NULL, OPT_FRAME_OUT},
+                                         FX_CLI_STANDARD_OPTIONS};
+    static const char *const steps[] = {"0", "1", "8", "16"};
+    int pose = 0, json = 0, info = 0, band_h = H, measure_stack = 0;
     long stack_bytes = -1;
     const anchor_bench_config *config = NULL;
     long bin_bytes = 0;
     const char *frame_out = NULL;
-    for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--pose") && i + 1 < argc)
-            pose = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--textured"))
-            textured = 1;
-        else if (!strcmp(argv[i], "--persp-step") && i + 1 < argc)
-            persp_step = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--json"))
-            json = 1;
-        else if (!strcmp(argv[i], "--info"))
-            info = 1;
-        else if (!strcmp(argv[i], "--band-height") && i + 1 < argc)
-            band_h = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--bin") && i + 1 < argc)
-            bin_bytes = atol(argv[++i]);
-        else if (!strcmp(argv[i], "--config") && i + 1 < argc) {
-            config = anchor_bench_config_find(argv[++i]);
-            if (!config)
-                return usage();
-        } else if (!strcmp(argv[i], "--stack"))
-            measure_stack = 1;
-        else if (!strcmp(argv[i], "--frame-out") && i + 1 < argc)
-            frame_out = argv[++i];
-        else
-            return usage();
+    const char *slash = strrchr(argv[0], '/');
+    fx_cli_init(slash ? slash + 1 : argv[0], usage_text); /* fixel-bench or fixel-bench-Os */
+    for (int c; (c = fx_cli_getopt(argc, argv, opts)) != -1;) {
+        switch (c) {
+        case OPT_POSE: pose = (int)fx_cli_int(optarg, 0, ANCHOR_POSES - 1); break;
+        case OPT_TEXTURED: textured = 1; break;
+        case OPT_PERSP_STEP: persp_step = atoi(steps[fx_cli_pick(optarg, steps, 4)]); break;
+        case OPT_JSON: json = 1; break;
+        case OPT_INFO: info = 1; break;
+        case OPT_BAND_HEIGHT: band_h = (int)fx_cli_int(optarg, 1, H); break;
+        case OPT_BIN: bin_bytes = fx_cli_int(optarg, 0, (long)sizeof bin_arena); break;
+        case OPT_CONFIG: {
+            char names[128] = "";
+            config = anchor_bench_config_find(optarg);
+            if (config)
+                break;
+            for (int i = 0; i < ANCHOR_BENCH_CONFIGS; i++) {
+                strncat(names, i ? "|" : "", sizeof names - strlen(names) - 1);
+                strncat(names, anchor_bench_configs[i].name, sizeof names - strlen(names) - 1);
+            }
+            fx_cli_usage_error("--config: expected %s, got '%s'", names, optarg);
+        }
+        case OPT_STACK: measure_stack = 1; break;
+        case OPT_FRAME_OUT: frame_out = optarg; break;
+        }
     }
+    if (optind < argc)
+        fx_cli_usage_error("unexpected argument '%s'", argv[optind]);
     if (info) {
         print_info();
         return 0;
@@ -204,29 +227,20 @@ int main(int argc, char **argv)
         color_buffers = config->color_buffers;
         cache_slots = config->vertex_cache_slots;
     }
-    if (persp_step != 0 && persp_step != 1 && persp_step != 8 && persp_step != 16)
-        return usage();
-    if (pose < 0 || pose >= ANCHOR_POSES || band_h < 1 || band_h > H || bin_bytes < 0 ||
-        bin_bytes > (long)sizeof bin_arena)
-        return usage();
-    if (setup(band_h, (size_t)bin_bytes) != 0)
-        return 1;
+    setup(band_h, (size_t)bin_bytes);
+    fx_status drawn;
     if (measure_stack) {
         long empty = stack_used(-1), used = stack_used(pose);
-        if (empty < 0 || used < 0) {
-            fprintf(stderr, "fixel-bench: cannot run the frame on a thread\n");
-            return 1;
-        }
+        if (empty < 0 || used < 0)
+            fx_cli_fail("cannot run the frame on a thread");
         stack_bytes = used - empty;
-        if (thread_status != FX_OK) {
-            fprintf(stderr, "fixel-bench: drawing failed\n");
-            return 1;
-        }
-    } else if (anchor_render_frame(&ctx, &pipe, pose) != FX_OK) {
-        fprintf(stderr, "fixel-bench: drawing failed\n");
-        return 1;
+        drawn = thread_status;
+    } else {
+        drawn = anchor_render_frame(&ctx, &pipe, pose);
     }
-    if (json) {
+    if (drawn != FX_OK)
+        fx_cli_fail("pose %d: drawing failed: %s", pose, fx_status_str(drawn));
+    {
         long covered = 0;
         const uint16_t clear565 = (ANCHOR_CLEAR_R >> 3) << 11 | (ANCHOR_CLEAR_G >> 2) << 5 | ANCHOR_CLEAR_B >> 3;
         /* Full frame: the depth buffer tells; banded, it holds only the last band, and
@@ -242,22 +256,37 @@ int main(int argc, char **argv)
         tri_count_mesh(&tc, &pipe, &anchor_sphere, &mvp);
         fx_mat4_mul(&mvp, &proj, &cube_mv);
         tri_count_mesh(&tc, &pipe, &anchor_cube, &mvp);
-        printf("{\"pose\": %d, \"covered_pixels\": %ld, \"triangles\": %ld, \"front_facing\": %ld, "
-               "\"back_facing\": %ld, \"clipped\": %ld, \"rejected\": %ld, "
-               "\"guard_band_rejected\": %u, \"band_height\": %d, \"bin_arena_bytes\": %ld, "
-               "\"bin_arena_used\": %zu, \"frame_status\": %d, \"frame_crc32\": \"%08x\", "
-               "\"config\": \"%s\", \"stack_bytes\": %ld}\n",
-               pose, covered, tc.submitted, tc.drawn, tc.culled, tc.clipped, tc.rejected,
-               (unsigned)fx_context_rejected(&ctx), band_h, bin_bytes, fx_context_arena_used(&ctx),
-               (int)fx_frame_status(&ctx), (unsigned)crc32((const uint8_t *)color_buf, sizeof color_buf),
-               config ? config->name : "", stack_bytes);
+        if (json)
+            printf("{\"pose\": %d, \"covered_pixels\": %ld, \"triangles\": %ld, \"front_facing\": %ld, "
+                   "\"back_facing\": %ld, \"clipped\": %ld, \"rejected\": %ld, "
+                   "\"guard_band_rejected\": %u, \"band_height\": %d, \"bin_arena_bytes\": %ld, "
+                   "\"bin_arena_used\": %zu, \"frame_status\": %d, \"frame_crc32\": \"%08x\", "
+                   "\"config\": \"%s\", \"stack_bytes\": %ld}\n",
+                   pose, covered, tc.submitted, tc.drawn, tc.culled, tc.clipped, tc.rejected,
+                   (unsigned)fx_context_rejected(&ctx), band_h, bin_bytes, fx_context_arena_used(&ctx),
+                   (int)fx_frame_status(&ctx), (unsigned)crc32((const uint8_t *)color_buf, sizeof color_buf),
+                   config ? config->name : "", stack_bytes);
+        else {
+            char variant[64] = "";
+            if (textured)
+                snprintf(variant, sizeof variant, ", textured (%s)",
+                         persp_step == 0 ? "affine" : persp_step == 1 ? "divide every pixel"
+                                                    : persp_step == 8 ? "divide every 8 px" : "divide every 16 px");
+            printf("pose %d%s: %ld covered pixels; %ld triangles: %ld drawn, %ld culled, %ld clipped, %ld rejected; "
+                   "frame crc32 %08x%s\n",
+                   pose, variant, covered, tc.submitted, tc.drawn, tc.culled, tc.clipped, tc.rejected,
+                   (unsigned)crc32((const uint8_t *)color_buf, sizeof color_buf),
+                   fx_frame_status(&ctx) == FX_ERR_ARENA_FULL ? " (bin arena full: picture loop)" : "");
+        }
     }
     if (frame_out) {
+        fx_cli_make_parent(frame_out);
         FILE *f = fopen(frame_out, "wb");
-        if (!f || fwrite(color_buf, sizeof color_buf, 1, f) != 1 || fclose(f) != 0) {
-            fprintf(stderr, "fixel-bench: cannot write %s\n", frame_out);
-            return 1;
-        }
+        int ok = f && fwrite(color_buf, sizeof color_buf, 1, f) == 1;
+        if (f && fclose(f) != 0)
+            ok = 0;
+        if (!ok)
+            fx_cli_fail("%s: cannot write the frame: %s", frame_out, strerror(errno));
     }
     return 0;
 }

@@ -1,19 +1,17 @@
 /*
  * fixel-demo — `make run` without a window: renders the demo (firmware/apps/demo) through
  * the real band path — 40-row bands, two ping-pong colour buffers, a flush callback that
- * assembles the frame as a panel would receive it — and writes PNGs:
- *   OUT/demo.png            the last frame
- *   OUT/demo_000.png ...    every --every'th frame (default 12)
- * then prints frame statistics.
- *
- *   fixel-demo [--out DIR] [--frames N] [--every K] [--band-height H] [--size WxH]
+ * assembles the frame as a panel would receive it — writes PNGs and prints frame statistics
+ * (usage_text below; conventions: sim/common/fx_cli.h).
  */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
 #include "demo.h"
+#include "fx_cli.h"
 #include "fx_png.h"
 #include "tri_count.h"
 
@@ -58,34 +56,68 @@ static void on_wait(void *user, const void *pixels)
     ((flush_log *)user)->waits++;
 }
 
-static int usage(void)
+static const char usage_text[] =
+    "usage: fixel-demo [--out DIR|FILE.png] [--frames N] [--every K] [--band-height H] [--size WxH]\n"
+    "Renders the demo (a cube orbiting a sphere) headless through the band path and prints\n"
+    "frame statistics.\n"
+    "\n"
+    "  --out DIR|FILE.png  where the PNGs go (default build/out; folders are created):\n"
+    "                      DIR/demo.png the last frame, DIR/demo_NNN.png every K'th frame;\n"
+    "                      or FILE.png and FILE_NNN.png\n"
+    "  --frames N          frames to draw, 1..100000 (default: one turn, 48)\n"
+    "  --every K           write every K'th frame too, 0 for none (default 12)\n"
+    "  --band-height H     rows per band (default 40)\n"
+    "  --size WxH          frame size, at most 1024x1024 (default 320x240)\n"
+    "  --help              this text\n"
+    "  --version           the version\n";
+
+enum { OPT_OUT = FX_CLI_OPT, OPT_FRAMES, OPT_EVERY, OPT_BAND_HEIGHT, OPT_SIZE };
+
+static void write_png(const char *path, int width, int height)
 {
-    fprintf(stderr, "usage: fixel-demo [--out DIR] [--frames N] [--every K] [--band-height H] [--size WxH]\n");
-    return 2;
+    errno = 0;
+    if (fx_png_write_rgb8(path, width, height, frame_rgb) != 0)
+        fx_cli_fail("%s: cannot write the PNG: %s", path, errno ? strerror(errno) : "write error");
 }
 
 int main(int argc, char **argv)
 {
+    static const struct option opts[] = {
+        {"out", required_argument, NULL, OPT_OUT},           {"frames", required_argument, NULL, OPT_FRAMES},
+        {"every", required_argument, NULL, OPT_EVERY},       {"band-height", required_argument, NULL, OPT_BAND_HEIGHT},
+        {"size", required_argument, NULL, OPT_SIZE},         FX_CLI_STANDARD_OPTIONS};
     const char *out = "build/out";
-    int frames = DEMO_FRAMES_PER_TURN, every = 12, band_h = 40, width = 320, height = 240;
-    for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--out") && i + 1 < argc)
-            out = argv[++i];
-        else if (!strcmp(argv[i], "--frames") && i + 1 < argc)
-            frames = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--every") && i + 1 < argc)
-            every = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--band-height") && i + 1 < argc)
-            band_h = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--size") && i + 1 < argc) {
-            if (sscanf(argv[++i], "%dx%d", &width, &height) != 2)
-                return usage();
-        } else
-            return usage();
+    int frames = DEMO_FRAMES_PER_TURN, every = 12, band_h = 40, width = 320, height = 240, band_given = 0;
+    fx_cli_init("fixel-demo", usage_text);
+    for (int c; (c = fx_cli_getopt(argc, argv, opts)) != -1;) {
+        switch (c) {
+        case OPT_OUT: out = optarg; break;
+        case OPT_FRAMES: frames = (int)fx_cli_int(optarg, 1, 100000); break;
+        case OPT_EVERY: every = (int)fx_cli_int(optarg, 0, 100000); break;
+        case OPT_BAND_HEIGHT: band_h = (int)fx_cli_int(optarg, 1, MAX_H), band_given = 1; break;
+        case OPT_SIZE: fx_cli_size(optarg, MAX_W, MAX_H, &width, &height); break;
+        }
     }
-    if (frames < 1 || width < 1 || height < 1 || width > MAX_W || height > MAX_H || band_h < 1 ||
-        band_h > height || (long)width * band_h > MAX_BAND_PIXELS)
-        return usage();
+    if (optind < argc)
+        fx_cli_usage_error("unexpected argument '%s'", argv[optind]);
+    if (!band_given && band_h > height)
+        band_h = height;
+    if (band_h > height)
+        fx_cli_usage_error("--band-height: expected at most the frame's height %d, got %d", height, band_h);
+    if ((long)width * band_h > MAX_BAND_PIXELS)
+        fx_cli_usage_error("--band-height: a band of %d rows of %d pixels is more than the %d pixels of the band "
+                           "buffers", band_h, width, MAX_BAND_PIXELS);
+
+    /* OUT is a folder (OUT/demo.png) or, ending in .png, the last frame's file. */
+    char base[4096], path[4200];
+    size_t n = strlen(out);
+    if (n > 4 && strcmp(out + n - 4, ".png") == 0) {
+        snprintf(base, sizeof base, "%.*s", (int)(n - 4), out);
+        fx_cli_make_parent(out);
+    } else {
+        snprintf(base, sizeof base, "%s/demo", out);
+        fx_cli_make_dir(out);
+    }
 
     flush_log log;
     memset(&log, 0, sizeof log);
@@ -110,23 +142,18 @@ int main(int argc, char **argv)
     static fx_pipeline pipe;
     if (fx_context_init(&ctx, &cfg) != FX_OK ||
         fx_pipeline_init(&pipe, &ctx, cache, ANCHOR_SPHERE_VERTICES) != FX_OK ||
-        demo_setup(&ctx, &pipe, width, height) != FX_OK) {
-        fprintf(stderr, "fixel-demo: set-up failed\n");
-        return 1;
-    }
+        demo_setup(&ctx, &pipe, width, height) != FX_OK)
+        fx_cli_fail("the renderer refused the demo's set-up at %dx%d, %d-row bands", width, height, band_h);
 
     tri_counts tc;
     memset(&tc, 0, sizeof tc);
     long covered_total = 0, last_covered = 0;
     int written = 0;
-    char path[4096];
     clock_t start = clock();
     for (int n = 0; n < frames; n++) {
         log.covered = 0;
-        if (demo_render_frame(&ctx, &pipe, width, height, n) != FX_OK) {
-            fprintf(stderr, "fixel-demo: frame %d failed\n", n);
-            return 1;
-        }
+        if (demo_render_frame(&ctx, &pipe, width, height, n) != FX_OK)
+            fx_cli_fail("frame %d: the renderer failed", n);
         last_covered = log.covered;
         covered_total += log.covered;
         demo_frame f;
@@ -134,20 +161,14 @@ int main(int argc, char **argv)
         tri_count_mesh(&tc, &pipe, &anchor_sphere, &f.sphere_mvp);
         tri_count_mesh(&tc, &pipe, &anchor_cube, &f.cube_mvp);
         if (every > 0 && n % every == 0) {
-            snprintf(path, sizeof path, "%s/demo_%03d.png", out, n);
-            if (fx_png_write_rgb8(path, width, height, frame_rgb) != 0) {
-                fprintf(stderr, "fixel-demo: cannot write %s\n", path);
-                return 1;
-            }
+            snprintf(path, sizeof path, "%s_%03d.png", base, n);
+            write_png(path, width, height);
             written++;
         }
     }
     double secs = (double)(clock() - start) / CLOCKS_PER_SEC;
-    snprintf(path, sizeof path, "%s/demo.png", out);
-    if (fx_png_write_rgb8(path, width, height, frame_rgb) != 0) {
-        fprintf(stderr, "fixel-demo: cannot write %s\n", path);
-        return 1;
-    }
+    snprintf(path, sizeof path, "%s.png", base);
+    write_png(path, width, height);
 
     int bands_per_frame = (height + band_h - 1) / band_h;
     printf("fixel demo: %d frames of %dx%d RGB565, %d bands of %d rows (2 ping-pong buffers)\n",
@@ -162,6 +183,6 @@ int main(int argc, char **argv)
            log.bands, log.bytes, (double)log.bytes / frames, log.waits);
     printf("  primitives rejected outside the guard band: %u\n", (unsigned)fx_context_rejected(&ctx));
     printf("  host time: %.2f ms per frame (instructions: see `make bench`)\n", 1000.0 * secs / frames);
-    printf("  wrote %s (last frame) and %d frame(s) %s/demo_NNN.png\n", path, written, out);
+    printf("  wrote %s (last frame) and %d frame(s) %s_NNN.png\n", path, written, base);
     return 0;
 }

@@ -59,7 +59,7 @@ def test_info_reports_the_ram_of_the_frame():
 
 def test_bad_pose_is_refused():
     proc = subprocess.run([BENCH, "--pose", "8"], capture_output=True, text=True, timeout=30)
-    assert proc.returncode != 0 and "usage" in proc.stderr
+    assert proc.returncode == 2 and proc.stderr.startswith("error: --pose: expected an integer in [0, 7], got '8'")
 
 
 @pytest.mark.parametrize("mode", [["--band-height", "40"], ["--band-height", "7"],
@@ -110,4 +110,4 @@ def test_info_lists_the_memory_configurations():
 
 def test_unknown_config_is_refused():
     proc = subprocess.run([BENCH, "--pose", "0", "--config", "huge"], capture_output=True, text=True, timeout=30)
-    assert proc.returncode == 2 and "usage" in proc.stderr
+    assert proc.returncode == 2 and "error: --config: expected full|banded_32k, got 'huge'" in proc.stderr

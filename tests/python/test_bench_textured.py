@@ -52,4 +52,4 @@ def test_bad_persp_step_is_refused():
     proc = subprocess.run([BENCH, "--pose", "0", "--textured", "--persp-step", "4"],
                           capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2
-    assert "usage" in proc.stderr
+    assert "error: --persp-step: expected 0|1|8|16, got '4'" in proc.stderr

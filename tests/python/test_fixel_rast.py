@@ -1,5 +1,5 @@
 """fixel-rast, the real binary: known triangles give known pixels, every bad input gives
-exit status 1 or 2 and exactly one `fixel-rast: error: ...` line, never a crash.
+exit status 1 or 2 and exactly one `error: ...` line, never a crash.
 
 The binary is $B/bin/fixel-rast (B: the build folder, default `build`); the san build
 ($B/san/bin/fixel-rast) runs the bad and extreme inputs too when it exists.
@@ -255,7 +255,7 @@ def test_bad_lines(tmp_path, lines, status, message, line_no):
         assert proc.returncode == status, (binary, proc.stderr)
         err = proc.stderr.splitlines()
         assert len(err) == 1, proc.stderr
-        assert err[0].startswith(f"fixel-rast: error: {tmp_path / 'tris.txt'}:{line_no}: "), err[0]
+        assert err[0].startswith(f"error: {tmp_path / 'tris.txt'}:{line_no}: "), err[0]
         assert message in err[0]
         assert not out.exists()
 
@@ -281,10 +281,10 @@ BAD_ARGS = [
     (["--band-height", "x"], "--band-height: expected an integer"),
     (["--clear", "1,2"], "--clear: expected R,G,B"),
     (["--clear", "1,2,300"], "--clear: expected R,G,B"),
-    (["--frobnicate"], "unknown option '--frobnicate'"),
+    (["--frobnicate"], "unrecognized option '--frobnicate'"),
     (["--format", "mono1", "--band-height", "5"], "mono1 needs a multiple of 8"),
     (["--format", "mono1", "--size", "8x7"], "mono1 needs a height of at least 8 rows"),
-    (["--out"], "--out needs a value"),
+    (["--out"], "option '--out' needs a value"),
 ]
 
 
@@ -296,20 +296,22 @@ def test_bad_arguments(tmp_path, args, message):
     proc = subprocess.run([str(BIN), str(src), *args], capture_output=True, text=True)
     assert proc.returncode == 2, proc.stderr
     err = proc.stderr.splitlines()
-    assert len(err) == 1 and err[0].startswith("fixel-rast: error: "), proc.stderr
-    assert message in err[0], err[0]
+    assert len(err) == 1 and err[0].startswith("error: "), proc.stderr
+    assert message in err[0] and err[0].endswith("(see fixel-rast --help)"), err[0]
 
 
 def test_missing_input_and_unwritable_output(tmp_path):
     proc = subprocess.run([str(BIN)], capture_output=True, text=True)
     assert proc.returncode == 2 and "no input file" in proc.stderr
     proc = subprocess.run([str(BIN), str(tmp_path / "nope.txt")], capture_output=True, text=True)
-    assert proc.returncode == 1 and proc.stderr.startswith("fixel-rast: error: ") and "cannot open" in proc.stderr
+    assert proc.returncode == 1 and proc.stderr.startswith("error: ") and "cannot open" in proc.stderr
     src = tmp_path / "ok.txt"
     src.write_text(tri(vtx(0, 0), vtx(1, 0), vtx(0, 1)) + "\n")
-    proc = subprocess.run([str(BIN), str(src), "--out", str(tmp_path / "no" / "dir.png")],
-                          capture_output=True, text=True)
-    assert proc.returncode == 1 and "cannot write" in proc.stderr and proc.stderr.count("\n") == 1
+    # A folder where the PNG should go; a file where its folder should go.
+    for out, text in ((tmp_path, "cannot write the PNG: Is a directory"),
+                      (src / "x.png", f"{src}: cannot create the folder: {src} is not a folder")):
+        proc = subprocess.run([str(BIN), str(src), "--out", str(out)], capture_output=True, text=True)
+        assert proc.returncode == 1 and text in proc.stderr and proc.stderr.count("\n") == 1, proc.stderr
 
 
 def test_stdin(tmp_path):

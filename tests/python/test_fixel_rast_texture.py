@@ -137,7 +137,7 @@ def one_error_line(proc, status, text):
     assert proc.returncode == status, (proc.returncode, proc.stderr)
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1, proc.stderr
-    assert lines[0].startswith("fixel-rast: error: ")
+    assert lines[0].startswith("error: ")
     assert text in lines[0], lines[0]
 
 
