@@ -48,12 +48,13 @@ include mk/mutants.mk
 
 BOOTSTRAP_STAMP := $(VENV)/.fixel-bootstrap
 
-.PHONY: help bootstrap build test run bench firmware fuzz clean distclean
+.PHONY: help bootstrap build tools test run bench firmware fuzz clean distclean
 
+# Descriptions name outputs as $(B)/...: shown with the build folder in force.
 help: ## list the targets
 	@echo "fixel — make targets:"
 	@grep -hE '^[a-zA-Z0-9_.-]+:.*## ' $(MAKEFILE_LIST) | sort -u | \
-	  awk 'BEGIN{FS=":.*## "}{printf "  %-14s %s\n", $$1, $$2}'
+	  awk -v b='$(B)' 'BEGIN{FS=":.*## "}{gsub(/\$$\(B\)/, b, $$2); printf "  %-14s %s\n", $$1, $$2}'
 	@echo "Variables: B=$(B) (build folder), JOBS=$(JOBS)"
 
 bootstrap: ## install Debian packages (when missing) and the Python venv .venv/
@@ -64,6 +65,17 @@ build: ## build the core for every profile, the tools and the tests
 	@$(MAKE) --no-print-directory -j$(JOBS) all-builds
 
 all-builds: $(ALL_BUILDS)
+
+# The programs only (each fragment adds its own to TOOLS): no test, no other profile.
+tools: ## build the programs: $(B)/bin/fixel-rast, fixel-demo, fixel-bench, ... and .venv/bin/fixel
+	@bash scripts/bootstrap.sh
+	@$(MAKE) --no-print-directory -j$(JOBS) $(TOOLS)
+
+# Until a board port exists (docs/ARCHITECTURE.md: planned), say so rather than do nothing.
+firmware: ## build the firmware for a board (planned: no board port exists yet, so this fails)
+	@echo "error: make firmware: no board port exists yet (planned, docs/ARCHITECTURE.md);" \
+	  "firmware/ports/qemu-mps2 is the base of the QEMU port that make bench runs on" >&2
+	@exit 1
 
 test: ## install what is needed, build, run every test; ends with "N passed, N failed, N skipped"
 	@bash scripts/bootstrap.sh

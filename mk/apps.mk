@@ -90,6 +90,7 @@ $(B)/san/tests/test_scene_anchor: LDLIBS_test_scene_anchor := $(B)/san/libfxapps
 
 APPS_BUILDS := $(B)/host/libfxapps.a $(B)/m0plus/libfxapps.a $(B)/bin/fixel-bench $(B)/bin/fixel-demo
 ALL_BUILDS += $(APPS_BUILDS)
+TOOLS += $(B)/bin/fixel-bench $(B)/bin/fixel-demo
 
 .PHONY: run bench bench-size apps
 apps: $(APPS_BUILDS)

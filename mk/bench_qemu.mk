@@ -51,3 +51,4 @@ $(B)/bin/fixel-bench-Os: $(B)/host/runners/headless/fixel_bench.o $(B)/host/runn
 BENCH_QEMU_BUILDS := $(B)/bench/qemu/libfxcount.so $(B)/bin/fixel-bench-Os \
                      $(foreach p,m0plus m0plus-Os m4f m4f-Os,$(B)/$(p)/anchor-bench.elf)
 ALL_BUILDS += $(BENCH_QEMU_BUILDS)
+TOOLS += $(B)/bin/fixel-bench-Os

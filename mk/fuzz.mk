@@ -20,14 +20,24 @@ FUZZ_TIME ?= 60
 CORE_HDRS := $(shell find firmware/core/include firmware/core/src -name '*.h' -o -name '*.inc')
 FUZZ_ALL_INC := $(CORE_INC) $(addprefix -I,$(shell find firmware/core/src -type d))
 
-$(B)/bin/fixel-asset-check: tests/tools/fixel_asset_check.c $(B)/host/libfixel.a $(CORE_HDRS)
-	@mkdir -p $(@D)
-	$(HOST_CC) $(HOST_OPT) -std=c99 -Wall -Wextra -Wpedantic -Werror $(CORE_INC) -o $@ \
-	  tests/tools/fixel_asset_check.c $(B)/host/libfixel.a
+# Their command lines follow sim/common/fx_cli.h ($(FX_CLI_SRC), compiled in with them).
+FX_CLI_DEPS := $(FX_CLI_SRC) sim/common/fx_cli.h $(FX_VERSION_FILE)
+FX_CLI_BUILD := -std=c99 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wpedantic -Werror $(FX_CLI_FLAGS) -Isim/common
 
-$(B)/bin/fixel-asset-seeds: tests/fuzz/asset_seeds.cpp tests/unit/test_asset_builder.h $(B)/host/libfixel.a
+$(B)/bin/fixel-asset-check: tests/tools/fixel_asset_check.c $(B)/host/libfixel.a $(CORE_HDRS) $(FX_CLI_DEPS)
 	@mkdir -p $(@D)
-	$(HOST_CXX) $(HOST_OPT) $(TEST_CXXFLAGS) -o $@ tests/fuzz/asset_seeds.cpp $(B)/host/libfixel.a
+	$(HOST_CC) $(HOST_OPT) $(FX_CLI_BUILD) $(CORE_INC) -o $@ \
+	  tests/tools/fixel_asset_check.c $(FX_CLI_SRC) $(B)/host/libfixel.a
+
+$(B)/host/fx_cli_for_cxx.o: $(FX_CLI_DEPS)
+	@mkdir -p $(@D)
+	$(HOST_CC) $(HOST_OPT) $(FX_CLI_BUILD) -c -o $@ $(FX_CLI_SRC)
+
+$(B)/bin/fixel-asset-seeds: tests/fuzz/asset_seeds.cpp tests/unit/test_asset_builder.h $(B)/host/libfixel.a \
+                            $(B)/host/fx_cli_for_cxx.o
+	@mkdir -p $(@D)
+	$(HOST_CXX) $(HOST_OPT) $(TEST_CXXFLAGS) -Isim/common -o $@ tests/fuzz/asset_seeds.cpp \
+	  $(B)/host/fx_cli_for_cxx.o $(B)/host/libfixel.a
 
 # The loader's part of the core (fx_asset*.c, fx_crc32.c: all it links against) is compiled
 # into the fuzzer by clang with the fuzzer's instrumentation.
@@ -44,6 +54,7 @@ $(B)/fuzz/fuzz_asset_selftest: tests/fuzz/fuzz_asset.c $(FUZZ_CORE_SRCS) $(CORE_
 	  tests/fuzz/fuzz_asset.c $(FUZZ_CORE_SRCS)
 
 ALL_BUILDS += $(B)/bin/fixel-asset-check $(B)/bin/fixel-asset-seeds
+TOOLS += $(B)/bin/fixel-asset-check $(B)/bin/fixel-asset-seeds $(B)/bin/fixel-raster-seeds
 
 # The raster fuzzer links the whole core, compiled by clang with the fuzzer's coverage
 # instrumentation and the sanitizers, one object per source (found by find, so per-stage
@@ -72,9 +83,9 @@ $(eval $(call raster_fuzzer,fuzz_raster,))
 # With a planted write past a colour band: raster_fuzz.sh proves the guard check reports it.
 $(eval $(call raster_fuzzer,fuzz_raster_selftest,-DFXR_SELFTEST))
 
-$(B)/bin/fixel-raster-seeds: tests/fuzz/raster_seeds.c tests/fuzz/raster_input.h $(CORE_HDRS)
+$(B)/bin/fixel-raster-seeds: tests/fuzz/raster_seeds.c tests/fuzz/raster_input.h $(CORE_HDRS) $(FX_CLI_DEPS)
 	@mkdir -p $(@D)
-	$(HOST_CC) $(HOST_OPT) $(C99_STRICT) $(CORE_INC) -o $@ tests/fuzz/raster_seeds.c
+	$(HOST_CC) $(HOST_OPT) $(FX_CLI_BUILD) $(CORE_INC) -o $@ tests/fuzz/raster_seeds.c $(FX_CLI_SRC)
 
 ALL_BUILDS += $(B)/bin/fixel-raster-seeds $(B)/fuzz/fuzz_raster $(B)/fuzz/fuzz_raster_selftest
 

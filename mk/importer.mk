@@ -37,6 +37,7 @@ $(B)/san/tests/test_importer: LDLIBS_test_importer := $(B)/san/libfxgltf.a $(IMP
 
 IMPORTER_BUILDS := $(B)/host/libfxgltf.a $(GLTF_PYEXT)
 ALL_BUILDS += $(IMPORTER_BUILDS)
+TOOLS += $(GLTF_PYEXT)
 
 .PHONY: importer
 importer: $(IMPORTER_BUILDS) ## the glTF importer: libfxgltf.a and the Python extension fixel._gltf

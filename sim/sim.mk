@@ -24,3 +24,4 @@ $(eval $(call sim_profile,host,$(HOST_OPT),$(B)/bin/fixel-rast))
 $(eval $(call sim_profile,san,$(SAN_OPT),$(B)/san/bin/fixel-rast))
 
 ALL_BUILDS += $(B)/bin/fixel-rast $(B)/san/bin/fixel-rast
+TOOLS += $(B)/bin/fixel-rast

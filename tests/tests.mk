@@ -42,11 +42,12 @@ TEST_SUITES += $(HOST_TESTS:%=--gtest %) $(SAN_TESTS:%=--gtest %) \
 # Conformance suites (oracle helper): Mesa llvmpipe through OSMesa as the independent reference.
 LDLIBS_test_mesa_coverage := -lOSMesa
 
-# The runner's own tests (tests/python/test_run_tests.py) drive a small GoogleTest binary.
-$(B)/bin/gtest-probe: tests/tools/gtest_probe.cpp
+# The runner's own tests (tests/python/test_run_tests.py) drive a small GoogleTest binary:
+# a test fixture, not a program of the project, so not in $(B)/bin.
+$(B)/host/probe/gtest-probe: tests/tools/gtest_probe.cpp
 	@mkdir -p $(@D)
 	$(HOST_CXX) $(HOST_OPT) $(TEST_CXXFLAGS) -o $@ $< -lgtest_main -lgtest -pthread
-$(B)/bin/gtest-probe-empty: tests/tools/gtest_probe.cpp
+$(B)/host/probe/gtest-probe-empty: tests/tools/gtest_probe.cpp
 	@mkdir -p $(@D)
 	$(HOST_CXX) $(HOST_OPT) $(TEST_CXXFLAGS) -DGTEST_PROBE_EMPTY -o $@ $< -lgtest_main -lgtest -pthread
-ALL_BUILDS += $(B)/bin/gtest-probe $(B)/bin/gtest-probe-empty
+ALL_BUILDS += $(B)/host/probe/gtest-probe $(B)/host/probe/gtest-probe-empty

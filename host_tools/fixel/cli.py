@@ -1,10 +1,18 @@
-"""The `fixel` command line. Every sub-command has --help; errors are one line on stderr."""
+"""The `fixel` command line. Its conventions are every host program's (docs/fixel-cli.md,
+"Conventions"; the C programs get them from sim/common/fx_cli.c): --help and --version on
+stdout with exit status 0, a usage error one `error:` line naming the option (exit 2), a
+failure one `error:` line (exit 1), warnings and progress on stderr, results on stdout, output
+folders created, and a closed output pipe (`fixel inspect x.fxa | head -1`) ends quietly."""
 
 import argparse
 import os
+import signal
 import sys
 
 from . import __version__
+
+# What a shell reports for a program that SIGPIPE stopped, as the C programs end then.
+CLOSED_PIPE_STATUS = 128 + signal.SIGPIPE
 
 
 class CliError(Exception):
@@ -12,13 +20,36 @@ class CliError(Exception):
 
 
 class _Parser(argparse.ArgumentParser):
-    """argparse, but a usage error is one `error:` line (no usage dump), exit status 2."""
+    """argparse, but a usage error is one `error:` line (no usage dump), exit status 2, and
+    every command and sub-command takes --version."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.add_argument("--version", action="version", version=f"fixel {__version__}",
+                          help="print the version and exit")
 
     def error(self, message):
-        files = [a for a in sys.argv[1:] if a.lower().endswith((".gltf", ".glb", ".fxa", ".h"))]
-        where = files[0] if files else self.prog
-        print(f"error: {where}: {message} (see {self.prog} --help)", file=sys.stderr)
+        print(f"error: {message} (see {self.prog} --help)", file=sys.stderr)
         sys.exit(2)
+
+    def unrecognized(self, extras):
+        """The arguments argparse left over, named as the C programs name them."""
+        first = extras[0]
+        if first.startswith("-") and first != "-":
+            self.error(f"unrecognized option '{first.split('=', 1)[0]}'")
+        self.error(f"unexpected argument '{first}'")
+
+
+def _make_parent(path):
+    """Creates the folder an output file goes into, as every command does."""
+    folder = os.path.dirname(path)
+    if folder and not os.path.isdir(folder):
+        try:
+            os.makedirs(folder, exist_ok=True)
+        except (FileExistsError, NotADirectoryError):
+            raise CliError(f"{path}: cannot create the folder {folder}: a file is in the way") from None
+        except OSError as exc:
+            raise CliError(f"{path}: cannot create the folder {folder}: {exc.strerror or exc}") from None
 
 
 CONVERT_HELP = """\
@@ -145,14 +176,12 @@ def _run_convert(args):
     ext = os.path.splitext(out)[1].lower()
     if ext not in (".fxa", ".h"):
         raise CliError(f"{out}: the output must end in .fxa or .h")
-    outdir = os.path.dirname(os.path.abspath(out))
-    if not os.path.isdir(outdir):
-        raise CliError(f"{out}: output directory {os.path.dirname(out) or '.'} does not exist")
     model = _load_model(args.input)
     try:
         data = convert.bake(model, opt)
     except convert.ConvertError as exc:
         raise CliError(f"{args.input}: {exc}") from None
+    _make_parent(out)
     try:
         convert.write_output(data, out, args.input)
     except OSError as exc:
@@ -196,7 +225,6 @@ def build_parser() -> argparse.ArgumentParser:
         prog="fixel",
         description="Host tools for fixel, the fixed-point rasteriser for microcontrollers.",
     )
-    parser.add_argument("--version", action="version", version=f"fixel {__version__}")
     parser.add_argument("--debug", action="store_true", help="show a traceback on errors")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     version = sub.add_parser("version", help="print the host tools' version")
@@ -206,9 +234,13 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def main(argv=None) -> int:
+def _run(argv):
     parser = build_parser()
-    args = parser.parse_args(argv)
+    # Left-over arguments are reported by the sub-command they were given to, not by `fixel`.
+    args, extras = parser.parse_known_args(argv)
+    if extras:
+        subparsers = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+        (subparsers.choices.get(args.command) or parser).unrecognized(extras)
     if not getattr(args, "run", None):
         parser.print_help()
         return 0
@@ -219,6 +251,8 @@ def main(argv=None) -> int:
             raise
         print(f"error: {exc}", file=sys.stderr)
         return 1
+    except BrokenPipeError:
+        raise
     except Exception as exc:  # a bug or an unforeseen input: still one line
         if args.debug:
             raise
@@ -228,6 +262,20 @@ def main(argv=None) -> int:
               file=sys.stderr)
         return 1
     return 0
+
+
+def main(argv=None) -> int:
+    try:
+        try:
+            status = _run(argv)
+        except SystemExit as exc:  # argparse: --help, --version and usage errors
+            status = exc.code
+        sys.stdout.flush()  # a closed pipe shows here, inside the handler, not at exit
+        return status
+    except BrokenPipeError:
+        # The reader stopped reading: no message, and nothing left for Python to flush at exit.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return CLOSED_PIPE_STATUS
 
 
 if __name__ == "__main__":

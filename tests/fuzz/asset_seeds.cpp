@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "fx_cli.h"
 #include "unit/test_asset_builder.h"
 
 using namespace fxa_test;
@@ -40,13 +41,24 @@ static Bytes minimal_triangle()
     return b.build();
 }
 
+static const char usage_text[] =
+    "usage: fixel-asset-seeds DIR\n"
+    "Writes the seed corpus of the .fxa loader's fuzzer (tests/fuzz/fuzz_asset.c) into DIR,\n"
+    "which is created.\n"
+    "\n"
+    "  --help       this text\n"
+    "  --version    the version\n";
+
 int main(int argc, char **argv)
 {
-    if (argc != 2) {
-        std::fprintf(stderr, "usage: fixel-asset-seeds DIR\n");
-        return 2;
+    static const struct option opts[] = {FX_CLI_STANDARD_OPTIONS};
+    fx_cli_init("fixel-asset-seeds", usage_text);
+    while (fx_cli_getopt(argc, argv, opts) != -1) {
     }
-    std::string dir = argv[1];
+    if (argc - optind != 1)
+        fx_cli_usage_error(optind == argc ? "no folder given" : "more than one folder given");
+    std::string dir = argv[optind];
+    fx_cli_make_dir(dir.c_str());
     SampleSpec small;
     small.blend_table = false;
     Bytes s = sample_image(nullptr, small);
@@ -57,9 +69,7 @@ int main(int argc, char **argv)
               write(dir, "bad_parent.fxa", patched(s, "NODE", 1, 4, 1, 2)) &&
               write(dir, "bad_texture.fxa", patched(s, "TEXR", 0, 5, 11, 1)) &&
               write(dir, "bad_crc.fxa", [&] { Bytes c = s; c[9] ^= 0x40; return c; }());
-    if (!ok) {
-        std::fprintf(stderr, "error: %s: cannot write the seeds\n", dir.c_str());
-        return 1;
-    }
+    if (!ok)
+        fx_cli_fail("%s: cannot write the seeds", dir.c_str());
     return 0;
 }

@@ -10,6 +10,7 @@
  * fixel-raster-seeds --findings DIR writes the inputs of the findings F1..F3 (see
  * fuzz_raster.c; committed as tests/fuzz/raster_regress/).
  */
+#include "fx_cli.h"
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -428,18 +429,33 @@ static int write_findings(const char *dir)
     return ok;
 }
 
+static const char usage_text[] =
+    "usage: fixel-raster-seeds [--findings] DIR\n"
+    "Writes the raster fuzzer's seed corpus (tests/fuzz/fuzz_raster.c inputs) into DIR, which\n"
+    "is created; with --findings, the inputs of the bugs the fuzzer once found instead.\n"
+    "\n"
+    "  --findings   the findings' inputs (tests/fuzz/raster_regress)\n"
+    "  --help       this text\n"
+    "  --version    the version\n";
+
+enum { OPT_FINDINGS = FX_CLI_OPT };
+
 int main(int argc, char **argv)
 {
-    int k = 0, fmt, tf, i;
-    if (argc == 3 && strcmp(argv[1], "--findings") == 0) {
-        if (write_findings(argv[2]))
+    static const struct option opts[] = {{"findings", no_argument, NULL, OPT_FINDINGS}, FX_CLI_STANDARD_OPTIONS};
+    int k = 0, fmt, tf, i, findings = 0;
+    const char *dir;
+    fx_cli_init("fixel-raster-seeds", usage_text);
+    while ((i = fx_cli_getopt(argc, argv, opts)) != -1)
+        findings |= i == OPT_FINDINGS;
+    if (argc - optind != 1)
+        fx_cli_usage_error(optind == argc ? "no folder given" : "more than one folder given");
+    dir = argv[optind];
+    fx_cli_make_dir(dir);
+    if (findings) {
+        if (write_findings(dir))
             return 0;
-        fprintf(stderr, "error: %s: cannot write the findings' inputs\n", argv[2]);
-        return 1;
-    }
-    if (argc != 2) {
-        fprintf(stderr, "usage: fixel-raster-seeds DIR | --findings DIR\n");
-        return 2;
+        fx_cli_fail("%s: cannot write the findings' inputs", dir);
     }
     for (fmt = 0; fmt < FX_FMT_COUNT; fmt++) {
         /* untextured: four state variants per format */
@@ -476,7 +492,7 @@ int main(int argc, char **argv)
             put_raster_ops(&w, &c, &s2, 1);
             if (i >= 2)
                 put_pipeline_ops(&w, &s0);
-            if (!write_seed(argv[1], k++, &w))
+            if (!write_seed(dir, k++, &w))
                 goto fail;
         }
         /* textured: every texture format, wraps, filters, texenvs, persp steps */
@@ -524,7 +540,7 @@ int main(int argc, char **argv)
                 put_raster_ops(&w, &c, &s2, 2 + i);
                 if (i == 1)
                     put_pipeline_ops(&w, &s0);
-                if (!write_seed(argv[1], k++, &w))
+                if (!write_seed(dir, k++, &w))
                     goto fail;
             }
         }
@@ -568,11 +584,10 @@ int main(int argc, char **argv)
         put_arrays(&w, 2 * FX_ONE);
         p8(&w, 0);
         put_raster_ops(&w, &c, &s2, 2);
-        if (!write_seed(argv[1], k++, &w))
+        if (!write_seed(dir, k++, &w))
             goto fail;
     }
     return 0;
 fail:
-    fprintf(stderr, "error: %s: cannot write the seeds\n", argv[1]);
-    return 1;
+    fx_cli_fail("%s: cannot write the seeds", dir);
 }

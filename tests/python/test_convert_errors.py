@@ -126,10 +126,12 @@ def test_unreadable_file(tmp_path):
         f.chmod(0o644)
 
 
-def test_output_directory_missing_and_bad_extension(tmp_path):
+def test_output_folder_created_or_refused_and_bad_extension(tmp_path):
     out = tmp_path / "no" / "such" / "dir" / "o.fxa"
-    line = assert_one_error(run("convert", "models/cube.gltf", "-o", out), out)
-    assert "does not exist" in line
+    assert run("convert", "models/cube.gltf", "-o", out).returncode == 0 and out.is_file()
+    blocked = tmp_path / "no" / "such" / "dir" / "o.fxa" / "p.fxa"  # a file where a folder must go
+    line = assert_one_error(run("convert", "models/cube.gltf", "-o", blocked), blocked)
+    assert "cannot create the folder" in line and "a file is in the way" in line
     assert_one_error(run("convert", "models/cube.gltf", "-o", tmp_path / "o.png"), tmp_path / "o.png")
 
 

@@ -1,6 +1,6 @@
 """scripts/run_tests.py, the runner behind `make test`: what it counts and when it fails.
 
-It drives $(B)/bin/gtest-probe (tests/tools/gtest_probe.cpp: a pass, a test that skips
+It drives $(B)/host/probe/gtest-probe (tests/tools/gtest_probe.cpp: a pass, a test that skips
 when PROBE_SKIP is set, one that fails when PROBE_FAIL is set, a disabled one), the same
 source built with no test at all, small pytest folders and shell checks written here.
 """
@@ -15,8 +15,8 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 BUILD = ROOT / os.environ.get("B", "build")
 RUNNER = ROOT / "scripts" / "run_tests.py"
-PROBE = BUILD / "bin" / "gtest-probe"
-EMPTY = BUILD / "bin" / "gtest-probe-empty"
+PROBE = BUILD / "host" / "probe" / "gtest-probe"
+EMPTY = BUILD / "host" / "probe" / "gtest-probe-empty"
 
 
 def probe(path):

@@ -9,14 +9,17 @@
  *   triangles 12  vertices 8  joints 2
  *   ram 1480
  *
- * Exit status: 0 if the asset is valid, 1 if the loader rejects it (the status line then
- * holds the error code and text), 2 for usage or I/O errors. Used by tests/python/test_fxa.py.
+ * Exit status: 0 if the asset is valid; 1 if the loader rejects it (the status line then
+ * holds the error code and text, and stderr has it as one `error:` line) or the file cannot be
+ * read; 2 for usage errors (sim/common/fx_cli.h). Used by tests/python/test_fxa.py.
  */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "fixel/fx_asset.h"
+#include "fx_cli.h"
 
 static const char *const kind_names[FX_ASSET_KIND_COUNT] = {
     "strings_bytes", "vertex_bytes", "image_bytes", "anim_bytes", "meshes", "primitives",
@@ -35,48 +38,52 @@ static unsigned long triangles_of(const fx_asset_primitive_view *p)
     return 0;
 }
 
+static const char usage_text[] =
+    "usage: fixel-asset-check [--skip-crc] FILE.fxa\n"
+    "Runs the board's loader (fx_asset_open) on FILE and prints its verdict and what the asset\n"
+    "holds, one `key value` per line (status, version, size, crc32, counts per kind, triangles,\n"
+    "vertices, joints, textures, nodes, ram). Exit status 1 when the loader refuses the file.\n"
+    "\n"
+    "  --skip-crc   do not check the CRC-32 (FX_ASSET_OPEN_SKIP_CRC)\n"
+    "  --help       this text\n"
+    "  --version    the version\n";
+
+enum { OPT_SKIP_CRC = FX_CLI_OPT };
+
 int main(int argc, char **argv)
 {
-    const char *path = NULL;
+    static const struct option opts[] = {{"skip-crc", no_argument, NULL, OPT_SKIP_CRC}, FX_CLI_STANDARD_OPTIONS};
+    const char *path;
     unsigned flags = 0;
     int i;
-    for (i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--skip-crc") == 0)
+    fx_cli_init("fixel-asset-check", usage_text);
+    while ((i = fx_cli_getopt(argc, argv, opts)) != -1)
+        if (i == OPT_SKIP_CRC)
             flags |= FX_ASSET_OPEN_SKIP_CRC;
-        else if (!path)
-            path = argv[i];
-        else
-            path = NULL, i = argc;
-    }
-    if (!path) {
-        fprintf(stderr, "usage: fixel-asset-check FILE.fxa [--skip-crc]\n");
-        return 2;
-    }
+    if (optind == argc)
+        fx_cli_usage_error("no input file");
+    if (argc - optind > 1)
+        fx_cli_usage_error("more than one input file ('%s' and '%s')", argv[optind], argv[optind + 1]);
+    path = argv[optind];
     FILE *f = fopen(path, "rb");
-    if (!f) {
-        fprintf(stderr, "error: %s: cannot open\n", path);
-        return 2;
-    }
-    fseek(f, 0, SEEK_END);
-    long size = ftell(f);
-    fseek(f, 0, SEEK_SET);
+    if (!f)
+        fx_cli_fail("%s: cannot open: %s", path, strerror(errno));
+    long size = fseek(f, 0, SEEK_END) == 0 ? ftell(f) : -1;
+    if (size < 0 || fseek(f, 0, SEEK_SET) != 0)
+        fx_cli_fail("%s: cannot read: %s", path, strerror(errno));
     /* malloc'd memory is aligned for any type, so the 4-byte rule holds. */
     unsigned char *data = malloc(size > 0 ? (size_t)size : 1u);
-    if (!data || (size > 0 && fread(data, 1, (size_t)size, f) != (size_t)size)) {
-        fprintf(stderr, "error: %s: cannot read\n", path);
-        fclose(f);
-        free(data);
-        return 2;
-    }
+    if (!data)
+        fx_cli_fail("%s: out of memory for %ld bytes", path, size);
+    if (size > 0 && fread(data, 1, (size_t)size, f) != (size_t)size)
+        fx_cli_fail("%s: cannot read: %s", path, ferror(f) ? strerror(errno) : "the file is shorter than its size");
     fclose(f);
 
     fx_asset a;
     fx_asset_status st = fx_asset_open_flags(data, (size_t)size, flags, &a);
     printf("status %d %s\n", (int)st, fx_asset_strerror(st));
-    if (st != FX_ASSET_OK) {
-        free(data);
-        return 1;
-    }
+    if (st != FX_ASSET_OK)
+        fx_cli_fail("%s: the board's loader refuses it: %s", path, fx_asset_strerror(st));
     printf("version %u.%u\nsize %lu\ncrc32 0x%08lx\n", a.version_major, a.version_minor,
            (unsigned long)a.total_size, (unsigned long)a.crc32);
     for (i = 0; i < FX_ASSET_KIND_COUNT; i++)
