@@ -28,6 +28,11 @@ class _Parser(argparse.ArgumentParser):
         self.add_argument("--version", action="version", version=f"fixel {__version__}",
                           help="print the version and exit")
 
+    def _print_message(self, message, file=None):
+        # argparse's own swallows write errors: let main() see a closed pipe or a full disk.
+        if message:
+            (file or sys.stderr).write(message)
+
     def error(self, message):
         print(f"error: {message} (see {self.prog} --help)", file=sys.stderr)
         sys.exit(2)
@@ -256,6 +261,8 @@ def _run(argv):
     except Exception as exc:  # a bug or an unforeseen input: still one line
         if args.debug:
             raise
+        if isinstance(exc, OSError):
+            sys.stdout.flush()  # when it was writing the results that failed, main() says so
         where = getattr(args, "input", None) or getattr(args, "file", None) or "fixel"
         msg = " ".join(str(exc).split()) or type(exc).__name__
         print(f"error: {where}: {type(exc).__name__}: {msg} (run with --debug for a traceback)",
@@ -264,18 +271,27 @@ def _run(argv):
     return 0
 
 
+def _drop_stdout():
+    """Nothing is left for Python to flush (and fail on) at exit."""
+    os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+
+
 def main(argv=None) -> int:
     try:
         try:
             status = _run(argv)
         except SystemExit as exc:  # argparse: --help, --version and usage errors
             status = exc.code
-        sys.stdout.flush()  # a closed pipe shows here, inside the handler, not at exit
+        sys.stdout.flush()  # a write error shows here, inside the handlers, not at exit
         return status
     except BrokenPipeError:
-        # The reader stopped reading: no message, and nothing left for Python to flush at exit.
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        # The reader stopped reading (`| head -1`): no message.
+        _drop_stdout()
         return CLOSED_PIPE_STATUS
+    except OSError as exc:  # results that could not be written (a full disk) are a failure
+        _drop_stdout()
+        print(f"error: cannot write standard output: {exc.strerror or exc}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

@@ -132,8 +132,10 @@ int fx_cli_getopt(int argc, char **argv, const struct option *opts)
         if (optopt > 0 && optopt < FX_CLI_OPT) /* a short option (long ones are FX_CLI_OPT up) */
             fx_cli_usage_error("unrecognized option '-%c'", optopt);
         typed_name(argv[optind - 1], typed, sizeof typed);
-        if (optopt && (o = find_val(opts, optopt)) != NULL)
-            fx_cli_usage_error("option '--%s' takes no value, got '%s'", o->name, argv[optind - 1]);
+        if (optopt && (o = find_val(opts, optopt)) != NULL) {
+            const char *eq = strchr(argv[optind - 1], '=');
+            fx_cli_usage_error("option '--%s' takes no value, got '%s'", o->name, eq ? eq + 1 : "");
+        }
         if (strncmp(typed, "--", 2) == 0 && typed[2]) {
             char list[256] = "";
             int matches = 0;

@@ -240,6 +240,15 @@ int main(int argc, char **argv)
     }
     if (drawn != FX_OK)
         fx_cli_fail("pose %d: drawing failed: %s", pose, fx_status_str(drawn));
+    if (frame_out) { /* before the statistics: a run that fails prints no result */
+        fx_cli_make_parent(frame_out);
+        FILE *f = fopen(frame_out, "wb");
+        int ok = f && fwrite(color_buf, sizeof color_buf, 1, f) == 1;
+        if (f && fclose(f) != 0)
+            ok = 0;
+        if (!ok)
+            fx_cli_fail("%s: cannot write the frame: %s", frame_out, strerror(errno));
+    }
     {
         long covered = 0;
         const uint16_t clear565 = (ANCHOR_CLEAR_R >> 3) << 11 | (ANCHOR_CLEAR_G >> 2) << 5 | ANCHOR_CLEAR_B >> 3;
@@ -278,15 +287,6 @@ int main(int argc, char **argv)
                    (unsigned)crc32((const uint8_t *)color_buf, sizeof color_buf),
                    fx_frame_status(&ctx) == FX_ERR_ARENA_FULL ? " (bin arena full: picture loop)" : "");
         }
-    }
-    if (frame_out) {
-        fx_cli_make_parent(frame_out);
-        FILE *f = fopen(frame_out, "wb");
-        int ok = f && fwrite(color_buf, sizeof color_buf, 1, f) == 1;
-        if (f && fclose(f) != 0)
-            ok = 0;
-        if (!ok)
-            fx_cli_fail("%s: cannot write the frame: %s", frame_out, strerror(errno));
     }
     return 0;
 }
