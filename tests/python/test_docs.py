@@ -111,7 +111,7 @@ def console_items(block):
         cmd = lines[i][2:]
         while cmd.endswith("\\") and i + 1 < len(lines):
             i += 1
-            cmd = cmd[:-1] + "\n" + lines[i]
+            cmd += "\n" + lines[i]  # bash joins the lines
         i += 1
         out = []
         while i < len(lines) and not lines[i].startswith("$ "):
@@ -127,7 +127,7 @@ def sh_items(block):
         if pending:
             line, pending = pending + "\n" + line, ""
         if line.endswith("\\"):
-            pending = line[:-1]
+            pending = line  # bash joins the lines
             continue
         if line.strip() and not line.lstrip().startswith("#"):
             cmds.append((line, None))
@@ -196,4 +196,5 @@ def test_the_marker_forms_are_understood():
     assert matches(["host time: 0.52 ms per frame"], ["host time: 12.07 ms per frame"])
     assert not matches(["1203 covered pixels"], ["1093 covered pixels"])
     b = Block("x.md", 1, "console", "$ echo a \\\n  b\na b\n$ true\n")
-    assert console_items(b) == [("echo a \n  b", ["a b"]), ("true", [])]
+    assert console_items(b) == [("echo a \\\n  b", ["a b"]), ("true", [])]
+    assert sh_items(Block("x.md", 1, "sh", "# c\necho a \\\n  b\n")) == [("echo a \\\n  b", None)]

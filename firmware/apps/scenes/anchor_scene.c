@@ -44,7 +44,7 @@ fx_status anchor_setup(fx_context *ctx, fx_pipeline *pipe, anchor_variant varian
 {
     fx_state state;
     if (variant != ANCHOR_GOURAUD)
-        return FX_ERR_ARG; /* the textured variant arrives with the texture stage */
+        return FX_ERR_ARG; /* the textured variant: anchor_setup_textured (anchor_scene.h) */
     anchor_state(&state, variant);
     fx_set_state(ctx, &state);
     fx_set_clear_color(ctx, ANCHOR_CLEAR_R, ANCHOR_CLEAR_G, ANCHOR_CLEAR_B);

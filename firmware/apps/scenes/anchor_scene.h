@@ -68,14 +68,16 @@ extern const fx32 anchor_projection[16];                        /* column-major 
 extern const fx32 anchor_cube_modelview[ANCHOR_POSES][16];      /* column-major */
 extern const fx32 anchor_sphere_modelview[ANCHOR_POSES][16];    /* column-major */
 
-/* Gouraud now; the textured variant (the page's 256x256 checker, nearest, perspective-
- * correct) plugs in here when fixel has textures: anchor_setup() refuses it until then. */
+/* The page's two variants. anchor_setup() sets up the Gouraud one only; the textured one
+ * (the page's 256x256 checker, nearest, perspective-correct) needs a texture and a sampler,
+ * so it has its own set-up, anchor_setup_textured() below. */
 typedef enum anchor_variant { ANCHOR_GOURAUD = 0, ANCHOR_TEXTURED } anchor_variant;
 
 /* The page's draw state: depth test lequal with writes, back faces culled, Gouraud. */
 void anchor_state(fx_state *state, anchor_variant variant);
-/* Applies the state and the clear colour/depth to ctx. FX_ERR_ARG for an unknown or not
- * yet supported variant. Call once after fx_context_init / fx_pipeline_init. */
+/* Applies the state and the clear colour/depth to ctx. FX_ERR_ARG for any variant but
+ * ANCHOR_GOURAUD (ANCHOR_TEXTURED: anchor_setup_textured). Call once after fx_context_init /
+ * fx_pipeline_init. */
 fx_status anchor_setup(fx_context *ctx, fx_pipeline *pipe, anchor_variant variant);
 
 void anchor_mesh_arrays(const anchor_mesh *mesh, fx_vertex_arrays *va);
@@ -95,8 +97,7 @@ fx_status anchor_render_frame(fx_context *ctx, fx_pipeline *pipe, int pose);
 uint16_t anchor_texel_rgb565(int x, int y);
 
 #define ANCHOR_TEXTURE_SIDE 256
-/* The textured variant (anchor_setup keeps refusing it, so Gouraud callers stay as they
- * are): fills texels (256 x 256 RGB565, caller-owned RAM) with anchor_texel_rgb565, makes
+/* The textured variant (anchor_setup refuses it, so Gouraud callers stay as they are): fills texels (256 x 256 RGB565, caller-owned RAM) with anchor_texel_rgb565, makes
  * tex from it, binds it nearest + repeat with sampler s (both caller-owned, kept alive
  * while drawing), and applies the Gouraud state with perspective on, texture x vertex
  * colour (MODULATE) and persp_step (0 affine, 1, 8, 16). */
