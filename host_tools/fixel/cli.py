@@ -19,6 +19,10 @@ class CliError(Exception):
     """An error meant for the user: printed as one `error:` line, exit status 1."""
 
 
+class _StdoutFailed(Exception):
+    """Standard output could not take the results (a full disk): a failure of its own."""
+
+
 class _Parser(argparse.ArgumentParser):
     """argparse, but a usage error is one `error:` line (no usage dump), exit status 2, and
     every command and sub-command takes --version."""
@@ -31,7 +35,12 @@ class _Parser(argparse.ArgumentParser):
     def _print_message(self, message, file=None):
         # argparse's own swallows write errors: let main() see a closed pipe or a full disk.
         if message:
-            (file or sys.stderr).write(message)
+            try:
+                (file or sys.stderr).write(message)
+            except BrokenPipeError:
+                raise
+            except OSError as exc:
+                raise _StdoutFailed(exc.strerror or str(exc)) from None
 
     def error(self, message):
         print(f"error: {message} (see {self.prog} --help)", file=sys.stderr)
@@ -262,13 +271,22 @@ def _run(argv):
         if args.debug:
             raise
         if isinstance(exc, OSError):
-            sys.stdout.flush()  # when it was writing the results that failed, main() says so
+            _flush_stdout()  # when it was writing the results that failed, main() says so
         where = getattr(args, "input", None) or getattr(args, "file", None) or "fixel"
         msg = " ".join(str(exc).split()) or type(exc).__name__
         print(f"error: {where}: {type(exc).__name__}: {msg} (run with --debug for a traceback)",
               file=sys.stderr)
         return 1
     return 0
+
+
+def _flush_stdout():
+    try:
+        sys.stdout.flush()
+    except BrokenPipeError:
+        raise
+    except OSError as exc:
+        raise _StdoutFailed(exc.strerror or str(exc)) from None
 
 
 def _drop_stdout():
@@ -282,15 +300,15 @@ def main(argv=None) -> int:
             status = _run(argv)
         except SystemExit as exc:  # argparse: --help, --version and usage errors
             status = exc.code
-        sys.stdout.flush()  # a write error shows here, inside the handlers, not at exit
+        _flush_stdout()  # a write error shows here, inside the handlers, not at exit
         return status
     except BrokenPipeError:
         # The reader stopped reading (`| head -1`): no message.
         _drop_stdout()
         return CLOSED_PIPE_STATUS
-    except OSError as exc:  # results that could not be written (a full disk) are a failure
+    except _StdoutFailed as exc:
         _drop_stdout()
-        print(f"error: cannot write standard output: {exc.strerror or exc}", file=sys.stderr)
+        print(f"error: cannot write standard output: {exc}", file=sys.stderr)
         return 1
 
 
