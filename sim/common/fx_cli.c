@@ -52,14 +52,6 @@ void fx_cli_usage_error(const char *fmt, ...)
     exit(2);
 }
 
-void fx_cli_warn(const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vline("warning", fmt, ap, "");
-    va_end(ap);
-}
-
 /* At exit: results that could not be written are a failure, unless the reader of a pipe
  * stopped reading (`| head -1`), which ends the program quietly. */
 static void check_stdout(void)

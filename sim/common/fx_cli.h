@@ -64,8 +64,6 @@ const char *fx_cli_option(void);
 /* One `error: ...` line, exit 1; fx_cli_usage_error adds `(see PROG --help)` and exits 2. */
 void fx_cli_fail(const char *fmt, ...) FX_CLI_FORMAT FX_CLI_NORETURN;
 void fx_cli_usage_error(const char *fmt, ...) FX_CLI_FORMAT FX_CLI_NORETURN;
-/* One `warning: ...` line. */
-void fx_cli_warn(const char *fmt, ...) FX_CLI_FORMAT;
 
 /* Values of the current option; a bad one is a usage error naming the option and the value. */
 long fx_cli_int(const char *value, long lo, long hi);
