@@ -18,6 +18,14 @@ ARM_PREFIX ?= arm-none-eabi-
 C99_STRICT := -std=c99 -Wall -Wextra -Wpedantic -Werror
 CORE_INC   := -Ifirmware/core/include
 
+# The project's version, written once in host_tools/fixel/__init__.py (pyproject.toml reads it
+# too); the host programs print it for --version through sim/common/fx_cli.c, whose objects
+# depend on that file.
+FX_VERSION_FILE := host_tools/fixel/__init__.py
+FX_VERSION := $(shell sed -n 's/^__version__ = "\(.*\)"$$/\1/p' $(FX_VERSION_FILE))
+FX_CLI_SRC := sim/common/fx_cli.c
+FX_CLI_FLAGS := -DFX_VERSION='"$(FX_VERSION)"'
+
 # Build profiles. host: what users run; san: ASan + UBSan with signed-overflow trapping
 # and no recovery, so any undefined behaviour fails the test that triggers it.
 HOST_OPT := -O2 -g
@@ -40,12 +48,13 @@ include mk/mutants.mk
 
 BOOTSTRAP_STAMP := $(VENV)/.fixel-bootstrap
 
-.PHONY: help bootstrap build test run bench firmware fuzz clean distclean
+.PHONY: help bootstrap build tools test run bench firmware fuzz clean distclean
 
+# Descriptions name outputs as $(B)/...: shown with the build folder in force.
 help: ## list the targets
 	@echo "fixel — make targets:"
 	@grep -hE '^[a-zA-Z0-9_.-]+:.*## ' $(MAKEFILE_LIST) | sort -u | \
-	  awk 'BEGIN{FS=":.*## "}{printf "  %-14s %s\n", $$1, $$2}'
+	  awk -v b='$(B)' 'BEGIN{FS=":.*## "}{gsub(/\$$\(B\)/, b, $$2); printf "  %-14s %s\n", $$1, $$2}'
 	@echo "Variables: B=$(B) (build folder), JOBS=$(JOBS)"
 
 bootstrap: ## install Debian packages (when missing) and the Python venv .venv/
@@ -56,6 +65,17 @@ build: ## build the core for every profile, the tools and the tests
 	@$(MAKE) --no-print-directory -j$(JOBS) all-builds
 
 all-builds: $(ALL_BUILDS)
+
+# The programs only (each fragment adds its own to TOOLS): no test, no other profile.
+tools: ## build the programs: $(B)/bin/fixel-rast, fixel-demo, fixel-bench, ... and .venv/bin/fixel
+	@bash scripts/bootstrap.sh
+	@$(MAKE) --no-print-directory -j$(JOBS) $(TOOLS)
+
+# Until a board port exists (docs/ARCHITECTURE.md: planned), say so rather than do nothing.
+firmware: ## build the firmware for a board (planned: no board port exists yet, so this fails)
+	@echo "error: make firmware: no board port exists yet (planned, docs/ARCHITECTURE.md);" \
+	  "firmware/ports/qemu-mps2 is the base of the QEMU port that make bench runs on" >&2
+	@exit 1
 
 test: ## install what is needed, build, run every test; ends with "N passed, N failed, N skipped"
 	@bash scripts/bootstrap.sh

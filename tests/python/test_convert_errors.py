@@ -126,10 +126,12 @@ def test_unreadable_file(tmp_path):
         f.chmod(0o644)
 
 
-def test_output_directory_missing_and_bad_extension(tmp_path):
+def test_output_folder_created_or_refused_and_bad_extension(tmp_path):
     out = tmp_path / "no" / "such" / "dir" / "o.fxa"
-    line = assert_one_error(run("convert", "models/cube.gltf", "-o", out), out)
-    assert "does not exist" in line
+    assert run("convert", "models/cube.gltf", "-o", out).returncode == 0 and out.is_file()
+    blocked = tmp_path / "no" / "such" / "dir" / "o.fxa" / "p.fxa"  # a file where a folder must go
+    line = assert_one_error(run("convert", "models/cube.gltf", "-o", blocked), blocked)
+    assert "cannot create the folder" in line and "a file is in the way" in line
     assert_one_error(run("convert", "models/cube.gltf", "-o", tmp_path / "o.png"), tmp_path / "o.png")
 
 
@@ -139,9 +141,13 @@ def test_output_directory_missing_and_bad_extension(tmp_path):
     ["--max-joints", "0"], ["--max-triangles", "-5"], ["--resample", "fast"],
 ])
 def test_bad_option_values(option, tmp_path):
-    line = assert_one_error(run("convert", "models/cube.gltf", "-o", tmp_path / "o.fxa", *option),
-                            "models/cube.gltf")
-    assert option[0] in line
+    # a usage error: the option and the value named (not the model), exit status 2
+    proc = run("convert", "models/cube.gltf", "-o", tmp_path / "o.fxa", *option)
+    line = assert_one_error(proc, option[0])
+    assert proc.returncode == 2, proc.stderr
+    assert option[1] in line, line
+    assert line.startswith(f"error: {option[0]}: ") and line.endswith("(see fixel convert --help)"), line
+    assert not (tmp_path / "o.fxa").exists()
 
 
 def test_bad_palette_file_is_named(tmp_path):
@@ -186,7 +192,7 @@ def test_installed_command_one_line_error(tmp_path):
     bad.write_bytes((ROOT / "models" / "arm.glb").read_bytes()[:100])
     assert_one_error(run_proc("convert", bad, "-o", tmp_path / "o.fxa"), bad)
     assert_one_error(run_proc("convert", "models/cube.gltf", "-o", tmp_path / "o.fxa",
-                              "--normals", "float"), "models/cube.gltf")
+                              "--normals", "float"), "--normals")
 
 
 def test_help_explains_every_option():
