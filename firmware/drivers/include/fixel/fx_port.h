@@ -1,0 +1,50 @@
+/*
+ * fx_port.h — the app/port interface (docs/drivers.md). A port (a board, or the simulator)
+ * owns the hardware; an app owns the picture.
+ *
+ * What an app gives a port: the panel it wants (by name), its rotation, band format and
+ * band height, and two calls — init() once with the panel ready, frame() for each frame.
+ * What a port gives an app: the bus (for the panel driver), a clock, and the input state.
+ * The same app runs unchanged on every port: the simulator (fixel-sim) is one.
+ */
+#ifndef FIXEL_DRIVERS_FX_PORT_H
+#define FIXEL_DRIVERS_FX_PORT_H
+
+#include <stdint.h>
+
+#include "fixel/fx_bus.h"
+#include "fixel/fx_panel.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Input bits of fx_port.input(). */
+enum { FX_INPUT_UP = 1, FX_INPUT_DOWN = 2, FX_INPUT_LEFT = 4, FX_INPUT_RIGHT = 8, FX_INPUT_A = 16, FX_INPUT_B = 32 };
+
+typedef struct fx_port {
+    const fx_bus *bus;
+    uint32_t (*micros)(void *port); /* a free-running microsecond clock */
+    uint32_t (*input)(void *port);  /* FX_INPUT_* bits held now */
+    void *user;                     /* the port's state, passed to micros and input */
+} fx_port;
+
+typedef struct fx_app {
+    const char *name;
+    const char *panel;      /* fx_panel_find name the app wants, e.g. "st7789-240x240" */
+    int rotation;
+    fx_format format;       /* band format; the driver expands what the panel cannot take */
+    int band_height;
+    /* Once, after the port has initialised the panel (the app sets up its fx_context with
+     * flush = fx_panel_flush, wait = fx_panel_wait, user = panel). */
+    fx_status (*init)(void *state, const fx_port *port, fx_panel *panel);
+    /* Frame n: renders and flushes every band. */
+    fx_status (*frame)(void *state, const fx_port *port, uint32_t n);
+    void *state;
+} fx_app;
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
