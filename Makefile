@@ -41,6 +41,8 @@ include mk/core.mk
 include tests/tests.mk
 -include sim/sim.mk
 -include mk/apps.mk
+-include mk/drivers.mk
+-include sim/fixel-sim/fixel-sim.mk
 -include mk/bench_qemu.mk
 include mk/fuzz.mk
 -include mk/importer.mk

@@ -25,3 +25,4 @@ $(eval $(call sim_profile,san,$(SAN_OPT),$(B)/san/bin/fixel-rast))
 
 ALL_BUILDS += $(B)/bin/fixel-rast $(B)/san/bin/fixel-rast
 TOOLS += $(B)/bin/fixel-rast
+

@@ -1,10 +1,12 @@
 # Native tests: every tests/unit/test_*.cpp is a GoogleTest binary, built twice —
 # $(B)/host/tests/NAME (optimised) and $(B)/san/tests/NAME (ASan + UBSan).
 # tests/reference/*.cpp is the float oracle (GLM, double precision), linked into each.
-# A test that needs more libraries sets LDLIBS_<name> (e.g. LDLIBS_test_mesa := -lOSMesa);
+# A test that needs more libraries sets LDLIBS_<name> (e.g. LDLIBS_test_mesa := -lOSMesa), or
+# LDLIBS_<profile>_<name> for libraries of the profile (and lists them as prerequisites);
 # one that cannot run under the sanitizers is listed in SAN_SKIP with the reason beside it.
 
-TEST_CXXFLAGS := -std=c++17 -Wall -Wextra -Werror $(CORE_INC) -Ifirmware/core/src -Itests -I/usr/include/stb
+TEST_CXXFLAGS := -std=c++17 -Wall -Wextra -Werror $(CORE_INC) -Ifirmware/core/src -Itests -I/usr/include/stb \
+                 -Ifirmware/drivers/include -Isim/panel
 UNIT_SRCS := $(wildcard tests/unit/test_*.cpp)
 UNIT_NAMES := $(UNIT_SRCS:tests/unit/%.cpp=%)
 REF_SRCS := $(wildcard tests/reference/*.cpp)
@@ -23,7 +25,7 @@ $(B)/$(1)/tests/%.o: tests/unit/%.cpp
 	@mkdir -p $$(@D)
 	$(HOST_CXX) $(2) $(TEST_CXXFLAGS) -MMD -MP -c $$< -o $$@
 $(B)/$(1)/tests/%: $(B)/$(1)/tests/%.o $(B)/$(1)/libfxref.a $(B)/$(1)/libfixel.a
-	$(HOST_CXX) $(2) -o $$@ $$< $(B)/$(1)/libfxref.a $(B)/$(1)/libfixel.a $$(LDLIBS_$$*) -lgtest -lgtest_main -pthread
+	$(HOST_CXX) $(2) -o $$@ $$< $(B)/$(1)/libfxref.a $(B)/$(1)/libfixel.a $$(LDLIBS_$(1)_$$*) $$(LDLIBS_$$*) -lgtest -lgtest_main -pthread
 -include $$(REF_OBJS_$(1):.o=.d) $$(UNIT_NAMES:%=$(B)/$(1)/tests/%.d)
 endef
 

@@ -1,0 +1,333 @@
+/*
+ * fixel-sim — runs a firmware app (the demo, firmware/apps/demo) on the host through the
+ * real panel driver (firmware/drivers) over the bus HAL to an emulated panel controller
+ * (sim/panel); what it shows is that controller's RAM through the panel's glass
+ * (docs/fixel-sim.md; conventions: sim/common/fx_cli.h). Headless only for now: the
+ * window of issue 10 item 7 is not written yet, so --headless is the default.
+ */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "demo.h"
+#include "fixel/fx_port.h"
+#include "fixel/fx_trace.h"
+#include "fx_cli.h"
+#include "fx_emu.h"
+#include "fx_png.h"
+#include "tri_count.h"
+
+#define MAX_BAND_BYTES (320 * 64 * 3)
+
+static const char usage_text[] =
+    "usage: fixel-sim [--headless] [--panel NAME] [--frames N] [--out FILE.png] [--out-dir DIR]\n"
+    "                 [--raw-dir DIR] [--trace FILE] [--spi-mhz MHZ] [--json] ...\n"
+    "       fixel-sim --replay TRACE [--out FILE.png] [--out-dir DIR] [--raw-dir DIR] [--json]\n"
+    "Runs the demo through a panel driver, the bus HAL and an emulated panel controller, and\n"
+    "prints a one-line summary of the run (or --json).\n"
+    "\n"
+    "  --headless          no window (the default: the window is not written yet)\n"
+    "  --panel NAME        st7789-240x240 (default), st7789-240x320, st7789-135x240, ili9341,\n"
+    "                      gc9a01, ssd1306, ssd1306-i2c\n"
+    "  --frames N          frames to run, 1..100000 (default 48, one turn of the demo)\n"
+    "  --rotation R        0..3 quarter turns (default 0)\n"
+    "  --format F          band format: native (default), rgb565le, rgb332, l8, rgb888\n"
+    "                      (expanded by the driver; mono is ssd1306's native format)\n"
+    "  --band-height H     rows per band (default 40; a multiple of 8 on ssd1306)\n"
+    "  --spi-mhz MHZ       the bus clock (default the panel's common clock)\n"
+    "  --out FILE.png      the last frame, from the panel RAM through the glass\n"
+    "  --out-dir DIR       every frame as DIR/frame-0000.png, ...\n"
+    "  --raw-dir DIR       every frame's panel RAM as received, DIR/frame-0000.raw, ...\n"
+    "  --trace FILE        the bus trace (docs/bus-trace.md)\n"
+    "  --replay TRACE      decode a bus trace into the emulated panel instead of running\n"
+    "  --json              the summary as JSON\n"
+    "  --help              this text\n"
+    "  --version           the version\n";
+
+enum { OPT_HEADLESS = FX_CLI_OPT, OPT_PANEL, OPT_FRAMES, OPT_ROTATION, OPT_FORMAT, OPT_BAND, OPT_SPI, OPT_OUT,
+       OPT_OUT_DIR, OPT_RAW_DIR, OPT_TRACE, OPT_REPLAY, OPT_JSON };
+
+static fx_emu_panel emu;
+static fx_emu_bus ebus;
+static fx_panel panel;
+static uint8_t band_color[2][MAX_BAND_BYTES];
+static uint16_t band_depth[320 * 64];
+static uint8_t glass[320 * 320 * 3];
+static fx_pipeline_vertex cache[ANCHOR_SPHERE_VERTICES];
+
+typedef struct outputs {
+    const char *out, *out_dir, *raw_dir;
+} outputs;
+
+static void trace_sink(void *user, const uint8_t *bytes, size_t n)
+{
+    if (fwrite(bytes, 1, n, (FILE *)user) != n)
+        fx_cli_fail("cannot write the trace: %s", strerror(errno));
+}
+
+static void write_glass(const char *path, const fx_emu_panel *e)
+{
+    fx_emu_panel_glass(e, glass);
+    errno = 0;
+    if (fx_png_write_rgb8(path, e->desc->width, e->desc->height, glass) != 0)
+        fx_cli_fail("%s: cannot write the PNG: %s", path, errno ? strerror(errno) : "write error");
+}
+
+static void write_frame(const outputs *o, const fx_emu_panel *e, uint32_t n)
+{
+    char path[4200];
+    if (o->out_dir) {
+        snprintf(path, sizeof path, "%s/frame-%04u.png", o->out_dir, (unsigned)n);
+        write_glass(path, e);
+    }
+    if (o->raw_dir) {
+        FILE *f;
+        size_t len = fx_emu_panel_ram_bytes(e);
+        snprintf(path, sizeof path, "%s/frame-%04u.raw", o->raw_dir, (unsigned)n);
+        f = fopen(path, "wb");
+        if (!f || fwrite(e->ram, 1, len, f) != len || fclose(f) != 0)
+            fx_cli_fail("%s: cannot write the raw frame: %s", path, strerror(errno));
+    }
+}
+
+static void on_replay_frame(void *user, const fx_emu_panel *e, uint32_t n)
+{
+    write_frame((const outputs *)user, e, n);
+    ((outputs *)user)->out = ((outputs *)user)->out; /* the last frame is written after */
+}
+
+/* The demo as an fx_app: what the same app gives a board's port. */
+typedef struct demo_state {
+    fx_context ctx;
+    fx_pipeline pipe;
+    int width, height;
+} demo_state;
+
+static demo_state demo;
+
+static fx_status demo_app_init(void *state, const fx_port *port, fx_panel *p)
+{
+    demo_state *d = (demo_state *)state;
+    fx_target_config cfg;
+    (void)port;
+    memset(&cfg, 0, sizeof cfg);
+    d->width = p->width;
+    d->height = p->height;
+    cfg.width = p->width;
+    cfg.height = p->height;
+    cfg.band_height = -1; /* set by the caller below */
+    return FX_OK;
+}
+
+static fx_status demo_app_frame(void *state, const fx_port *port, uint32_t n)
+{
+    demo_state *d = (demo_state *)state;
+    (void)port;
+    return demo_render_frame(&d->ctx, &d->pipe, d->width, d->height, (int)n);
+}
+
+static double parse_mhz(const char *v)
+{
+    char *end;
+    double mhz;
+    errno = 0;
+    mhz = strtod(v, &end);
+    if (errno || end == v || *end || !(mhz >= 0.01 && mhz <= 200.0))
+        fx_cli_usage_error("--spi-mhz: expected a clock in MHz, 0.01..200, got '%s'", v);
+    return mhz;
+}
+
+static uint8_t *read_file(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    uint8_t *buf = NULL;
+    size_t cap = 0, n = 0;
+    if (!f)
+        fx_cli_fail("%s: cannot open: %s", path, strerror(errno));
+    for (;;) {
+        size_t got;
+        if (n == cap) {
+            cap = cap ? cap * 2 : 1 << 20;
+            buf = (uint8_t *)realloc(buf, cap);
+            if (!buf)
+                fx_cli_fail("%s: out of memory", path);
+        }
+        got = fread(buf + n, 1, cap - n, f);
+        n += got;
+        if (got == 0)
+            break;
+    }
+    fclose(f);
+    *len = n;
+    return buf;
+}
+
+int main(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        {"headless", no_argument, NULL, OPT_HEADLESS},     {"panel", required_argument, NULL, OPT_PANEL},
+        {"frames", required_argument, NULL, OPT_FRAMES},   {"rotation", required_argument, NULL, OPT_ROTATION},
+        {"format", required_argument, NULL, OPT_FORMAT},   {"band-height", required_argument, NULL, OPT_BAND},
+        {"spi-mhz", required_argument, NULL, OPT_SPI},     {"out", required_argument, NULL, OPT_OUT},
+        {"out-dir", required_argument, NULL, OPT_OUT_DIR}, {"raw-dir", required_argument, NULL, OPT_RAW_DIR},
+        {"trace", required_argument, NULL, OPT_TRACE},     {"replay", required_argument, NULL, OPT_REPLAY},
+        {"json", no_argument, NULL, OPT_JSON},             FX_CLI_STANDARD_OPTIONS};
+    static const char *const panel_names[] = {"st7789-240x240", "st7789-240x320", "st7789-135x240", "ili9341",
+                                              "gc9a01", "ssd1306", "ssd1306-i2c"};
+    static const char *const format_names[] = {"native", "rgb565le", "rgb332", "l8", "rgb888"};
+    static const fx_format formats[] = {FX_FMT_COUNT, FX_FMT_RGB565_LE, FX_FMT_RGB332, FX_FMT_L8, FX_FMT_RGB888};
+    const char *panel_name = "st7789-240x240", *trace_path = NULL, *replay = NULL;
+    int frames = DEMO_FRAMES_PER_TURN, rotation = 0, format_i = 0, band_h = 40, json = 0;
+    double mhz = 0;
+    outputs o = {NULL, NULL, NULL};
+
+    fx_cli_init("fixel-sim", usage_text);
+    for (int c; (c = fx_cli_getopt(argc, argv, opts)) != -1;) {
+        switch (c) {
+        case OPT_HEADLESS: break;
+        case OPT_PANEL: panel_name = panel_names[fx_cli_pick(optarg, panel_names, 7)]; break;
+        case OPT_FRAMES: frames = (int)fx_cli_int(optarg, 1, 100000); break;
+        case OPT_ROTATION: rotation = (int)fx_cli_int(optarg, 0, 3); break;
+        case OPT_FORMAT: format_i = fx_cli_pick(optarg, format_names, 5); break;
+        case OPT_BAND: band_h = (int)fx_cli_int(optarg, 1, 64); break;
+        case OPT_SPI: mhz = parse_mhz(optarg); break;
+        case OPT_OUT: o.out = optarg; break;
+        case OPT_OUT_DIR: o.out_dir = optarg; break;
+        case OPT_RAW_DIR: o.raw_dir = optarg; break;
+        case OPT_TRACE: trace_path = optarg; break;
+        case OPT_REPLAY: replay = optarg; break;
+        case OPT_JSON: json = 1; break;
+        }
+    }
+    if (optind < argc)
+        fx_cli_usage_error("unexpected argument '%s'", argv[optind]);
+    if (o.out) {
+        size_t n = strlen(o.out);
+        if (n < 5 || strcmp(o.out + n - 4, ".png") != 0)
+            fx_cli_usage_error("--out: expected a FILE.png, got '%s'", o.out);
+        fx_cli_make_parent(o.out);
+    }
+    if (o.out_dir)
+        fx_cli_make_dir(o.out_dir);
+    if (o.raw_dir)
+        fx_cli_make_dir(o.raw_dir);
+
+    if (replay) {
+        size_t len;
+        uint8_t *file = read_file(replay, &len);
+        const char *err = fx_emu_replay(file, len, &emu, on_replay_frame, &o);
+        if (err)
+            fx_cli_fail("%s: %s", replay, err);
+        if (o.out)
+            write_glass(o.out, &emu);
+        if (json)
+            printf("{\"panel\": \"%s\", \"bytes\": %zu, \"violations\": %ld}\n", emu.desc->name, len, emu.violations);
+        else
+            printf("fixel-sim: decoded %s (%zu bytes) into %s RAM, %ld datasheet violation(s)\n", replay, len,
+                   emu.desc->name, emu.violations);
+        free(file);
+        return 0;
+    }
+
+    const fx_panel_desc *desc = fx_panel_find(panel_name);
+    fx_format format = formats[format_i] == FX_FMT_COUNT ? fx_panel_native_format(desc) : formats[format_i];
+    if (!fx_panel_takes_format(desc, format))
+        fx_cli_usage_error("--format: the %s driver cannot take '%s'", desc->name, format_names[format_i]);
+    if (desc->controller == FX_CTL_SSD1306 && band_h % 8)
+        fx_cli_usage_error("--band-height: expected a multiple of 8 on %s, got %d", desc->name, band_h);
+    uint32_t hz = mhz > 0 ? (uint32_t)(mhz * 1e6 + 0.5) : desc->spi_hz_common;
+
+    FILE *trace_file = NULL;
+    fx_trace trace;
+    fx_emu_panel_init(&emu, desc);
+    fx_emu_bus_init(&ebus, &emu, (desc->flags & FX_PANEL_I2C) ? FX_BUS_I2C : FX_BUS_SPI4, hz);
+    if (trace_path) {
+        fx_cli_make_parent(trace_path);
+        trace_file = fopen(trace_path, "wb");
+        if (!trace_file)
+            fx_cli_fail("%s: cannot write the trace: %s", trace_path, strerror(errno));
+        fx_trace_begin(&trace, trace_sink, trace_file, ebus.bus.kind, desc->name);
+        ebus.trace = &trace;
+    }
+    if (hz > desc->spi_hz_max)
+        fprintf(stderr, "warning: %.2f MHz is above the %s datasheet limit of %.2f MHz\n", hz / 1e6, desc->name,
+                desc->spi_hz_max / 1e6);
+    else if (hz > desc->spi_hz_common)
+        fprintf(stderr, "warning: %.2f MHz is above the %.2f MHz %s modules are commonly run at\n", hz / 1e6,
+                desc->spi_hz_common / 1e6, desc->name);
+
+    fx_port port = {&ebus.bus, NULL, NULL, &ebus};
+    fx_app app = {"demo", desc->name, rotation, format, band_h, demo_app_init, demo_app_frame, &demo};
+    if (fx_panel_init(&panel, desc, port.bus, app.rotation, app.format, NULL, 0) != FX_OK)
+        fx_cli_fail("%s: the driver refused the panel", desc->name);
+    app.init(app.state, &port, &panel);
+
+    fx_target_config cfg;
+    memset(&cfg, 0, sizeof cfg);
+    cfg.width = panel.width;
+    cfg.height = panel.height;
+    cfg.band_height = band_h > panel.height ? panel.height : band_h;
+    cfg.format = format;
+    cfg.color[0] = band_color[0];
+    cfg.color[1] = band_color[1];
+    cfg.depth = band_depth;
+    cfg.flush = fx_panel_flush;
+    cfg.wait = fx_panel_wait;
+    cfg.user = &panel;
+    if (fx_band_color_bytes(format, cfg.width, cfg.band_height) > MAX_BAND_BYTES)
+        fx_cli_usage_error("--band-height: %d rows do not fit the band buffers", band_h);
+    if (fx_context_init(&demo.ctx, &cfg) != FX_OK ||
+        fx_pipeline_init(&demo.pipe, &demo.ctx, cache, ANCHOR_SPHERE_VERTICES) != FX_OK ||
+        demo_setup(&demo.ctx, &demo.pipe, cfg.width, cfg.height) != FX_OK)
+        fx_cli_fail("the renderer refused the demo's set-up on %s", desc->name);
+
+    tri_counts tc;
+    memset(&tc, 0, sizeof tc);
+    uint64_t bytes0 = ebus.bytes, busy0 = ebus.busy_ns;
+    uint32_t bands0 = panel.bands;
+    double render_s = 0;
+    for (int n = 0; n < frames; n++) {
+        if (ebus.trace)
+            fx_trace_frame(ebus.trace, (uint32_t)n);
+        clock_t t0 = clock();
+        if (app.frame(app.state, &port, (uint32_t)n) != FX_OK)
+            fx_cli_fail("frame %d: the renderer failed", n);
+        render_s += (double)(clock() - t0) / CLOCKS_PER_SEC;
+        fx_bus_wait_idle(port.bus); /* the last band has reached the panel */
+        demo_frame f;
+        demo_animate(&f, cfg.width, cfg.height, n);
+        tri_count_mesh(&tc, &demo.pipe, &anchor_sphere, &f.sphere_mvp);
+        tri_count_mesh(&tc, &demo.pipe, &anchor_cube, &f.cube_mvp);
+        write_frame(&o, &emu, (uint32_t)n);
+    }
+    if (o.out)
+        write_glass(o.out, &emu);
+    if (trace_file && fclose(trace_file) != 0)
+        fx_cli_fail("%s: cannot write the trace: %s", trace_path, strerror(errno));
+    for (long i = 0; i < emu.violations && i < FX_EMU_MESSAGES; i++)
+        fprintf(stderr, "warning: %s: %s\n", desc->name, emu.messages[i]);
+    if (ebus.torn_bytes)
+        fprintf(stderr, "warning: %llu bytes of band buffers changed before the bus had sent them\n",
+                (unsigned long long)ebus.torn_bytes);
+
+    double render_ms = 1000.0 * render_s / frames;
+    double bus_bytes = (double)(ebus.bytes - bytes0) / frames;
+    double bus_ms = (double)(ebus.busy_ns - busy0) / 1e6 / frames;
+    double bands = (double)(panel.bands - bands0) / frames;
+    double tris = (double)tc.drawn / frames;
+    double fps = render_s > 0 ? frames / render_s : 0.0;
+    if (json)
+        printf("{\"panel\": \"%s\", \"frames\": %d, \"fps\": %.1f, \"render_ms\": %.3f, "
+               "\"bus_bytes_per_frame\": %.0f, \"bus_ms_per_frame\": %.3f, \"bus_fps_limit\": %.1f, "
+               "\"spi_mhz\": %.3f, \"bands_per_frame\": %.1f, \"triangles_drawn\": %.1f, "
+               "\"violations\": %ld, \"torn_bytes\": %llu}\n",
+               desc->name, frames, fps, render_ms, bus_bytes, bus_ms, bus_ms > 0 ? 1000.0 / bus_ms : 0.0, hz / 1e6,
+               bands, tris, emu.violations, (unsigned long long)ebus.torn_bytes);
+    else
+        printf("fixel-sim: %d frames on %s at %.2f MHz: %.1f fps rendering (%.2f ms), bus %.0f bytes %.2f ms per "
+               "frame, %.1f bands, %.1f triangles drawn per frame\n",
+               frames, desc->name, hz / 1e6, fps, render_ms, bus_bytes, bus_ms, bands, tris);
+    return 0;
+}
