@@ -251,12 +251,11 @@ int main(int argc, char **argv)
         fx_trace_begin(&trace, trace_sink, trace_file, ebus.bus.kind, desc->name);
         ebus.trace = &trace;
     }
-    if (hz > desc->spi_hz_max)
-        fprintf(stderr, "warning: %.2f MHz is above the %s datasheet limit of %.2f MHz\n", hz / 1e6, desc->name,
+    /* the driver's clock warning (fx_panel.warn_clock): above the clock boards commonly run */
+    if (hz > desc->spi_hz_common)
+        fprintf(stderr, "warning: %.2f MHz is above the %.2f MHz %s modules are commonly run at "
+                "(datasheet limit %.2f MHz)\n", hz / 1e6, desc->spi_hz_common / 1e6, desc->name,
                 desc->spi_hz_max / 1e6);
-    else if (hz > desc->spi_hz_common)
-        fprintf(stderr, "warning: %.2f MHz is above the %.2f MHz %s modules are commonly run at\n", hz / 1e6,
-                desc->spi_hz_common / 1e6, desc->name);
 
     fx_port port = {&ebus.bus, NULL, NULL, &ebus};
     fx_app app = {"demo", desc->name, rotation, format, band_h, demo_app_init, demo_app_frame, &demo};

@@ -35,7 +35,7 @@ CLOSED_PIPE = 141
 # The programs `make tools` puts in $B/bin; a program found there but not here fails
 # test_every_program_is_known, so that its cases are written down.
 C_PROGRAMS = ["fixel-asset-check", "fixel-asset-seeds", "fixel-bench", "fixel-bench-Os", "fixel-demo",
-              "fixel-rast", "fixel-raster-seeds"]
+              "fixel-rast", "fixel-raster-seeds", "fixel-sim"]
 FIXEL_COMMANDS = ["fixel", "fixel convert", "fixel inspect", "fixel version"]
 COMMANDS = FIXEL_COMMANDS + C_PROGRAMS
 
@@ -121,6 +121,7 @@ BAD_VALUES = {
     "fixel convert": ([MODEL, "-o", "{tmp}/x.fxa", "--max-texture", "100"], "--max-texture", "100", 2),
     "fixel-rast": (["--size", "0x5", "{tmp}/tri.txt"], "--size", "0x5", 2),
     "fixel-demo": (["--frames", "many", "--out", "{tmp}"], "--frames", "many", 2),
+    "fixel-sim": (["--panel", "st7735", "--out", "{tmp}/x.png"], "--panel", "st7735", 2),
     "fixel-bench": (["--pose", "9"], "--pose", "9", 2),
     "fixel-bench-Os": (["--persp-step", "4"], "--persp-step", "4", 2),
     "fixel-asset-check": (["--skip-crc=no", "{tmp}/x.fxa"], "--skip-crc", "no", 2),
@@ -144,6 +145,7 @@ FAILURES = {
     "fixel inspect": (["{tmp}/none.fxa"], "none.fxa: no such file"),
     "fixel-rast": (["{tmp}/none.txt"], "none.txt: cannot open: No such file or directory"),
     "fixel-demo": (["--out", "/dev/null/demo"], "/dev/null is not a folder"),
+    "fixel-sim": (["--frames", "1", "--raw-dir", "/dev/null/raw"], "/dev/null is not a folder"),
     "fixel-bench": (["--frame-out", "/dev/null/frame.raw"], "/dev/null is not a folder"),
     "fixel-bench-Os": (["--frame-out", "{tmp}"], "cannot write the frame: Is a directory"),
     "fixel-asset-check": (["{tmp}/none.fxa"], "none.fxa: cannot open: No such file or directory"),
@@ -177,13 +179,14 @@ def result_runs(tmp_path, asset):
         "fixel inspect": [asset], "fixel version": [],
         "fixel-rast": [tmp_path / "tri.txt", "--size", "8x8"],
         "fixel-demo": ["--frames", "1", "--out", tmp_path / "demo"],
+        "fixel-sim": ["--headless", "--frames", "1", "--out", tmp_path / "sim.png"],
         "fixel-bench": ["--json"], "fixel-bench-Os": ["--pose", "2"],
         "fixel-asset-check": [asset],
     }
 
 
 @pytest.mark.parametrize("command", ["fixel inspect", "fixel version", "fixel-rast", "fixel-demo",
-                                     "fixel-bench", "fixel-bench-Os", "fixel-asset-check"])
+                                     "fixel-bench", "fixel-bench-Os", "fixel-asset-check", "fixel-sim"])
 def test_results_on_stdout_nothing_on_stderr(command, tmp_path, tri, asset):
     proc = run(command, *result_runs(tmp_path, asset)[command])
     assert proc.returncode == 0 and proc.stderr == "", proc.stderr
@@ -238,7 +241,7 @@ def test_a_full_disk_is_a_failure():
 
 @pytest.mark.parametrize("command", ["fixel convert", "fixel convert .h", "fixel-rast", "fixel-demo",
                                      "fixel-demo FILE.png", "fixel-bench", "fixel-asset-seeds",
-                                     "fixel-raster-seeds"])
+                                     "fixel-raster-seeds", "fixel-sim"])
 def test_output_folders_are_created(command, tmp_path, tri):
     new = tmp_path / "new" / "folder"
     cases = {
@@ -252,6 +255,10 @@ def test_output_folders_are_created(command, tmp_path, tri):
         "fixel-bench": (["--frame-out", new / "frame.raw"], [new / "frame.raw"]),
         "fixel-asset-seeds": ([new], [new / "sample.fxa"]),
         "fixel-raster-seeds": ([new], [new]),
+        "fixel-sim": (["--frames", "1", "--out", new / "a" / "x.png", "--out-dir", new / "b",
+                       "--raw-dir", new / "c", "--trace", new / "d" / "t.trace"],
+                      [new / "a" / "x.png", new / "b" / "frame-0000.png", new / "c" / "frame-0000.raw",
+                       new / "d" / "t.trace"]),
     }
     args, outputs = cases[command]
     proc = run(command.split(" .")[0].split(" FILE")[0], *args)
