@@ -11,27 +11,9 @@
 #include "fixel/fx_asset.h"
 #include "fixel/fx_crc32.h"
 #include "fx_asset_internal.h"
+#include "fx_asset_layout.h"
 
-const fxa_kind_info fx__asset_kinds[FX_ASSET_KIND_COUNT] = {
-    {{'S', 'T', 'R', 'S'}, 1},  {{'V', 'T', 'X', 'D'}, 1},  {{'I', 'M', 'G', 'D'}, 1},
-    {{'A', 'N', 'M', 'D'}, 1},  {{'M', 'E', 'S', 'H'}, 80}, {{'P', 'R', 'I', 'M'}, 48},
-    {{'M', 'R', 'P', 'H'}, 28}, {{'M', 'A', 'T', 'L'}, 48}, {{'T', 'E', 'X', 'R'}, 56},
-    {{'P', 'A', 'L', 'T'}, 12}, {{'C', 'M', 'A', 'P'}, 16}, {{'B', 'L', 'N', 'D'}, 12},
-    {{'N', 'O', 'D', 'E'}, 56}, {{'S', 'K', 'I', 'N'}, 16}, {{'A', 'N', 'I', 'M'}, 16},
-    {{'C', 'H', 'A', 'N'}, 8},  {{'S', 'A', 'M', 'P'}, 16}, {{'C', 'A', 'M', 'R'}, 24},
-};
-
-#define SECTION_FLAG_REQUIRED 0x1u
-#define SECTION_MIN_ALIGN 16u
-#define SECTION_MAX_ALIGN 4096u
-
-/* Header fields (spec 1.1). */
-enum {
-    H_MAGIC = 0, H_MAJOR = 4, H_MINOR = 6, H_CRC = 8, H_TOTAL = 12, H_HSIZE = 16,
-    H_COUNT = 18, H_ESIZE = 20
-};
-/* Section table entry fields (spec 1.2). */
-enum { E_TYPE = 0, E_OFFSET = 4, E_SIZE = 8, E_COUNT = 12, E_ITEM = 16, E_ALIGN = 18, E_FLAGS = 20 };
+const fxa_kind_info fx__asset_kinds[FX_ASSET_KIND_COUNT] = {FXA_KIND_TABLE};
 
 static int kind_of(const uint8_t *fourcc)
 {
@@ -48,14 +30,14 @@ static fx_asset_status check_header(const uint8_t *p, size_t size, uint32_t *tab
     uint32_t hsize, count, esize, total, end;
     if (size < FX_ASSET_HEADER_SIZE)
         return FX_ASSET_ERR_TRUNCATED;
-    if (p[0] != 'F' || p[1] != 'X' || p[2] != 'A' || p[3] != 'S')
+    if (memcmp(p + FXA_HEADER_MAGIC, FXA_MAGIC, FXA_HEADER_MAGIC_LEN) != 0)
         return FX_ASSET_ERR_MAGIC;
-    if (fxa_u16(p, H_MAJOR) != FX_ASSET_VERSION_MAJOR)
+    if (fxa_u16(p, FXA_HEADER_VERSION_MAJOR) != FX_ASSET_VERSION_MAJOR)
         return FX_ASSET_ERR_VERSION;
-    hsize = fxa_u16(p, H_HSIZE);
-    count = fxa_u16(p, H_COUNT);
-    esize = fxa_u16(p, H_ESIZE);
-    total = fxa_u32(p, H_TOTAL);
+    hsize = fxa_u16(p, FXA_HEADER_HEADER_SIZE);
+    count = fxa_u16(p, FXA_HEADER_SECTION_COUNT);
+    esize = fxa_u16(p, FXA_HEADER_SECTION_ENTRY_SIZE);
+    total = fxa_u32(p, FXA_HEADER_TOTAL_SIZE);
     if (hsize < FX_ASSET_HEADER_SIZE || (hsize & 3u) || esize < FX_ASSET_ENTRY_SIZE ||
         (esize & 3u) || count > FX_ASSET_MAX_SECTIONS)
         return FX_ASSET_ERR_HEADER;
@@ -71,34 +53,34 @@ static fx_asset_status check_header(const uint8_t *p, size_t size, uint32_t *tab
 /* The CRC over [0, 8) and [12, total) (spec 1.3). */
 static fx_asset_status check_crc(const uint8_t *p, uint32_t total)
 {
-    uint32_t crc = fx_crc32(0, p, H_CRC);
-    crc = fx_crc32(crc, p + H_CRC + 4, total - (H_CRC + 4));
-    return crc == fxa_u32(p, H_CRC) ? FX_ASSET_OK : FX_ASSET_ERR_CRC;
+    uint32_t crc = fx_crc32(0, p, FXA_HEADER_CRC32);
+    crc = fx_crc32(crc, p + FXA_HEADER_CRC32 + 4, total - (FXA_HEADER_CRC32 + 4u));
+    return crc == fxa_u32(p, FXA_HEADER_CRC32) ? FX_ASSET_OK : FX_ASSET_ERR_CRC;
 }
 
 /* One table entry: bounds, alignment, sizes; a known kind is recorded in *a. */
 static fx_asset_status check_entry(const uint8_t *p, const uint8_t *e, uint32_t table_end,
                                    uint32_t total, fx_asset *a)
 {
-    uint32_t offset = fxa_u32(e, E_OFFSET), size = fxa_u32(e, E_SIZE);
-    uint32_t count = fxa_u32(e, E_COUNT), item = fxa_u16(e, E_ITEM);
-    uint32_t align = fxa_u16(e, E_ALIGN), flags = fxa_u16(e, E_FLAGS);
-    int kind = kind_of(e + E_TYPE);
+    uint32_t offset = fxa_u32(e, FXA_ENTRY_OFFSET), size = fxa_u32(e, FXA_ENTRY_SIZE);
+    uint32_t count = fxa_u32(e, FXA_ENTRY_COUNT), item = fxa_u16(e, FXA_ENTRY_ITEM_SIZE);
+    uint32_t align = fxa_u16(e, FXA_ENTRY_ALIGN), flags = fxa_u16(e, FXA_ENTRY_FLAGS);
+    int kind = kind_of(e + FXA_ENTRY_TYPE);
 
     if (offset > total || size > total - offset)
         return FX_ASSET_ERR_BOUNDS;
     if (offset < table_end)
         return FX_ASSET_ERR_OVERLAP;
-    if (align < SECTION_MIN_ALIGN || align > SECTION_MAX_ALIGN || (align & (align - 1u)) ||
+    if (align < FXA_SECTION_MIN_ALIGN || align > FXA_SECTION_MAX_ALIGN || (align & (align - 1u)) ||
         (offset & (align - 1u)))
         return FX_ASSET_ERR_ALIGN;
     if ((uint64_t)count * item != size)
         return FX_ASSET_ERR_SECTION_SIZE;
     if (kind < 0)
-        return (flags & SECTION_FLAG_REQUIRED) ? FX_ASSET_ERR_UNSUPPORTED : FX_ASSET_OK;
+        return (flags & FXA_SECTION_FLAG_REQUIRED) ? FX_ASSET_ERR_UNSUPPORTED : FX_ASSET_OK;
     if (a->section[kind].data != NULL)
         return FX_ASSET_ERR_DUPLICATE;
-    if (fxa_is_blob(kind) ? item != 1u : (item < fx__asset_kinds[kind].record_size || (item & 3u)))
+    if (fxa_is_blob(kind) ? item != 1u : (item < fx__asset_kinds[kind].min_record_size || (item & 3u)))
         return FX_ASSET_ERR_SECTION_SIZE;
     a->section[kind].data = p + offset;
     a->section[kind].count = count;
@@ -113,12 +95,12 @@ static fx_asset_status check_overlaps(const uint8_t *p, uint32_t hsize, uint32_t
     uint32_t i, j;
     for (i = 0; i < n; i++) {
         const uint8_t *ei = p + hsize + i * esize;
-        uint32_t oi = fxa_u32(ei, E_OFFSET), si = fxa_u32(ei, E_SIZE);
+        uint32_t oi = fxa_u32(ei, FXA_ENTRY_OFFSET), si = fxa_u32(ei, FXA_ENTRY_SIZE);
         if (si == 0)
             continue;
         for (j = i + 1; j < n; j++) {
             const uint8_t *ej = p + hsize + j * esize;
-            uint32_t oj = fxa_u32(ej, E_OFFSET), sj = fxa_u32(ej, E_SIZE);
+            uint32_t oj = fxa_u32(ej, FXA_ENTRY_OFFSET), sj = fxa_u32(ej, FXA_ENTRY_SIZE);
             /* Both lie within the file, so o + s cannot wrap. */
             if (sj != 0 && oi < oj + sj && oj < oi + si)
                 return FX_ASSET_ERR_OVERLAP;
@@ -129,7 +111,7 @@ static fx_asset_status check_overlaps(const uint8_t *p, uint32_t hsize, uint32_t
 
 static fx_asset_status check_table(const uint8_t *p, uint32_t table_end, fx_asset *a)
 {
-    uint32_t hsize = fxa_u16(p, H_HSIZE), n = fxa_u16(p, H_COUNT), esize = fxa_u16(p, H_ESIZE);
+    uint32_t hsize = fxa_u16(p, FXA_HEADER_HEADER_SIZE), n = fxa_u16(p, FXA_HEADER_SECTION_COUNT), esize = fxa_u16(p, FXA_HEADER_SECTION_ENTRY_SIZE);
     uint32_t i;
     for (i = 0; i < n; i++) {
         fx_asset_status st = check_entry(p, p + hsize + i * esize, table_end, a->total_size, a);
@@ -159,10 +141,10 @@ fx_asset_status fx_asset_open_flags(const void *bytes, size_t size, unsigned fla
         return st;
     memset(&a, 0, sizeof a);
     a.bytes = p;
-    a.total_size = fxa_u32(p, H_TOTAL);
-    a.version_major = (uint16_t)fxa_u16(p, H_MAJOR);
-    a.version_minor = (uint16_t)fxa_u16(p, H_MINOR);
-    a.crc32 = fxa_u32(p, H_CRC);
+    a.total_size = fxa_u32(p, FXA_HEADER_TOTAL_SIZE);
+    a.version_major = (uint16_t)fxa_u16(p, FXA_HEADER_VERSION_MAJOR);
+    a.version_minor = (uint16_t)fxa_u16(p, FXA_HEADER_VERSION_MINOR);
+    a.crc32 = fxa_u32(p, FXA_HEADER_CRC32);
     if (!(flags & FX_ASSET_OPEN_SKIP_CRC)) {
         st = check_crc(p, a.total_size);
         if (st != FX_ASSET_OK)

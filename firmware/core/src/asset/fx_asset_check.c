@@ -11,6 +11,7 @@
  * byte and key time, plus a few loads per record. No recursion, no allocation.
  */
 #include "fx_asset_internal.h"
+#include "fx_asset_layout.h"
 
 #define TRY(expr)                                                                          \
     do {                                                                                   \
@@ -64,7 +65,7 @@ static fx_asset_status bytes_below(const uint8_t *d, uint32_t n, uint32_t limit)
 
 static uint32_t palette_size(const fx_asset *a, uint32_t palette)
 {
-    return fxa_u16(fxa_record(a, FX_ASSET_PALETTES, palette), 4);
+    return fxa_u16(fxa_record(a, FX_ASSET_PALETTES, palette), FXA_PALT_COUNT);
 }
 
 static fx_asset_status check_strings(const fx_asset *a)
@@ -80,11 +81,11 @@ static fx_asset_status check_palettes(const fx_asset *a)
     uint32_t i;
     for (i = 0; i < count_of(a, FX_ASSET_PALETTES); i++) {
         const uint8_t *r = fxa_record(a, FX_ASSET_PALETTES, i);
-        uint32_t n = fxa_u16(r, 4);
-        TRY(check_name(a, r, 0));
+        uint32_t n = fxa_u16(r, FXA_PALT_COUNT);
+        TRY(check_name(a, r, FXA_PALT_NAME));
         if (n < 1u || n > 256u)
             return FX_ASSET_ERR_PALETTE;
-        TRY(blob_array(a, FX_ASSET_IMAGE_DATA, fxa_u32(r, 8), 3u * n));
+        TRY(blob_array(a, FX_ASSET_IMAGE_DATA, fxa_u32(r, FXA_PALT_ENTRIES), 3u * n));
     }
     return FX_ASSET_OK;
 }
@@ -119,11 +120,12 @@ static fx_asset_status nibbles_below(const uint8_t *d, uint32_t w, uint32_t h, u
 
 static fx_asset_status check_texture(const fx_asset *a, const uint8_t *r)
 {
-    uint32_t format = fxa_u8(r, 4), lw = fxa_u8(r, 5), lh = fxa_u8(r, 6);
-    uint32_t levels = fxa_u8(r, 7), palette = fxa_u16(r, 8), limit = 256u, l;
+    uint32_t format = fxa_u8(r, FXA_TEXR_FORMAT), lw = fxa_u8(r, FXA_TEXR_LOG2_WIDTH);
+    uint32_t lh = fxa_u8(r, FXA_TEXR_LOG2_HEIGHT), levels = fxa_u8(r, FXA_TEXR_LEVEL_COUNT);
+    uint32_t palette = fxa_u16(r, FXA_TEXR_PALETTE), limit = 256u, l;
     int indexed = format == FX_ASSET_TEX_I8 || format == FX_ASSET_TEX_I4;
 
-    TRY(check_name(a, r, 0));
+    TRY(check_name(a, r, FXA_TEXR_NAME));
     if (format < FX_ASSET_TEX_RGB565 || format > FX_ASSET_TEX_I4 ||
         lw > FX_ASSET_TEX_MAX_LOG2 || lh > FX_ASSET_TEX_MAX_LOG2 || levels < 1u ||
         levels > 1u + (lw > lh ? lw : lh))
@@ -138,7 +140,7 @@ static fx_asset_status check_texture(const fx_asset *a, const uint8_t *r)
         return FX_ASSET_ERR_TEXTURE;
     }
     for (l = 0; l < FX_ASSET_TEX_MAX_LEVELS; l++) {
-        uint32_t off = fxa_u32(r, 12u + 4u * l);
+        uint32_t off = fxa_u32(r, FXA_TEXR_LEVELS + 4u * l);
         uint32_t w = (1u << lw) >> l, h = (1u << lh) >> l;
         const uint8_t *d;
         if (l >= levels) {
@@ -183,15 +185,15 @@ static fx_asset_status check_colormaps(const fx_asset *a)
     uint32_t i;
     for (i = 0; i < count_of(a, FX_ASSET_COLORMAPS); i++) {
         const uint8_t *r = fxa_record(a, FX_ASSET_COLORMAPS, i);
-        uint32_t rows = fxa_u16(r, 6);
-        TRY(check_name(a, r, 0));
-        if (fxa_u16(r, 4) >= count_of(a, FX_ASSET_PALETTES))
+        uint32_t rows = fxa_u16(r, FXA_CMAP_ROWS), palette = fxa_u16(r, FXA_CMAP_PALETTE);
+        TRY(check_name(a, r, FXA_CMAP_NAME));
+        if (palette >= count_of(a, FX_ASSET_PALETTES))
             return FX_ASSET_ERR_REF;
         if (rows < 2u || rows > 256u)
             return FX_ASSET_ERR_PALETTE;
-        if (fxa_u8(r, 12) > FX_ASSET_CMAP_FOG)
+        if (fxa_u8(r, FXA_CMAP_KIND) > FX_ASSET_CMAP_FOG)
             return FX_ASSET_ERR_VALUE;
-        TRY(check_table(a, fxa_u16(r, 4), fxa_u32(r, 8), rows * 256u));
+        TRY(check_table(a, palette, fxa_u32(r, FXA_CMAP_DATA), rows * 256u));
     }
     return FX_ASSET_OK;
 }
@@ -201,12 +203,13 @@ static fx_asset_status check_blend_tables(const fx_asset *a)
     uint32_t i;
     for (i = 0; i < count_of(a, FX_ASSET_BLEND_TABLES); i++) {
         const uint8_t *r = fxa_record(a, FX_ASSET_BLEND_TABLES, i);
-        TRY(check_name(a, r, 8));
-        if (fxa_u16(r, 0) >= count_of(a, FX_ASSET_PALETTES))
+        uint32_t palette = fxa_u16(r, FXA_BLND_PALETTE);
+        TRY(check_name(a, r, FXA_BLND_NAME));
+        if (palette >= count_of(a, FX_ASSET_PALETTES))
             return FX_ASSET_ERR_REF;
-        if (fxa_u8(r, 2) > FX_ASSET_BLEND_ADDITIVE)
+        if (fxa_u8(r, FXA_BLND_KIND) > FX_ASSET_BLEND_ADDITIVE)
             return FX_ASSET_ERR_VALUE;
-        TRY(check_table(a, fxa_u16(r, 0), fxa_u32(r, 4), 65536u));
+        TRY(check_table(a, palette, fxa_u32(r, FXA_BLND_DATA), 65536u));
     }
     return FX_ASSET_OK;
 }
@@ -214,12 +217,13 @@ static fx_asset_status check_blend_tables(const fx_asset *a)
 /* A texture slot of a material (spec 2.5). */
 static fx_asset_status check_slot(const fx_asset *a, const uint8_t *s)
 {
-    uint32_t wrap = fxa_u8(s, 3);
-    if (!ref_ok(a, FX_ASSET_TEXTURES, fxa_u16(s, 0)))
+    uint32_t wrap = fxa_u8(s, FXA_SLOT_WRAP);
+    if (!ref_ok(a, FX_ASSET_TEXTURES, fxa_u16(s, FXA_SLOT_TEXTURE)))
         return FX_ASSET_ERR_REF;
-    if (fxa_u8(s, 2) != 0 || (wrap & 0xF0u) || (wrap & 3u) > FX_ASSET_WRAP_MIRROR ||
-        ((wrap >> 2) & 3u) > FX_ASSET_WRAP_MIRROR || fxa_u8(s, 4) > FX_ASSET_FILTER_LINEAR ||
-        fxa_u8(s, 5) > FX_ASSET_FILTER_LINEAR_MIPMAP_LINEAR)
+    if (fxa_u8(s, FXA_SLOT_TEXCOORD) != 0 || (wrap & 0xF0u) || (wrap & 3u) > FX_ASSET_WRAP_MIRROR ||
+        ((wrap >> 2) & 3u) > FX_ASSET_WRAP_MIRROR ||
+        fxa_u8(s, FXA_SLOT_MAG_FILTER) > FX_ASSET_FILTER_LINEAR ||
+        fxa_u8(s, FXA_SLOT_MIN_FILTER) > FX_ASSET_FILTER_LINEAR_MIPMAP_LINEAR)
         return FX_ASSET_ERR_VALUE;
     return FX_ASSET_OK;
 }
@@ -229,15 +233,16 @@ static fx_asset_status check_materials(const fx_asset *a)
     uint32_t i;
     for (i = 0; i < count_of(a, FX_ASSET_MATERIALS); i++) {
         const uint8_t *r = fxa_record(a, FX_ASSET_MATERIALS, i);
-        TRY(check_name(a, r, 0));
-        TRY(check_slot(a, r + 8));
-        TRY(check_slot(a, r + 16));
-        TRY(check_slot(a, r + 24));
-        if (fxa_u8(r, 35) > FX_ASSET_ALPHA_BLEND ||
-            (fxa_u8(r, 37) & ~(uint32_t)(FX_ASSET_MATERIAL_DOUBLE_SIDED | FX_ASSET_MATERIAL_UNLIT)))
+        TRY(check_name(a, r, FXA_MATL_NAME));
+        TRY(check_slot(a, r + FXA_MATL_BASE_TEXTURE));
+        TRY(check_slot(a, r + FXA_MATL_EMISSIVE_TEXTURE));
+        TRY(check_slot(a, r + FXA_MATL_NORMAL_TEXTURE));
+        if (fxa_u8(r, FXA_MATL_ALPHA_MODE) > FX_ASSET_ALPHA_BLEND ||
+            (fxa_u8(r, FXA_MATL_FLAGS) &
+             ~(uint32_t)(FX_ASSET_MATERIAL_DOUBLE_SIDED | FX_ASSET_MATERIAL_UNLIT)))
             return FX_ASSET_ERR_VALUE;
-        if (!ref_ok(a, FX_ASSET_COLORMAPS, fxa_u16(r, 40)) ||
-            !ref_ok(a, FX_ASSET_BLEND_TABLES, fxa_u16(r, 42)))
+        if (!ref_ok(a, FX_ASSET_COLORMAPS, fxa_u16(r, FXA_MATL_COLORMAP)) ||
+            !ref_ok(a, FX_ASSET_BLEND_TABLES, fxa_u16(r, FXA_MATL_BLEND_TABLE)))
             return FX_ASSET_ERR_REF;
     }
     return FX_ASSET_OK;
@@ -258,12 +263,13 @@ static fx_asset_status check_morph_targets(const fx_asset *a)
     uint32_t i, k;
     for (i = 0; i < count_of(a, FX_ASSET_MORPH_TARGETS); i++) {
         const uint8_t *r = fxa_record(a, FX_ASSET_MORPH_TARGETS, i);
-        TRY(check_name(a, r, 0));
-        for (k = 8; k <= 12; k += 4)
-            if (fxa_u32(r, k) != NONE32)
-                TRY(blob_array(a, FX_ASSET_VERTEX_DATA, fxa_u32(r, k), 0u));
-        for (k = 0; k < 3; k++)
-            if (!scale_ok(fxa_i32(r, 16u + 4u * k)))
+        TRY(check_name(a, r, FXA_MRPH_NAME));
+        if (fxa_u32(r, FXA_MRPH_POSITIONS) != NONE32)
+            TRY(blob_array(a, FX_ASSET_VERTEX_DATA, fxa_u32(r, FXA_MRPH_POSITIONS), 0u));
+        if (fxa_u32(r, FXA_MRPH_NORMALS) != NONE32)
+            TRY(blob_array(a, FX_ASSET_VERTEX_DATA, fxa_u32(r, FXA_MRPH_NORMALS), 0u));
+        for (k = 0; k < FXA_MRPH_DELTA_SCALE_LEN; k++)
+            if (!scale_ok(fxa_i32(r, FXA_MRPH_DELTA_SCALE + 4u * k)))
                 return FX_ASSET_ERR_VALUE;
     }
     return FX_ASSET_OK;
@@ -300,10 +306,10 @@ static fx_asset_status check_streams(const fx_asset *a, const uint8_t *r, uint32
                                      uint32_t vc)
 {
     static const struct { uint16_t bits; uint8_t field, bytes; } streams[] = {
-        {FX_ASSET_ATTR_POSITION, 16, 6}, {FX_ASSET_ATTR_NORMAL, 20, 4},
-        {FX_ASSET_ATTR_NORMAL_OCT, 20, 2}, {FX_ASSET_ATTR_UV0, 24, 4},
-        {FX_ASSET_ATTR_COLOR0, 28, 4}, {FX_ASSET_ATTR_JOINTS0, 32, 4},
-        {FX_ASSET_ATTR_WEIGHTS0, 36, 4},
+        {FX_ASSET_ATTR_POSITION, FXA_PRIM_POSITIONS, 6}, {FX_ASSET_ATTR_NORMAL, FXA_PRIM_NORMALS, 4},
+        {FX_ASSET_ATTR_NORMAL_OCT, FXA_PRIM_NORMALS, 2}, {FX_ASSET_ATTR_UV0, FXA_PRIM_UV0, 4},
+        {FX_ASSET_ATTR_COLOR0, FXA_PRIM_COLORS0, 4}, {FX_ASSET_ATTR_JOINTS0, FXA_PRIM_JOINTS0, 4},
+        {FX_ASSET_ATTR_WEIGHTS0, FXA_PRIM_WEIGHTS0, 4},
     };
     uint32_t s, normal_bits = FX_ASSET_ATTR_NORMAL | FX_ASSET_ATTR_NORMAL_OCT;
     for (s = 0; s < sizeof streams / sizeof streams[0]; s++) {
@@ -350,31 +356,33 @@ static fx_asset_status check_weights(const uint8_t *w, uint32_t vc)
 /* The morph targets of one primitive hold deltas for all its vertices. */
 static fx_asset_status check_prim_targets(const fx_asset *a, const uint8_t *r, uint32_t vc)
 {
-    uint32_t first = fxa_u16(r, 44), n = fxa_u16(r, 46), t;
+    uint32_t first = fxa_u16(r, FXA_PRIM_FIRST_TARGET), n = fxa_u16(r, FXA_PRIM_TARGET_COUNT), t;
     if (n == 0)
         return FX_ASSET_OK;
     if (first + n > count_of(a, FX_ASSET_MORPH_TARGETS))
         return FX_ASSET_ERR_REF;
     for (t = first; t < first + n; t++) {
         const uint8_t *m = fxa_record(a, FX_ASSET_MORPH_TARGETS, t);
-        if (fxa_u32(m, 8) != NONE32)
-            TRY(blob_array(a, FX_ASSET_VERTEX_DATA, fxa_u32(m, 8), (uint64_t)vc * 6u));
-        if (fxa_u32(m, 12) != NONE32)
-            TRY(blob_array(a, FX_ASSET_VERTEX_DATA, fxa_u32(m, 12), (uint64_t)vc * 4u));
+        uint32_t pos = fxa_u32(m, FXA_MRPH_POSITIONS), nrm = fxa_u32(m, FXA_MRPH_NORMALS);
+        if (pos != NONE32)
+            TRY(blob_array(a, FX_ASSET_VERTEX_DATA, pos, (uint64_t)vc * 6u));
+        if (nrm != NONE32)
+            TRY(blob_array(a, FX_ASSET_VERTEX_DATA, nrm, (uint64_t)vc * 4u));
     }
     return FX_ASSET_OK;
 }
 
 static fx_asset_status check_primitive(const fx_asset *a, const uint8_t *r)
 {
-    uint32_t mode = fxa_u8(r, 0), isz = fxa_u8(r, 1), attr = fxa_u16(r, 2);
-    uint32_t vc = fxa_u32(r, 8), ic = fxa_u32(r, 12), ioff = fxa_u32(r, 40);
+    uint32_t mode = fxa_u8(r, FXA_PRIM_MODE), isz = fxa_u8(r, FXA_PRIM_INDEX_SIZE);
+    uint32_t attr = fxa_u16(r, FXA_PRIM_ATTRIBUTES), vc = fxa_u32(r, FXA_PRIM_VERTEX_COUNT);
+    uint32_t ic = fxa_u32(r, FXA_PRIM_INDEX_COUNT), ioff = fxa_u32(r, FXA_PRIM_INDICES);
     const uint8_t *vtx = a->section[FX_ASSET_VERTEX_DATA].data;
 
     if (mode > FX_ASSET_MODE_TRIANGLE_FAN || (isz != 0 && isz != 2u && isz != 4u) ||
         !attributes_ok(attr) || vc < 1u || vc > FX_ASSET_MAX_VERTICES)
         return FX_ASSET_ERR_PRIMITIVE;
-    if (!ref_ok(a, FX_ASSET_MATERIALS, fxa_u16(r, 4)))
+    if (!ref_ok(a, FX_ASSET_MATERIALS, fxa_u16(r, FXA_PRIM_MATERIAL)))
         return FX_ASSET_ERR_REF;
     TRY(check_streams(a, r, attr, vc));
     if (isz == 0 ? (ic != 0 || ioff != NONE32) : (ic == 0 || ioff == NONE32))
@@ -386,7 +394,7 @@ static fx_asset_status check_primitive(const fx_asset *a, const uint8_t *r)
         TRY(check_index_values(vtx + ioff, isz, ic, vc));
     }
     if (attr & FX_ASSET_ATTR_WEIGHTS0)
-        TRY(check_weights(vtx + fxa_u32(r, 36), vc));
+        TRY(check_weights(vtx + fxa_u32(r, FXA_PRIM_WEIGHTS0), vc));
     return check_prim_targets(a, r, vc);
 }
 
@@ -403,19 +411,19 @@ static fx_asset_status check_meshes(const fx_asset *a)
     uint32_t i, k;
     for (i = 0; i < count_of(a, FX_ASSET_MESHES); i++) {
         const uint8_t *r = fxa_record(a, FX_ASSET_MESHES, i);
-        uint32_t first = fxa_u16(r, 4), n = fxa_u16(r, 6);
-        TRY(check_name(a, r, 0));
+        uint32_t first = fxa_u16(r, FXA_MESH_FIRST_PRIM), n = fxa_u16(r, FXA_MESH_PRIM_COUNT);
+        TRY(check_name(a, r, FXA_MESH_NAME));
         if (n == 0 || first + n > count_of(a, FX_ASSET_PRIMITIVES))
             return FX_ASSET_ERR_REF;
-        for (k = 0; k < 3; k++) {
-            int32_t scale = fxa_i32(r, 20u + 4u * k);
-            if (!scale_ok(scale) || !decode_fits(fxa_i32(r, 8u + 4u * k), scale) ||
-                fxa_i32(r, 48u + 4u * k) > fxa_i32(r, 60u + 4u * k))
+        for (k = 0; k < FXA_MESH_POS_SCALE_LEN; k++) {
+            int32_t scale = fxa_i32(r, FXA_MESH_POS_SCALE + 4u * k);
+            if (!scale_ok(scale) || !decode_fits(fxa_i32(r, FXA_MESH_POS_OFFSET + 4u * k), scale) ||
+                fxa_i32(r, FXA_MESH_BOUNDS_MIN + 4u * k) > fxa_i32(r, FXA_MESH_BOUNDS_MAX + 4u * k))
                 return FX_ASSET_ERR_VALUE;
         }
-        for (k = 0; k < 2; k++) {
-            int32_t scale = fxa_i32(r, 40u + 4u * k);
-            if (!scale_ok(scale) || !decode_fits(fxa_i32(r, 32u + 4u * k), scale))
+        for (k = 0; k < FXA_MESH_UV_SCALE_LEN; k++) {
+            int32_t scale = fxa_i32(r, FXA_MESH_UV_SCALE + 4u * k);
+            if (!scale_ok(scale) || !decode_fits(fxa_i32(r, FXA_MESH_UV_OFFSET + 4u * k), scale))
                 return FX_ASSET_ERR_VALUE;
         }
     }
@@ -427,12 +435,14 @@ static fx_asset_status check_cameras(const fx_asset *a)
     uint32_t i;
     for (i = 0; i < count_of(a, FX_ASSET_CAMERAS); i++) {
         const uint8_t *r = fxa_record(a, FX_ASSET_CAMERAS, i);
-        int32_t p = fxa_i32(r, 8), q = fxa_i32(r, 12), zn = fxa_i32(r, 16), zf = fxa_i32(r, 20);
+        int32_t p = fxa_i32(r, FXA_CAMR_YFOV), q = fxa_i32(r, FXA_CAMR_ASPECT);
+        int32_t zn = fxa_i32(r, FXA_CAMR_ZNEAR), zf = fxa_i32(r, FXA_CAMR_ZFAR);
+        uint32_t type = fxa_u8(r, FXA_CAMR_TYPE);
         int ok;
-        TRY(check_name(a, r, 0));
-        if (fxa_u8(r, 4) == FX_ASSET_CAMERA_PERSPECTIVE)
+        TRY(check_name(a, r, FXA_CAMR_NAME));
+        if (type == FX_ASSET_CAMERA_PERSPECTIVE)
             ok = p > 0 && q >= 0 && zn > 0 && (zf == 0 || zf > zn);
-        else if (fxa_u8(r, 4) == FX_ASSET_CAMERA_ORTHOGRAPHIC)
+        else if (type == FX_ASSET_CAMERA_ORTHOGRAPHIC)
             ok = p != 0 && q != 0 && zn >= 0 && zf > zn;
         else
             ok = 0;
@@ -447,12 +457,13 @@ static fx_asset_status check_skins(const fx_asset *a)
     uint32_t i, j, nodes = count_of(a, FX_ASSET_NODES);
     for (i = 0; i < count_of(a, FX_ASSET_SKINS); i++) {
         const uint8_t *r = fxa_record(a, FX_ASSET_SKINS, i);
-        uint32_t jc = fxa_u16(r, 4), joff = fxa_u32(r, 8), ibm = fxa_u32(r, 12);
+        uint32_t jc = fxa_u16(r, FXA_SKIN_JOINT_COUNT), joff = fxa_u32(r, FXA_SKIN_JOINTS);
+        uint32_t ibm = fxa_u32(r, FXA_SKIN_INVERSE_BIND);
         const uint8_t *joints;
-        TRY(check_name(a, r, 0));
+        TRY(check_name(a, r, FXA_SKIN_NAME));
         if (jc < 1u || jc > FX_ASSET_MAX_JOINTS)
             return FX_ASSET_ERR_JOINT;
-        if (!ref_ok(a, FX_ASSET_NODES, fxa_u16(r, 6)))
+        if (!ref_ok(a, FX_ASSET_NODES, fxa_u16(r, FXA_SKIN_SKELETON)))
             return FX_ASSET_ERR_REF;
         TRY(blob_array(a, FX_ASSET_ANIM_DATA, joff, 2u * jc));
         joints = a->section[FX_ASSET_ANIM_DATA].data + joff;
@@ -469,15 +480,15 @@ static fx_asset_status check_skins(const fx_asset *a)
 static fx_asset_status check_skinned_mesh(const fx_asset *a, uint32_t mesh, uint32_t skin)
 {
     const uint8_t *m = fxa_record(a, FX_ASSET_MESHES, mesh);
-    uint32_t jc = fxa_u16(fxa_record(a, FX_ASSET_SKINS, skin), 4);
-    uint32_t p, first = fxa_u16(m, 4), n = fxa_u16(m, 6);
+    uint32_t jc = fxa_u16(fxa_record(a, FX_ASSET_SKINS, skin), FXA_SKIN_JOINT_COUNT);
+    uint32_t p, first = fxa_u16(m, FXA_MESH_FIRST_PRIM), n = fxa_u16(m, FXA_MESH_PRIM_COUNT);
     for (p = first; p < first + n; p++) {
         const uint8_t *r = fxa_record(a, FX_ASSET_PRIMITIVES, p);
-        uint32_t k, vc4 = 4u * fxa_u32(r, 8);
+        uint32_t k, vc4 = 4u * fxa_u32(r, FXA_PRIM_VERTEX_COUNT);
         const uint8_t *j;
-        if (!(fxa_u16(r, 2) & FX_ASSET_ATTR_JOINTS0))
+        if (!(fxa_u16(r, FXA_PRIM_ATTRIBUTES) & FX_ASSET_ATTR_JOINTS0))
             continue;
-        j = a->section[FX_ASSET_VERTEX_DATA].data + fxa_u32(r, 32);
+        j = a->section[FX_ASSET_VERTEX_DATA].data + fxa_u32(r, FXA_PRIM_JOINTS0);
         for (k = 0; k < vc4; k++)
             if (j[k] >= jc)
                 return FX_ASSET_ERR_JOINT;
@@ -490,12 +501,13 @@ static fx_asset_status check_nodes(const fx_asset *a)
     uint32_t i;
     for (i = 0; i < count_of(a, FX_ASSET_NODES); i++) {
         const uint8_t *r = fxa_record(a, FX_ASSET_NODES, i);
-        uint32_t parent = fxa_u16(r, 4), mesh = fxa_u16(r, 6), skin = fxa_u16(r, 8);
-        TRY(check_name(a, r, 0));
+        uint32_t parent = fxa_u16(r, FXA_NODE_PARENT), mesh = fxa_u16(r, FXA_NODE_MESH);
+        uint32_t skin = fxa_u16(r, FXA_NODE_SKIN);
+        TRY(check_name(a, r, FXA_NODE_NAME));
         if (parent != NONE16 && parent >= i)
             return FX_ASSET_ERR_NODE;
         if (!ref_ok(a, FX_ASSET_MESHES, mesh) || !ref_ok(a, FX_ASSET_SKINS, skin) ||
-            !ref_ok(a, FX_ASSET_CAMERAS, fxa_u16(r, 10)) || (skin != NONE16 && mesh == NONE16))
+            !ref_ok(a, FX_ASSET_CAMERAS, fxa_u16(r, FXA_NODE_CAMERA)) || (skin != NONE16 && mesh == NONE16))
             return FX_ASSET_ERR_REF;
         if (skin != NONE16)
             TRY(check_skinned_mesh(a, mesh, skin));
@@ -509,14 +521,15 @@ static fx_asset_status check_samplers(const fx_asset *a)
     const uint8_t *anm = a->section[FX_ASSET_ANIM_DATA].data;
     for (i = 0; i < count_of(a, FX_ASSET_SAMPLERS); i++) {
         const uint8_t *r = fxa_record(a, FX_ASSET_SAMPLERS, i);
-        uint32_t interp = fxa_u8(r, 0), comp = fxa_u8(r, 1), keys = fxa_u32(r, 4);
-        uint32_t toff = fxa_u32(r, 8), per_key = comp * (interp == FX_ASSET_INTERP_CUBICSPLINE ? 3u : 1u);
+        uint32_t interp = fxa_u8(r, FXA_SAMP_INTERPOLATION), comp = fxa_u8(r, FXA_SAMP_COMPONENTS);
+        uint32_t keys = fxa_u32(r, FXA_SAMP_KEY_COUNT), toff = fxa_u32(r, FXA_SAMP_TIMES);
+        uint32_t per_key = comp * (interp == FX_ASSET_INTERP_CUBICSPLINE ? 3u : 1u);
         int32_t prev = 0;
         if (interp > FX_ASSET_INTERP_CUBICSPLINE || comp < 1u || keys < 1u ||
             (interp == FX_ASSET_INTERP_CUBICSPLINE && keys < 2u))
             return FX_ASSET_ERR_ANIMATION;
         TRY(blob_array(a, FX_ASSET_ANIM_DATA, toff, 4ull * keys));
-        TRY(blob_array(a, FX_ASSET_ANIM_DATA, fxa_u32(r, 12), 4ull * keys * per_key));
+        TRY(blob_array(a, FX_ASSET_ANIM_DATA, fxa_u32(r, FXA_SAMP_VALUES), 4ull * keys * per_key));
         for (k = 0; k < keys; k++) {
             int32_t t = fxa_i32(anm, toff + 4u * k);
             if (t < prev)
@@ -530,27 +543,30 @@ static fx_asset_status check_samplers(const fx_asset *a)
 /* The values per key a channel's path needs on its node; 0 if the node cannot take it. */
 static uint32_t path_components(const fx_asset *a, uint32_t node, uint32_t path)
 {
-    uint32_t mesh;
+    uint32_t mesh, prim;
     if (path == FX_ASSET_PATH_ROTATION)
         return 4u;
     if (path != FX_ASSET_PATH_WEIGHTS)
         return 3u;
-    mesh = fxa_u16(fxa_record(a, FX_ASSET_NODES, node), 6);
+    mesh = fxa_u16(fxa_record(a, FX_ASSET_NODES, node), FXA_NODE_MESH);
     if (mesh == NONE16)
         return 0;
-    return fxa_u16(fxa_record(a, FX_ASSET_PRIMITIVES, fxa_u16(fxa_record(a, FX_ASSET_MESHES, mesh), 4)), 46);
+    prim = fxa_u16(fxa_record(a, FX_ASSET_MESHES, mesh), FXA_MESH_FIRST_PRIM);
+    return fxa_u16(fxa_record(a, FX_ASSET_PRIMITIVES, prim), FXA_PRIM_TARGET_COUNT);
 }
 
 static fx_asset_status check_channel(const fx_asset *a, const uint8_t *c, uint32_t first_sampler,
                                      uint32_t samplers)
 {
-    uint32_t node = fxa_u16(c, 0), path = fxa_u8(c, 2), s = fxa_u16(c, 4), need;
+    uint32_t node = fxa_u16(c, FXA_CHAN_NODE), path = fxa_u8(c, FXA_CHAN_PATH);
+    uint32_t s = fxa_u16(c, FXA_CHAN_SAMPLER), need;
     if (node >= count_of(a, FX_ASSET_NODES) || s >= samplers)
         return FX_ASSET_ERR_REF;
     if (path > FX_ASSET_PATH_WEIGHTS)
         return FX_ASSET_ERR_ANIMATION;
     need = path_components(a, node, path);
-    if (need == 0 || fxa_u8(fxa_record(a, FX_ASSET_SAMPLERS, first_sampler + s), 1) != need)
+    if (need == 0 ||
+        fxa_u8(fxa_record(a, FX_ASSET_SAMPLERS, first_sampler + s), FXA_SAMP_COMPONENTS) != need)
         return FX_ASSET_ERR_ANIMATION;
     return FX_ASSET_OK;
 }
@@ -561,19 +577,21 @@ static fx_asset_status check_animations(const fx_asset *a)
     const uint8_t *anm = a->section[FX_ASSET_ANIM_DATA].data;
     for (i = 0; i < count_of(a, FX_ASSET_ANIMATIONS); i++) {
         const uint8_t *r = fxa_record(a, FX_ASSET_ANIMATIONS, i);
-        uint32_t fc = fxa_u16(r, 4), nc = fxa_u16(r, 6), fs = fxa_u16(r, 8), ns = fxa_u16(r, 10);
+        uint32_t fc = fxa_u16(r, FXA_ANIM_FIRST_CHANNEL), nc = fxa_u16(r, FXA_ANIM_CHANNEL_COUNT);
+        uint32_t fs = fxa_u16(r, FXA_ANIM_FIRST_SAMPLER), ns = fxa_u16(r, FXA_ANIM_SAMPLER_COUNT);
         int32_t duration = 0;
-        TRY(check_name(a, r, 0));
+        TRY(check_name(a, r, FXA_ANIM_NAME));
         if (fc + nc > count_of(a, FX_ASSET_CHANNELS) || fs + ns > count_of(a, FX_ASSET_SAMPLERS))
             return FX_ASSET_ERR_REF;
         for (k = 0; k < nc; k++)
             TRY(check_channel(a, fxa_record(a, FX_ASSET_CHANNELS, fc + k), fs, ns));
         for (k = fs; k < fs + ns; k++) {
             const uint8_t *s = fxa_record(a, FX_ASSET_SAMPLERS, k);
-            int32_t last = fxa_i32(anm, fxa_u32(s, 8) + 4u * (fxa_u32(s, 4) - 1u));
+            uint32_t keys = fxa_u32(s, FXA_SAMP_KEY_COUNT);
+            int32_t last = fxa_i32(anm, fxa_u32(s, FXA_SAMP_TIMES) + 4u * (keys - 1u));
             duration = last > duration ? last : duration;
         }
-        if (fxa_i32(r, 12) != duration)
+        if (fxa_i32(r, FXA_ANIM_DURATION) != duration)
             return FX_ASSET_ERR_ANIMATION;
     }
     return FX_ASSET_OK;

@@ -1,6 +1,7 @@
 /*
  * fx_asset_internal.h — what the asset loader's files share: little-endian field reads,
- * the record sizes of version 1.0, and record access. Not public.
+ * the known kinds, and record access. Not public. The offsets of every field are in the
+ * generated fx_asset_layout.h.
  */
 #ifndef FIXEL_FX_ASSET_INTERNAL_H
 #define FIXEL_FX_ASSET_INTERNAL_H
@@ -26,10 +27,10 @@ static inline int32_t fxa_i32(const uint8_t *p, uint32_t off)
     return (u & 0x80000000u) ? -(int32_t)(~u) - 1 : (int32_t)u;
 }
 
-/* The fourcc and the 1.0 record size of each known section (blobs: 1). */
+/* The fourcc and the smallest record size (that of 1.0) of each known section (blobs: 1). */
 typedef struct fxa_kind_info {
     char fourcc[4];
-    uint16_t record_size;
+    uint16_t min_record_size;
 } fxa_kind_info;
 extern const fxa_kind_info fx__asset_kinds[FX_ASSET_KIND_COUNT];
 

@@ -7,6 +7,7 @@
 
 #include "fixel/fx_pipeline.h"
 #include "fx_asset_internal.h"
+#include "fx_asset_layout.h"
 
 /* Record i of kind, or NULL (and the view zeroed by the caller's macro) when out of range. */
 static const uint8_t *record_or_null(const fx_asset *a, fx_asset_kind kind, uint32_t i)
@@ -46,19 +47,19 @@ fx_asset_status fx_asset_mesh(const fx_asset *a, uint32_t i, fx_asset_mesh_view 
 {
     uint32_t k;
     VIEW_BEGIN(FX_ASSET_MESHES);
-    view->name = fx_asset_name(a, fxa_u32(r, 0));
-    view->first_primitive = fxa_u16(r, 4);
-    view->primitive_count = fxa_u16(r, 6);
-    for (k = 0; k < 3; k++) {
-        view->pos_offset[k] = fxa_i32(r, 8u + 4u * k);
-        view->pos_scale[k] = fxa_i32(r, 20u + 4u * k);
+    view->name = fx_asset_name(a, fxa_u32(r, FXA_MESH_NAME));
+    view->first_primitive = fxa_u16(r, FXA_MESH_FIRST_PRIM);
+    view->primitive_count = fxa_u16(r, FXA_MESH_PRIM_COUNT);
+    for (k = 0; k < FXA_MESH_POS_SCALE_LEN; k++) {
+        view->pos_offset[k] = fxa_i32(r, FXA_MESH_POS_OFFSET + 4u * k);
+        view->pos_scale[k] = fxa_i32(r, FXA_MESH_POS_SCALE + 4u * k);
     }
-    for (k = 0; k < 2; k++) {
-        view->uv_offset[k] = fxa_i32(r, 32u + 4u * k);
-        view->uv_scale[k] = fxa_i32(r, 40u + 4u * k);
+    for (k = 0; k < FXA_MESH_UV_SCALE_LEN; k++) {
+        view->uv_offset[k] = fxa_i32(r, FXA_MESH_UV_OFFSET + 4u * k);
+        view->uv_scale[k] = fxa_i32(r, FXA_MESH_UV_SCALE + 4u * k);
     }
-    view->bounds_min = vec3_at(r, 48);
-    view->bounds_max = vec3_at(r, 60);
+    view->bounds_min = vec3_at(r, FXA_MESH_BOUNDS_MIN);
+    view->bounds_max = vec3_at(r, FXA_MESH_BOUNDS_MAX);
     return FX_ASSET_OK;
 }
 
@@ -66,25 +67,25 @@ fx_asset_status fx_asset_primitive(const fx_asset *a, uint32_t i, fx_asset_primi
 {
     uint32_t ioff;
     VIEW_BEGIN(FX_ASSET_PRIMITIVES);
-    view->mode = (uint8_t)fxa_u8(r, 0);
-    view->index_size = (uint8_t)fxa_u8(r, 1);
-    view->attributes = (uint16_t)fxa_u16(r, 2);
-    view->material = (uint16_t)fxa_u16(r, 4);
-    view->vertex_count = fxa_u32(r, 8);
-    view->index_count = fxa_u32(r, 12);
-    view->positions = (const int16_t *)vtx(a, fxa_u32(r, 16));
-    view->normals = (const int8_t *)vtx(a, fxa_u32(r, 20));
-    view->uv0 = (const int16_t *)vtx(a, fxa_u32(r, 24));
-    view->colors0 = (const uint8_t *)vtx(a, fxa_u32(r, 28));
-    view->joints0 = (const uint8_t *)vtx(a, fxa_u32(r, 32));
-    view->weights0 = (const uint8_t *)vtx(a, fxa_u32(r, 36));
-    ioff = fxa_u32(r, 40);
+    view->mode = (uint8_t)fxa_u8(r, FXA_PRIM_MODE);
+    view->index_size = (uint8_t)fxa_u8(r, FXA_PRIM_INDEX_SIZE);
+    view->attributes = (uint16_t)fxa_u16(r, FXA_PRIM_ATTRIBUTES);
+    view->material = (uint16_t)fxa_u16(r, FXA_PRIM_MATERIAL);
+    view->vertex_count = fxa_u32(r, FXA_PRIM_VERTEX_COUNT);
+    view->index_count = fxa_u32(r, FXA_PRIM_INDEX_COUNT);
+    view->positions = (const int16_t *)vtx(a, fxa_u32(r, FXA_PRIM_POSITIONS));
+    view->normals = (const int8_t *)vtx(a, fxa_u32(r, FXA_PRIM_NORMALS));
+    view->uv0 = (const int16_t *)vtx(a, fxa_u32(r, FXA_PRIM_UV0));
+    view->colors0 = (const uint8_t *)vtx(a, fxa_u32(r, FXA_PRIM_COLORS0));
+    view->joints0 = (const uint8_t *)vtx(a, fxa_u32(r, FXA_PRIM_JOINTS0));
+    view->weights0 = (const uint8_t *)vtx(a, fxa_u32(r, FXA_PRIM_WEIGHTS0));
+    ioff = fxa_u32(r, FXA_PRIM_INDICES);
     if (view->index_size == 2u)
         view->indices16 = (const uint16_t *)vtx(a, ioff);
     else if (view->index_size == 4u)
         view->indices32 = (const uint32_t *)vtx(a, ioff);
-    view->first_target = fxa_u16(r, 44);
-    view->target_count = fxa_u16(r, 46);
+    view->first_target = fxa_u16(r, FXA_PRIM_FIRST_TARGET);
+    view->target_count = fxa_u16(r, FXA_PRIM_TARGET_COUNT);
     return FX_ASSET_OK;
 }
 
@@ -92,43 +93,43 @@ fx_asset_status fx_asset_morph_target(const fx_asset *a, uint32_t i, fx_asset_mo
 {
     uint32_t k;
     VIEW_BEGIN(FX_ASSET_MORPH_TARGETS);
-    view->name = fx_asset_name(a, fxa_u32(r, 0));
-    view->default_weight = fxa_i32(r, 4);
-    view->positions = (const int16_t *)vtx(a, fxa_u32(r, 8));
-    view->normals = (const int8_t *)vtx(a, fxa_u32(r, 12));
-    for (k = 0; k < 3; k++)
-        view->delta_scale[k] = fxa_i32(r, 16u + 4u * k);
+    view->name = fx_asset_name(a, fxa_u32(r, FXA_MRPH_NAME));
+    view->default_weight = fxa_i32(r, FXA_MRPH_DEFAULT_WEIGHT);
+    view->positions = (const int16_t *)vtx(a, fxa_u32(r, FXA_MRPH_POSITIONS));
+    view->normals = (const int8_t *)vtx(a, fxa_u32(r, FXA_MRPH_NORMALS));
+    for (k = 0; k < FXA_MRPH_DELTA_SCALE_LEN; k++)
+        view->delta_scale[k] = fxa_i32(r, FXA_MRPH_DELTA_SCALE + 4u * k);
     return FX_ASSET_OK;
 }
 
 static fx_asset_texture_slot slot_at(const uint8_t *s)
 {
     fx_asset_texture_slot t;
-    t.texture = (uint16_t)fxa_u16(s, 0);
-    t.texcoord = (uint8_t)fxa_u8(s, 2);
-    t.wrap_s = (uint8_t)(fxa_u8(s, 3) & 3u);
-    t.wrap_t = (uint8_t)((fxa_u8(s, 3) >> 2) & 3u);
-    t.mag_filter = (uint8_t)fxa_u8(s, 4);
-    t.min_filter = (uint8_t)fxa_u8(s, 5);
+    t.texture = (uint16_t)fxa_u16(s, FXA_SLOT_TEXTURE);
+    t.texcoord = (uint8_t)fxa_u8(s, FXA_SLOT_TEXCOORD);
+    t.wrap_s = (uint8_t)(fxa_u8(s, FXA_SLOT_WRAP) & 3u);
+    t.wrap_t = (uint8_t)((fxa_u8(s, FXA_SLOT_WRAP) >> 2) & 3u);
+    t.mag_filter = (uint8_t)fxa_u8(s, FXA_SLOT_MAG_FILTER);
+    t.min_filter = (uint8_t)fxa_u8(s, FXA_SLOT_MIN_FILTER);
     return t;
 }
 
 fx_asset_status fx_asset_material(const fx_asset *a, uint32_t i, fx_asset_material_view *view)
 {
     VIEW_BEGIN(FX_ASSET_MATERIALS);
-    view->name = fx_asset_name(a, fxa_u32(r, 0));
-    memcpy(view->base_color, r + 4, 4);
-    view->base = slot_at(r + 8);
-    view->emissive_texture = slot_at(r + 16);
-    view->normal_texture = slot_at(r + 24);
-    memcpy(view->emissive, r + 32, 3);
-    view->alpha_mode = r[35];
-    view->alpha_cutoff = r[36];
-    view->flags = r[37];
-    view->metallic = r[38];
-    view->roughness = r[39];
-    view->colormap = (uint16_t)fxa_u16(r, 40);
-    view->blend_table = (uint16_t)fxa_u16(r, 42);
+    view->name = fx_asset_name(a, fxa_u32(r, FXA_MATL_NAME));
+    memcpy(view->base_color, r + FXA_MATL_BASE_COLOR, FXA_MATL_BASE_COLOR_LEN);
+    view->base = slot_at(r + FXA_MATL_BASE_TEXTURE);
+    view->emissive_texture = slot_at(r + FXA_MATL_EMISSIVE_TEXTURE);
+    view->normal_texture = slot_at(r + FXA_MATL_NORMAL_TEXTURE);
+    memcpy(view->emissive, r + FXA_MATL_EMISSIVE, FXA_MATL_EMISSIVE_LEN);
+    view->alpha_mode = r[FXA_MATL_ALPHA_MODE];
+    view->alpha_cutoff = r[FXA_MATL_ALPHA_CUTOFF];
+    view->flags = r[FXA_MATL_FLAGS];
+    view->metallic = r[FXA_MATL_METALLIC];
+    view->roughness = r[FXA_MATL_ROUGHNESS];
+    view->colormap = (uint16_t)fxa_u16(r, FXA_MATL_COLORMAP);
+    view->blend_table = (uint16_t)fxa_u16(r, FXA_MATL_BLEND_TABLE);
     return FX_ASSET_OK;
 }
 
@@ -136,88 +137,88 @@ fx_asset_status fx_asset_texture(const fx_asset *a, uint32_t i, fx_asset_texture
 {
     uint32_t l;
     VIEW_BEGIN(FX_ASSET_TEXTURES);
-    view->name = fx_asset_name(a, fxa_u32(r, 0));
-    view->format = r[4];
-    view->log2_width = r[5];
-    view->log2_height = r[6];
-    view->level_count = r[7];
-    view->width = 1u << r[5];
-    view->height = 1u << r[6];
-    view->palette = (uint16_t)fxa_u16(r, 8);
+    view->name = fx_asset_name(a, fxa_u32(r, FXA_TEXR_NAME));
+    view->format = r[FXA_TEXR_FORMAT];
+    view->log2_width = r[FXA_TEXR_LOG2_WIDTH];
+    view->log2_height = r[FXA_TEXR_LOG2_HEIGHT];
+    view->level_count = r[FXA_TEXR_LEVEL_COUNT];
+    view->width = 1u << view->log2_width;
+    view->height = 1u << view->log2_height;
+    view->palette = (uint16_t)fxa_u16(r, FXA_TEXR_PALETTE);
     for (l = 0; l < view->level_count; l++)
-        view->levels[l] = fxa_blob_ptr(a, FX_ASSET_IMAGE_DATA, fxa_u32(r, 12u + 4u * l));
+        view->levels[l] = fxa_blob_ptr(a, FX_ASSET_IMAGE_DATA, fxa_u32(r, FXA_TEXR_LEVELS + 4u * l));
     return FX_ASSET_OK;
 }
 
 fx_asset_status fx_asset_palette(const fx_asset *a, uint32_t i, fx_asset_palette_view *view)
 {
     VIEW_BEGIN(FX_ASSET_PALETTES);
-    view->name = fx_asset_name(a, fxa_u32(r, 0));
-    view->count = fxa_u16(r, 4);
-    view->rgb = fxa_blob_ptr(a, FX_ASSET_IMAGE_DATA, fxa_u32(r, 8));
+    view->name = fx_asset_name(a, fxa_u32(r, FXA_PALT_NAME));
+    view->count = fxa_u16(r, FXA_PALT_COUNT);
+    view->rgb = fxa_blob_ptr(a, FX_ASSET_IMAGE_DATA, fxa_u32(r, FXA_PALT_ENTRIES));
     return FX_ASSET_OK;
 }
 
 fx_asset_status fx_asset_colormap(const fx_asset *a, uint32_t i, fx_asset_colormap_view *view)
 {
     VIEW_BEGIN(FX_ASSET_COLORMAPS);
-    view->name = fx_asset_name(a, fxa_u32(r, 0));
-    view->palette = (uint16_t)fxa_u16(r, 4);
-    view->rows = (uint16_t)fxa_u16(r, 6);
-    view->data = fxa_blob_ptr(a, FX_ASSET_IMAGE_DATA, fxa_u32(r, 8));
-    view->kind = r[12];
-    memcpy(view->fog_rgb, r + 13, 3);
+    view->name = fx_asset_name(a, fxa_u32(r, FXA_CMAP_NAME));
+    view->palette = (uint16_t)fxa_u16(r, FXA_CMAP_PALETTE);
+    view->rows = (uint16_t)fxa_u16(r, FXA_CMAP_ROWS);
+    view->data = fxa_blob_ptr(a, FX_ASSET_IMAGE_DATA, fxa_u32(r, FXA_CMAP_DATA));
+    view->kind = r[FXA_CMAP_KIND];
+    memcpy(view->fog_rgb, r + FXA_CMAP_FOG_RGB, FXA_CMAP_FOG_RGB_LEN);
     return FX_ASSET_OK;
 }
 
 fx_asset_status fx_asset_blend_table(const fx_asset *a, uint32_t i, fx_asset_blend_view *view)
 {
     VIEW_BEGIN(FX_ASSET_BLEND_TABLES);
-    view->palette = (uint16_t)fxa_u16(r, 0);
-    view->kind = r[2];
-    view->alpha = r[3];
-    view->data = fxa_blob_ptr(a, FX_ASSET_IMAGE_DATA, fxa_u32(r, 4));
-    view->name = fx_asset_name(a, fxa_u32(r, 8));
+    view->palette = (uint16_t)fxa_u16(r, FXA_BLND_PALETTE);
+    view->kind = r[FXA_BLND_KIND];
+    view->alpha = r[FXA_BLND_ALPHA];
+    view->data = fxa_blob_ptr(a, FX_ASSET_IMAGE_DATA, fxa_u32(r, FXA_BLND_DATA));
+    view->name = fx_asset_name(a, fxa_u32(r, FXA_BLND_NAME));
     return FX_ASSET_OK;
 }
 
 fx_asset_status fx_asset_node(const fx_asset *a, uint32_t i, fx_asset_node_view *view)
 {
     VIEW_BEGIN(FX_ASSET_NODES);
-    view->name = fx_asset_name(a, fxa_u32(r, 0));
-    view->parent = (uint16_t)fxa_u16(r, 4);
-    view->mesh = (uint16_t)fxa_u16(r, 6);
-    view->skin = (uint16_t)fxa_u16(r, 8);
-    view->camera = (uint16_t)fxa_u16(r, 10);
-    view->translation = vec3_at(r, 12);
-    view->rotation.x = fxa_i32(r, 24);
-    view->rotation.y = fxa_i32(r, 28);
-    view->rotation.z = fxa_i32(r, 32);
-    view->rotation.w = fxa_i32(r, 36);
-    view->scale = vec3_at(r, 40);
+    view->name = fx_asset_name(a, fxa_u32(r, FXA_NODE_NAME));
+    view->parent = (uint16_t)fxa_u16(r, FXA_NODE_PARENT);
+    view->mesh = (uint16_t)fxa_u16(r, FXA_NODE_MESH);
+    view->skin = (uint16_t)fxa_u16(r, FXA_NODE_SKIN);
+    view->camera = (uint16_t)fxa_u16(r, FXA_NODE_CAMERA);
+    view->translation = vec3_at(r, FXA_NODE_TRANSLATION);
+    view->rotation.x = fxa_i32(r, FXA_NODE_ROTATION);
+    view->rotation.y = fxa_i32(r, FXA_NODE_ROTATION + 4u);
+    view->rotation.z = fxa_i32(r, FXA_NODE_ROTATION + 8u);
+    view->rotation.w = fxa_i32(r, FXA_NODE_ROTATION + 12u);
+    view->scale = vec3_at(r, FXA_NODE_SCALE);
     return FX_ASSET_OK;
 }
 
 fx_asset_status fx_asset_skin(const fx_asset *a, uint32_t i, fx_asset_skin_view *view)
 {
     VIEW_BEGIN(FX_ASSET_SKINS);
-    view->name = fx_asset_name(a, fxa_u32(r, 0));
-    view->joint_count = fxa_u16(r, 4);
-    view->skeleton = (uint16_t)fxa_u16(r, 6);
-    view->joints = (const uint16_t *)anm(a, fxa_u32(r, 8));
-    view->inverse_bind = (const fx32 *)anm(a, fxa_u32(r, 12));
+    view->name = fx_asset_name(a, fxa_u32(r, FXA_SKIN_NAME));
+    view->joint_count = fxa_u16(r, FXA_SKIN_JOINT_COUNT);
+    view->skeleton = (uint16_t)fxa_u16(r, FXA_SKIN_SKELETON);
+    view->joints = (const uint16_t *)anm(a, fxa_u32(r, FXA_SKIN_JOINTS));
+    view->inverse_bind = (const fx32 *)anm(a, fxa_u32(r, FXA_SKIN_INVERSE_BIND));
     return FX_ASSET_OK;
 }
 
 fx_asset_status fx_asset_animation(const fx_asset *a, uint32_t i, fx_asset_animation_view *view)
 {
     VIEW_BEGIN(FX_ASSET_ANIMATIONS);
-    view->name = fx_asset_name(a, fxa_u32(r, 0));
-    view->first_channel = fxa_u16(r, 4);
-    view->channel_count = fxa_u16(r, 6);
-    view->first_sampler = fxa_u16(r, 8);
-    view->sampler_count = fxa_u16(r, 10);
-    view->duration = fxa_i32(r, 12);
+    view->name = fx_asset_name(a, fxa_u32(r, FXA_ANIM_NAME));
+    view->first_channel = fxa_u16(r, FXA_ANIM_FIRST_CHANNEL);
+    view->channel_count = fxa_u16(r, FXA_ANIM_CHANNEL_COUNT);
+    view->first_sampler = fxa_u16(r, FXA_ANIM_FIRST_SAMPLER);
+    view->sampler_count = fxa_u16(r, FXA_ANIM_SAMPLER_COUNT);
+    view->duration = fxa_i32(r, FXA_ANIM_DURATION);
     return FX_ASSET_OK;
 }
 
@@ -234,32 +235,32 @@ fx_asset_status fx_asset_channel(const fx_asset *a, uint32_t anim, uint32_t c,
     if (fx_asset_animation(a, anim, &an) != FX_ASSET_OK || c >= an.channel_count)
         return FX_ASSET_ERR_REF;
     r = fxa_record(a, FX_ASSET_CHANNELS, an.first_channel + c);
-    view->node = (uint16_t)fxa_u16(r, 0);
-    view->path = r[2];
-    view->sampler = an.first_sampler + fxa_u16(r, 4);
+    view->node = (uint16_t)fxa_u16(r, FXA_CHAN_NODE);
+    view->path = r[FXA_CHAN_PATH];
+    view->sampler = an.first_sampler + fxa_u16(r, FXA_CHAN_SAMPLER);
     return FX_ASSET_OK;
 }
 
 fx_asset_status fx_asset_sampler(const fx_asset *a, uint32_t i, fx_asset_sampler_view *view)
 {
     VIEW_BEGIN(FX_ASSET_SAMPLERS);
-    view->interpolation = r[0];
-    view->components = r[1];
-    view->key_count = fxa_u32(r, 4);
-    view->times = (const fx32 *)anm(a, fxa_u32(r, 8));
-    view->values = (const fx32 *)anm(a, fxa_u32(r, 12));
+    view->interpolation = r[FXA_SAMP_INTERPOLATION];
+    view->components = r[FXA_SAMP_COMPONENTS];
+    view->key_count = fxa_u32(r, FXA_SAMP_KEY_COUNT);
+    view->times = (const fx32 *)anm(a, fxa_u32(r, FXA_SAMP_TIMES));
+    view->values = (const fx32 *)anm(a, fxa_u32(r, FXA_SAMP_VALUES));
     return FX_ASSET_OK;
 }
 
 fx_asset_status fx_asset_camera(const fx_asset *a, uint32_t i, fx_asset_camera_view *view)
 {
     VIEW_BEGIN(FX_ASSET_CAMERAS);
-    view->name = fx_asset_name(a, fxa_u32(r, 0));
-    view->type = r[4];
-    view->yfov_or_xmag = fxa_i32(r, 8);
-    view->aspect_or_ymag = fxa_i32(r, 12);
-    view->znear = fxa_i32(r, 16);
-    view->zfar = fxa_i32(r, 20);
+    view->name = fx_asset_name(a, fxa_u32(r, FXA_CAMR_NAME));
+    view->type = r[FXA_CAMR_TYPE];
+    view->yfov_or_xmag = fxa_i32(r, FXA_CAMR_YFOV);
+    view->aspect_or_ymag = fxa_i32(r, FXA_CAMR_ASPECT);
+    view->znear = fxa_i32(r, FXA_CAMR_ZNEAR);
+    view->zfar = fxa_i32(r, FXA_CAMR_ZFAR);
     return FX_ASSET_OK;
 }
 
@@ -333,7 +334,7 @@ uint32_t fx_asset_ram_bytes(const fx_asset *a, uint32_t cache_slots)
         return 0;
     nodes = a->section[FX_ASSET_NODES].count;
     for (i = 0; i < a->section[FX_ASSET_SKINS].count; i++) {
-        uint32_t jc = fxa_u16(fxa_record(a, FX_ASSET_SKINS, i), 4);
+        uint32_t jc = fxa_u16(fxa_record(a, FX_ASSET_SKINS, i), FXA_SKIN_JOINT_COUNT);
         joints = jc > joints ? jc : joints;
     }
     return (uint32_t)sizeof(fx_asset) + nodes * (uint32_t)sizeof(fx_mat4) +
