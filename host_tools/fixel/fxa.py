@@ -1,9 +1,11 @@
 """The .fxa container (docs/asset-format.md): writer and reader.
 
 The container is the part every .fxa user shares: the 32-byte header, the section table,
-16-byte section alignment, 4-byte alignment inside blobs, and the CRC-32. The record layouts
-of section 2 of the spec are here too (RECORDS), as struct formats, so that the baker packs
-and the inspector unpacks exactly the bytes the board's loader (fx_asset.c) reads.
+16-byte section alignment, 4-byte alignment inside blobs, and the CRC-32. The layouts of the
+header, the table entry and every record of section 2 are not written here: they are the
+table of fxa_layout.py, from which the board loader's offsets (fx_asset_layout.h) are
+generated too; this module turns them into struct formats (RECORDS) and defaults, so that
+the baker packs and the inspector unpacks exactly the bytes the board's loader reads.
 
 Writing:
     w = FxaWriter()
@@ -24,110 +26,64 @@ import zlib
 from dataclasses import dataclass, field
 from typing import Dict, Iterable, List, Optional, Sequence, Tuple
 
-MAGIC = b"FXAS"
-VERSION_MAJOR = 1
-VERSION_MINOR = 0
-HEADER_SIZE = 32
-ENTRY_SIZE = 24
-SECTION_ALIGN = 16
-BLOB_ALIGN = 4
-MAX_SECTIONS = 64
-FLAG_REQUIRED = 1
+from . import fxa_layout as layout
+
+# Everything about the layout comes from fxa_layout.py, the table the C loader's offsets are
+# generated from too; here it only becomes struct formats and Python names.
+MAGIC = layout.MAGIC
+VERSION_MAJOR = layout.VERSION_MAJOR
+VERSION_MINOR = layout.VERSION_MINOR
+HEADER_SIZE = layout.HEADER.size
+ENTRY_SIZE = layout.ENTRY.size
+SECTION_ALIGN = layout.CONSTANTS["SECTION_MIN_ALIGN"]
+SECTION_MAX_ALIGN = layout.CONSTANTS["SECTION_MAX_ALIGN"]
+BLOB_ALIGN = layout.CONSTANTS["BLOB_ALIGN"]
+MAX_SECTIONS = layout.CONSTANTS["MAX_SECTIONS"]
+FLAG_REQUIRED = layout.CONSTANTS["SECTION_FLAG_REQUIRED"]
+TEX_MAX_LOG2 = layout.CONSTANTS["TEX_MAX_LOG2"]
+TEX_MAX_LEVELS = layout.field_of("TEXR", "levels").count
 
 NONE16 = 0xFFFF
 NONE32 = 0xFFFFFFFF
 
-HEADER_FMT = "<4sHHIIHHHHII"      # magic, major, minor, crc, total, hsize, count, esize, flags, r0, r1
-ENTRY_FMT = "<4sIIIHHHH"          # type, offset, size, count, item_size, align, flags, reserved
-assert struct.calcsize(HEADER_FMT) == HEADER_SIZE
-assert struct.calcsize(ENTRY_FMT) == ENTRY_SIZE
+BLOB_TYPES = layout.BLOB_TYPES
 
-BLOB_TYPES = ("STRS", "VTXD", "IMGD", "ANMD")
-
-# Enumerations (the same numbers as fixel/fx_asset.h).
-MODE_POINTS, MODE_LINES, MODE_LINE_LOOP, MODE_LINE_STRIP = 0, 1, 2, 3
-MODE_TRIANGLES, MODE_TRIANGLE_STRIP, MODE_TRIANGLE_FAN = 4, 5, 6
-ATTR_POSITION, ATTR_NORMAL, ATTR_NORMAL_OCT, ATTR_UV0 = 0x01, 0x02, 0x04, 0x08
-ATTR_COLOR0, ATTR_JOINTS0, ATTR_WEIGHTS0 = 0x10, 0x20, 0x40
-ALPHA_OPAQUE, ALPHA_MASK, ALPHA_BLEND = 0, 1, 2
-MATERIAL_DOUBLE_SIDED, MATERIAL_UNLIT = 0x01, 0x02
-WRAP_REPEAT, WRAP_CLAMP, WRAP_MIRROR = 0, 1, 2
-FILTER_NEAREST, FILTER_LINEAR = 0, 1
-FILTER_NEAREST_MIPMAP_NEAREST, FILTER_LINEAR_MIPMAP_NEAREST = 2, 3
-FILTER_NEAREST_MIPMAP_LINEAR, FILTER_LINEAR_MIPMAP_LINEAR = 4, 5
-TEX_RGB565, TEX_ARGB1555, TEX_ARGB4444, TEX_L8, TEX_I8, TEX_I4 = 1, 2, 3, 4, 5, 6
-TEX_FORMAT_NAMES = {1: "RGB565", 2: "ARGB1555", 3: "ARGB4444", 4: "L8", 5: "I8", 6: "I4"}
-TEX_MAX_LOG2 = 10
-TEX_MAX_LEVELS = 11
-CMAP_LIGHT, CMAP_FOG = 0, 1
-BLEND_ALPHA, BLEND_ADDITIVE = 0, 1
-PATH_TRANSLATION, PATH_ROTATION, PATH_SCALE, PATH_WEIGHTS = 0, 1, 2, 3
-INTERP_STEP, INTERP_LINEAR, INTERP_CUBICSPLINE = 0, 1, 2
-CAMERA_PERSPECTIVE, CAMERA_ORTHOGRAPHIC = 0, 1
+# The enumerations as module constants, <ENUM>_<MEMBER> (MODE_TRIANGLES, TEX_RGB565, ...:
+# the numbers of fixel/fx_asset.h); fx_asset_status as STATUS_NAMES {code: "FX_ASSET_ERR_..."}.
+for _enum, _members in layout.ENUMS.items():
+    if _enum != "STATUS":
+        globals().update({f"{_enum}_{k}": v for k, v in _members.items()})
+STATUS_NAMES = {v: "FX_ASSET_" + k for k, v in layout.ENUMS["STATUS"].items()}
+TEX_FORMAT_NAMES = {v: k for k, v in layout.ENUMS["TEX"].items()}
 
 
-def _slot(prefix: str) -> List[Tuple[str, str]]:
-    return [(prefix + "texture", "H"), (prefix + "texcoord", "B"), (prefix + "wrap", "B"),
-            (prefix + "mag_filter", "B"), (prefix + "min_filter", "B"), (prefix + "slot_reserved", "H")]
+class _Packer:
+    """One record's flattened fields and struct formats: the whole record as written, and
+    for reading a shorter stride (an older minor version) the fields that fit in it."""
+
+    def __init__(self, rec: layout.Record):
+        self.rec = rec
+        self.fields = layout.flat_fields(rec)
+        self.names = [f.name for f in self.fields]
+        self.struct = struct.Struct("<" + "".join(layout.struct_code(f) for f in self.fields))
+        assert self.struct.size == rec.size, rec.key
+        self._prefix: Dict[int, Tuple[struct.Struct, int]] = {}
+
+    def prefix(self, item_size: int) -> Tuple[struct.Struct, int]:
+        """The struct of the fields wholly inside item_size bytes, and how many they are."""
+        if item_size not in self._prefix:
+            n = sum(1 for f in self.fields if f.offset + layout.field_size(f) <= item_size)
+            fmt = "<" + "".join(layout.struct_code(f) for f in self.fields[:n])
+            self._prefix[item_size] = (struct.Struct(fmt), n)
+        return self._prefix[item_size]
 
 
-# Record layouts of spec section 2: (field, struct code). "3i" is a tuple of 3 int32.
-# Every field not given to FxaWriter.records() is written as its default (reserved: 0).
+_PACKERS: Dict[str, _Packer] = {r.key: _Packer(r) for r in layout.ALL_RECORDS}
+# Record layouts of spec section 2: {fourcc: [(field, struct code)]}, nested slots flattened.
 RECORDS: Dict[str, List[Tuple[str, str]]] = {
-    "MESH": [("name", "I"), ("first_prim", "H"), ("prim_count", "H"), ("pos_offset", "3i"),
-             ("pos_scale", "3i"), ("uv_offset", "2i"), ("uv_scale", "2i"), ("bounds_min", "3i"),
-             ("bounds_max", "3i"), ("flags", "I"), ("reserved", "I")],
-    "PRIM": [("mode", "B"), ("index_size", "B"), ("attributes", "H"), ("material", "H"),
-             ("reserved", "H"), ("vertex_count", "I"), ("index_count", "I"), ("positions", "I"),
-             ("normals", "I"), ("uv0", "I"), ("colors0", "I"), ("joints0", "I"), ("weights0", "I"),
-             ("indices", "I"), ("first_target", "H"), ("target_count", "H")],
-    "MRPH": [("name", "I"), ("default_weight", "i"), ("positions", "I"), ("normals", "I"),
-             ("delta_scale", "3i")],
-    "MATL": [("name", "I"), ("base_color", "4B")] + _slot("base_") + _slot("emissive_") +
-            _slot("normal_") +
-            [("emissive", "3B"), ("alpha_mode", "B"), ("alpha_cutoff", "B"), ("flags", "B"),
-             ("metallic", "B"), ("roughness", "B"), ("colormap", "H"), ("blend_table", "H"),
-             ("reserved", "I")],
-    "TEXR": [("name", "I"), ("format", "B"), ("log2_width", "B"), ("log2_height", "B"),
-             ("level_count", "B"), ("palette", "H"), ("flags", "H"), ("levels", "11I")],
-    "PALT": [("name", "I"), ("count", "H"), ("reserved", "H"), ("entries", "I")],
-    "CMAP": [("name", "I"), ("palette", "H"), ("rows", "H"), ("data", "I"), ("kind", "B"),
-             ("fog_rgb", "3B")],
-    "BLND": [("palette", "H"), ("kind", "B"), ("alpha", "B"), ("data", "I"), ("name", "I")],
-    "NODE": [("name", "I"), ("parent", "H"), ("mesh", "H"), ("skin", "H"), ("camera", "H"),
-             ("translation", "3i"), ("rotation", "4i"), ("scale", "3i"), ("reserved", "I")],
-    "SKIN": [("name", "I"), ("joint_count", "H"), ("skeleton", "H"), ("joints", "I"),
-             ("inverse_bind", "I")],
-    "ANIM": [("name", "I"), ("first_channel", "H"), ("channel_count", "H"),
-             ("first_sampler", "H"), ("sampler_count", "H"), ("duration", "i")],
-    "CHAN": [("node", "H"), ("path", "B"), ("reserved", "B"), ("sampler", "H"), ("reserved2", "H")],
-    "SAMP": [("interpolation", "B"), ("components", "B"), ("reserved", "H"), ("key_count", "I"),
-             ("times", "I"), ("values", "I")],
-    "CAMR": [("name", "I"), ("type", "B"), ("reserved", "3B"), ("yfov", "i"), ("aspect", "i"),
-             ("znear", "i"), ("zfar", "i")],
-}
-
-# Fields whose absence means NONE rather than 0.
-_NONE_DEFAULTS = {
-    "name", "material", "texture", "base_texture", "emissive_texture", "normal_texture",
-    "palette", "colormap", "blend_table", "parent", "mesh", "skin", "camera", "skeleton",
-    "normals", "uv0", "colors0", "joints0", "weights0", "indices", "positions", "inverse_bind",
-}
-RECORD_SIZES = {}
-_RECORD_STRUCTS = {}
-
-
-def _count(code: str) -> int:
-    return int(code[:-1]) if len(code) > 1 else 1
-
-
-for _t, _fields in RECORDS.items():
-    _fmt = "<" + "".join(code for _, code in _fields)
-    _RECORD_STRUCTS[_t] = struct.Struct(_fmt)
-    RECORD_SIZES[_t] = _RECORD_STRUCTS[_t].size
-assert RECORD_SIZES == {"MESH": 80, "PRIM": 48, "MRPH": 28, "MATL": 48, "TEXR": 56, "PALT": 12,
-                        "CMAP": 16, "BLND": 12, "NODE": 56, "SKIN": 16, "ANIM": 16, "CHAN": 8,
-                        "SAMP": 16, "CAMR": 24}, RECORD_SIZES
+    t: [(f.name, layout.struct_code(f)) for f in _PACKERS[t].fields] for t in layout.RECORDS}
+RECORD_SIZES = {t: r.size for t, r in layout.RECORDS.items()}
+MIN_RECORD_SIZES = {t: r.min_size for t, r in layout.RECORDS.items()}
 
 
 class FxaError(ValueError):
@@ -136,65 +92,51 @@ class FxaError(ValueError):
 
 def crc32(data: bytes) -> int:
     """The .fxa checksum of a whole file image: bytes [0, 8) and [12, total)."""
-    total = struct.unpack_from("<I", data, 12)[0] if len(data) >= 16 else len(data)
-    return zlib.crc32(data[12:total], zlib.crc32(data[0:8])) & 0xFFFFFFFF
-
-
-# Defaults that are not 0 / NONE: scales of 1 step, the identity transform.
-_SPECIAL_DEFAULTS = {
-    ("MESH", "pos_scale"): (1, 1, 1), ("MESH", "uv_scale"): (1, 1),
-    ("MRPH", "delta_scale"): (1, 1, 1), ("NODE", "rotation"): (0, 0, 0, 65536),
-    ("NODE", "scale"): (65536, 65536, 65536), ("PRIM", "mode"): MODE_TRIANGLES,
-    ("PRIM", "attributes"): ATTR_POSITION, ("PRIM", "first_target"): 0,
-    ("MATL", "base_color"): (255, 255, 255, 255), ("MATL", "alpha_cutoff"): 128,
-    ("MATL", "roughness"): 255, ("MATL", "metallic"): 255,
-}
-
-
-def _default(name: str, code: str, rtype: str = ""):
-    if (rtype, name) in _SPECIAL_DEFAULTS:
-        return _SPECIAL_DEFAULTS[(rtype, name)]
-    n = _count(code)
-    if name.endswith("_slot_reserved") or name.startswith("reserved"):
-        v = 0
-    elif name in _NONE_DEFAULTS or name.endswith("texture"):
-        v = NONE16 if code[-1] == "H" else NONE32
-    else:
-        v = 0
-    return (v,) * n if n > 1 else v
+    at, t = layout.offset_of("HEADER", "crc32"), layout.offset_of("HEADER", "total_size")
+    total = struct.unpack_from("<I", data, t)[0] if len(data) >= t + 4 else len(data)
+    return zlib.crc32(data[at + 4:total], zlib.crc32(data[0:at])) & 0xFFFFFFFF
 
 
 def pack_record(rtype: str, values: dict) -> bytes:
-    """One record of type rtype from a dict of its fields (missing ones take defaults)."""
-    fields = RECORDS[rtype]
-    unknown = set(values) - {name for name, _ in fields}
+    """One record of type rtype (a fourcc, or HEADER / ENTRY) from a dict of its fields;
+    missing ones take the table's defaults (reserved: 0, references: NONE)."""
+    pk = _PACKERS[rtype]
+    unknown = set(values) - set(pk.names)
     if unknown:
         raise FxaError(f"{rtype}: unknown record field(s) {sorted(unknown)}")
     flat = []
-    for name, code in fields:
-        v = values.get(name, _default(name, code, rtype))
-        n = _count(code)
-        if n > 1:
+    for f in pk.fields:
+        v = values.get(f.name, layout.default_value(f))
+        if f.count > 1 and not f.fourcc:
             v = tuple(v)
-            if len(v) != n:
-                raise FxaError(f"{rtype}.{name}: {n} values expected, got {len(v)}")
+            if len(v) != f.count:
+                raise FxaError(f"{rtype}.{f.name}: {f.count} values expected, got {len(v)}")
             flat.extend(v)
         else:
             flat.append(v)
     try:
-        return _RECORD_STRUCTS[rtype].pack(*flat)
+        return pk.struct.pack(*flat)
     except struct.error as exc:
         raise FxaError(f"{rtype}: {exc}") from None
 
 
-def unpack_record(rtype: str, data: bytes, offset: int = 0) -> dict:
-    """The fields of one record (arrays as tuples)."""
-    raw = _RECORD_STRUCTS[rtype].unpack_from(data, offset)
+def unpack_record(rtype: str, data: bytes, offset: int = 0, item_size: Optional[int] = None) -> dict:
+    """The fields of one record (arrays as tuples). With item_size smaller than the record
+    (a file of an older minor version) the fields beyond it take their defaults."""
+    pk = _PACKERS[rtype]
+    st, n = (pk.struct, len(pk.fields)) if item_size is None or item_size >= pk.rec.size \
+        else pk.prefix(item_size)
+    raw = st.unpack_from(data, offset)
     out, i = {}, 0
-    for name, code in RECORDS[rtype]:
-        n = _count(code)
-        out[name] = raw[i] if n == 1 else tuple(raw[i:i + n])
-        i += n
+    for k, f in enumerate(pk.fields):
+        if k >= n:
+            out[f.name] = layout.default_value(f)
+        elif f.count == 1 or f.fourcc:
+            out[f.name] = raw[i]
+            i += 1
+        else:
+            out[f.name] = tuple(raw[i:i + f.count])
+            i += f.count
     return out
 
 
@@ -281,8 +223,9 @@ def build_fxa(sections: Sequence[Section], version=(VERSION_MAJOR, VERSION_MINOR
             raise FxaError(f"section type {s.type!r} is not a fourcc")
         pos = align_up(pos, s.align)
         s.offset = pos
-        table += struct.pack(ENTRY_FMT, s.type.encode("ascii"), pos, len(s.data), s.count,
-                             s.item_size, s.align, s.flags, 0)
+        table += pack_record("ENTRY", dict(type=s.type.encode("ascii"), offset=pos,
+                                           size=len(s.data), count=s.count,
+                                           item_size=s.item_size, align=s.align, flags=s.flags))
         body_start = HEADER_SIZE + ENTRY_SIZE * len(sections)
         body += b"\0" * (pos - body_start - len(body))
         body += s.data
@@ -290,10 +233,10 @@ def build_fxa(sections: Sequence[Section], version=(VERSION_MAJOR, VERSION_MINOR
     total = HEADER_SIZE + len(table) + len(body)
     if total > 0xFFFFFFFF:
         raise FxaError(f"the asset is {total} bytes (at most 4 GiB)")
-    header = struct.pack(HEADER_FMT, MAGIC, version[0], version[1], 0, total, HEADER_SIZE,
-                         len(sections), ENTRY_SIZE, 0, 0, 0)
+    header = pack_record("HEADER", dict(version_major=version[0], version_minor=version[1],
+                                        total_size=total, section_count=len(sections)))
     image = bytearray(header + table + body)
-    struct.pack_into("<I", image, 8, crc32(bytes(image)))
+    struct.pack_into("<I", image, layout.offset_of("HEADER", "crc32"), crc32(bytes(image)))
     return bytes(image)
 
 
@@ -309,7 +252,7 @@ class FxaFile:
         s = self.sections.get(rtype)
         if s is None:
             return []
-        return [unpack_record(rtype, s.data, i * s.item_size) for i in range(s.count)]
+        return [unpack_record(rtype, s.data, i * s.item_size, s.item_size) for i in range(s.count)]
 
     def count(self, rtype: str) -> int:
         s = self.sections.get(rtype)
@@ -338,8 +281,10 @@ def read_fxa(data: bytes, check_crc: bool = True) -> FxaFile:
     data = bytes(data)
     if len(data) < HEADER_SIZE:
         raise FxaError(f"truncated: {len(data)} bytes, the header alone is {HEADER_SIZE}")
-    magic, major, minor, crc, total, hsize, count, esize, _flags, _r0, _r1 = \
-        struct.unpack_from(HEADER_FMT, data, 0)
+    h = unpack_record("HEADER", data)
+    magic, major, minor, crc = h["magic"], h["version_major"], h["version_minor"], h["crc32"]
+    total, hsize, count, esize = h["total_size"], h["header_size"], h["section_count"], \
+        h["section_entry_size"]
     if magic != MAGIC:
         raise FxaError("not an .fxa file (bad magic)")
     if major != VERSION_MAJOR:
@@ -354,18 +299,30 @@ def read_fxa(data: bytes, check_crc: bool = True) -> FxaFile:
         raise FxaError(f"CRC mismatch (stored 0x{crc:08x}, computed 0x{crc32(data):08x})")
     out = FxaFile((major, minor), total, crc)
     for i in range(count):
-        raw_type, off, size, n, item, align, sflags, _ = struct.unpack_from(ENTRY_FMT, data, hsize + i * esize)
-        stype = raw_type.decode("latin-1")
+        e = unpack_record("ENTRY", data, hsize + i * esize)
+        stype = e["type"].decode("latin-1")
+        off, size, n, item, align, sflags = e["offset"], e["size"], e["count"], e["item_size"], \
+            e["align"], e["flags"]
         if off < table_end or off > total or size > total - off:
             raise FxaError(f"section {stype}: bytes {off}..{off + size} outside the file")
-        if align < SECTION_ALIGN or align & (align - 1) or off % align:
+        if align < SECTION_ALIGN or align > SECTION_MAX_ALIGN or align & (align - 1) or off % align:
             raise FxaError(f"section {stype}: misaligned (offset {off}, align {align})")
         if n * item != size:
             raise FxaError(f"section {stype}: size {size} != {n} x {item}")
-        if stype in out.sections:
+        known = stype in RECORDS or stype in BLOB_TYPES
+        if not known:
+            # Skipped, as the board's loader does, unless marked REQUIRED.
+            if sflags & FLAG_REQUIRED:
+                raise FxaError(f"section {stype}: unknown and marked REQUIRED")
+            if stype in out.sections:
+                continue
+        elif stype in out.sections:
             raise FxaError(f"section {stype} appears twice")
-        if stype in RECORDS and item < RECORD_SIZES[stype]:
-            raise FxaError(f"section {stype}: records of {item} bytes, at least {RECORD_SIZES[stype]} expected")
+        if stype in RECORDS and (item < MIN_RECORD_SIZES[stype] or item % 4):
+            raise FxaError(f"section {stype}: records of {item} bytes, at least "
+                           f"{MIN_RECORD_SIZES[stype]} and a multiple of 4 expected")
+        if stype in BLOB_TYPES and item != 1:
+            raise FxaError(f"section {stype}: a blob with items of {item} bytes (1 expected)")
         out.sections[stype] = Section(stype, data[off:off + size], n, item, align, sflags, off)
         out.order.append(stype)
     return out
@@ -383,8 +340,9 @@ def to_c_header(data: bytes, stem: str, source: str = "") -> str:
     """The C header output of `fixel convert -o NAME.h` (spec section 5)."""
     ident = c_identifier(stem)
     lower, upper = ident.lower(), ident.upper()
-    crc = struct.unpack_from("<I", data, 8)[0] if len(data) >= 12 else 0
-    ver = struct.unpack_from("<HH", data, 4) if len(data) >= 8 else (0, 0)
+    h = unpack_record("HEADER", data) if len(data) >= HEADER_SIZE else {}
+    crc = h.get("crc32", 0)
+    ver = (h.get("version_major", 0), h.get("version_minor", 0))
     lines = [f"/* generated by fixel convert{' from ' + source if source else ''}; "
              f".fxa {ver[0]}.{ver[1]}, {len(data)} bytes, CRC-32 0x{crc:08x} */",
              f"#ifndef FXA_{upper}_H", f"#define FXA_{upper}_H", "#include <stdint.h>",
@@ -403,12 +361,7 @@ BOARD_SIZEOF_ASSET = 232      # sizeof(fx_asset) with 32-bit pointers (Cortex-M)
 SIZEOF_MAT4 = 64              # fx_mat4
 SIZEOF_POSE = 40              # TRS of one node
 SIZEOF_CACHE_SLOT = 48        # fx_pipeline_vertex
-RECORD_SECTION_NAMES = {
-    "MESH": "meshes", "PRIM": "primitives", "MRPH": "morph_targets", "MATL": "materials",
-    "TEXR": "textures", "PALT": "palettes", "CMAP": "colormaps", "BLND": "blend_tables",
-    "NODE": "nodes", "SKIN": "skins", "ANIM": "animations", "CHAN": "channels",
-    "SAMP": "samplers", "CAMR": "cameras",
-}
+RECORD_SECTION_NAMES = {t: name for t, _, name in layout.SECTIONS if t in layout.RECORDS}
 
 
 def triangles_of(prim: dict) -> int:

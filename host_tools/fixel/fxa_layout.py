@@ -329,6 +329,16 @@ ALL_RECORDS: Tuple[Record, ...] = (HEADER, ENTRY, SLOT) + RECORD_TABLE
 BLOB_TYPES = tuple(t for t, _, _ in SECTIONS if t not in RECORDS)
 
 
+def field_of(key: str, name: str) -> Field:
+    """A field of HEADER, ENTRY, SLOT or a record section by name."""
+    rec = {r.key: r for r in ALL_RECORDS}[key]
+    return next(f for f in rec.fields if f.name == name)
+
+
+def offset_of(key: str, name: str) -> int:
+    return field_of(key, name).offset
+
+
 def field_size(f: Field) -> int:
     if f.base in NESTED:
         return NESTED[f.base].size
@@ -464,7 +474,7 @@ def c_header() -> str:
     checks = [f"FX_ASSET_HEADER_SIZE == {HEADER.size}", f"FX_ASSET_ENTRY_SIZE == {ENTRY.size}"]
     checks += [f"FX_ASSET_{k} == {v}" for k, v in CONSTANTS.items()
                if not k.startswith(("SECTION_", "BLOB_"))]
-    checks += [f"FX_ASSET_TEX_MAX_LEVELS == {RECORDS['TEXR'].fields[-1].count}"]
+    checks += [f"FX_ASSET_TEX_MAX_LEVELS == {field_of('TEXR', 'levels').count}"]
     checks += [f"{c} == {i}" for i, (_, c, _) in enumerate(SECTIONS)]
     checks.append(f"FX_ASSET_KIND_COUNT == {len(SECTIONS)}")
     for e, members in ENUMS.items():
