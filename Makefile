@@ -36,6 +36,7 @@ include tests/tests.mk
 -include mk/bench_qemu.mk
 include mk/fuzz.mk
 -include mk/importer.mk
+-include mk/board.mk
 include mk/mutants.mk
 
 BOOTSTRAP_STAMP := $(VENV)/.fixel-bootstrap

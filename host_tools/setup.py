@@ -1,11 +1,17 @@
-"""Builds fixel._gltf, the glTF importer extension (C++ on tinygltf, GLM and pybind11).
+"""Builds the extension modules of the fixel package:
 
-The project metadata lives in pyproject.toml; this file only adds the extension module, so
-`pip install -e host_tools` (scripts/bootstrap.sh) compiles it. The C++ sources are in
-importer/; pybind11's headers come from Debian's pybind11-dev, or from the pybind11 package
-when it is installed, and tinygltf's flags from pkg-config.
+- fixel._gltf, the glTF importer (C++ on tinygltf, GLM and pybind11). The C++ sources are in
+  importer/; pybind11's headers come from Debian's pybind11-dev, or from the pybind11
+  package when it is installed, and tinygltf's flags from pkg-config.
+- fixel._board, the board's .fxa loader for `fixel inspect`: firmware/core/src/asset/*.c
+  as they are, with the C glue board/fx_board_py.c.
+
+The project metadata lives in pyproject.toml; this file only adds the extension modules, so
+`pip install -e host_tools` (scripts/bootstrap.sh) compiles them. FIXEL_EXTENSIONS=board (or
+gltf) builds just that one (the Makefile rebuilds each when its own sources change).
 """
 
+import glob
 import os
 import shlex
 import subprocess
@@ -42,4 +48,17 @@ gltf = Extension(
     extra_link_args=pkg_config("--libs"),
 )
 
-setup(ext_modules=[gltf])
+# Absolute paths: the objects of sources outside this folder then stay inside build_temp.
+CORE = os.path.normpath(os.path.join(HERE, "..", "firmware", "core"))
+board = Extension(
+    "fixel._board",
+    sources=["board/fx_board_py.c"] + sorted(glob.glob(os.path.join(CORE, "src", "asset", "*.c"))),
+    depends=sorted(glob.glob(os.path.join(CORE, "src", "asset", "*.h")) +
+                   glob.glob(os.path.join(CORE, "include", "fixel", "*.h"))),
+    include_dirs=[os.path.join(CORE, "include"), os.path.join(CORE, "src")],
+    extra_compile_args=["-std=c99", "-O2", "-fvisibility=hidden", "-Wall", "-Wextra", "-Werror"],
+)
+
+EXTENSIONS = {"gltf": gltf, "board": board}
+wanted = os.environ.get("FIXEL_EXTENSIONS", ",".join(EXTENSIONS)).split(",")
+setup(ext_modules=[EXTENSIONS[name] for name in wanted if name])

@@ -26,3 +26,15 @@ $(eval $(call core_profile,m4f,$(ARM_PREFIX)gcc,$(M4F_FLAGS) $(ARM_OPT),$(ARM_PR
 
 CORE_LIBS := $(foreach p,host san m0plus m3 m4f,$(B)/$(p)/libfixel.a)
 ALL_BUILDS += $(CORE_LIBS)
+
+# The loader's field offsets and sizes, generated from the .fxa layout table (committed;
+# tests/python/test_fxa_layout.py checks that it is current). Plain python3: the table
+# module uses only the standard library.
+ASSET_LAYOUT_H := firmware/core/src/asset/fx_asset_layout.h
+$(ASSET_LAYOUT_H): host_tools/fixel/fxa_layout.py
+	PYTHONPATH=host_tools python3 -m fixel.fxa_layout > $@.tmp && mv $@.tmp $@
+$(filter %/asset/fx_asset.o %/asset/fx_asset_check.o %/asset/fx_asset_view.o,\
+  $(foreach p,host san m0plus m3 m4f,$(CORE_OBJS_$(p)))): $(ASSET_LAYOUT_H)
+
+.PHONY: asset-layout
+asset-layout: $(ASSET_LAYOUT_H) ## regenerate fx_asset_layout.h from host_tools/fixel/fxa_layout.py

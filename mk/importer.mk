@@ -26,7 +26,7 @@ PY_EXT_SUFFIX := $(shell $(PY) -c "import sysconfig; print(sysconfig.get_config_
 GLTF_PYEXT := host_tools/fixel/_gltf$(PY_EXT_SUFFIX)
 $(GLTF_PYEXT): $(wildcard host_tools/importer/*.cpp host_tools/importer/*.h) host_tools/setup.py
 	@mkdir -p $(B)/importer/pyext
-	cd host_tools && ../$(PY) setup.py -q build_ext --inplace --force --build-temp ../$(B)/importer/pyext
+	cd host_tools && FIXEL_EXTENSIONS=gltf ../$(PY) setup.py -q build_ext --inplace --force --build-temp ../$(B)/importer/pyext
 	@touch $@
 
 # Importer unit tests link the importer of their own profile.

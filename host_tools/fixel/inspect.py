@@ -6,6 +6,11 @@ summary(path) returns a dict whose integer keys `nodes`, `meshes`, `triangles`, 
 n / 3 for lists, n - 2 for strips and fans (n = indices, or vertices when non-indexed).
 RAM is docs/asset-format.md section 4 with a vertex cache of min(largest vertex count, 256)
 slots (fxa.ram_bytes, the figure fx_asset_ram_bytes computes on the board).
+
+An .fxa file is first opened by the board's own loader, fx_asset_open, compiled into the
+extension fixel._board: a file the board refuses is refused here with the board's reason
+(BoardRefusal: the fx_asset_status name, code and fx_asset_strerror text), and only a file
+it accepts is read by fxa.py for the figures.
 """
 
 from __future__ import annotations
@@ -21,6 +26,27 @@ from . import fxa, gltf
 
 class InspectError(ValueError):
     """A file that cannot be inspected (one-line message, no path)."""
+
+
+class BoardRefusal(InspectError):
+    """fx_asset_open refused the file: status is its fx_asset_status code."""
+
+    def __init__(self, status: int, text: str):
+        self.status, self.name, self.text = status, fxa.STATUS_NAMES.get(status, str(status)), text
+        super().__init__(f"refused by the board's loader (fx_asset_open): {self.name} ({status}): {text}")
+
+
+def board_check(data, size=None) -> None:
+    """Opens data[:size] (default: all of it, a bytes-like object, not copied) with the
+    board's loader; raises BoardRefusal with its reason if the board would not load it."""
+    try:
+        from . import _board  # noqa: PLC0415 (the extension is needed for .fxa files only)
+    except ImportError as exc:
+        raise InspectError(f"the board's loader extension fixel._board is missing ({exc}); "
+                           "build it with `make board-pyext`") from None
+    status = _board.open(data, size)
+    if status != 0:
+        raise BoardRefusal(status, _board.strerror(status))
 
 
 def triangles_of(mode: int, n: int) -> int:
@@ -44,6 +70,7 @@ def _texel_bytes(fmt: int, w: int, h: int) -> int:
 
 
 def summary_fxa(data: bytes) -> dict:
+    board_check(data)
     try:
         f = fxa.read_fxa(data)
         prims = f.records("PRIM")
@@ -109,13 +136,12 @@ def summary_gltf(path: str) -> dict:
 
 
 def summary(path: str) -> dict:
-    """The figures of a file; InspectError / gltf.GltfError / OSError for bad input."""
+    """The figures of a file; InspectError / gltf.GltfError / OSError for bad input.
+    A file that starts like an .fxa or is named .fxa is what the board's loader says of it."""
     with open(path, "rb") as fh:
         head = fh.read(4)
-        if head == fxa.MAGIC:
+        if head == fxa.MAGIC or str(path).lower().endswith(".fxa"):
             return summary_fxa(head + fh.read())
-    if path.lower().endswith(".fxa"):
-        raise InspectError("not an .fxa file (bad magic)")
     return summary_gltf(path)
 
 
