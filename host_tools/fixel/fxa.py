@@ -65,8 +65,12 @@ class _Packer:
         self.rec = rec
         self.fields = layout.flat_fields(rec)
         self.names = [f.name for f in self.fields]
+        # (name, values it unpacks to: 1 for a scalar or fourcc, else the array length)
+        self.shape = [(f.name, 1 if f.count == 1 or f.fourcc else f.count) for f in self.fields]
+        self.defaults = [layout.default_value(f) for f in self.fields]
         self.struct = struct.Struct("<" + "".join(layout.struct_code(f) for f in self.fields))
-        assert self.struct.size == rec.size, rec.key
+        self.size = rec.size
+        assert self.struct.size == self.size, rec.key
         self._prefix: Dict[int, Tuple[struct.Struct, int]] = {}
 
     def prefix(self, item_size: int) -> Tuple[struct.Struct, int]:
@@ -105,8 +109,8 @@ def pack_record(rtype: str, values: dict) -> bytes:
     if unknown:
         raise FxaError(f"{rtype}: unknown record field(s) {sorted(unknown)}")
     flat = []
-    for f in pk.fields:
-        v = values.get(f.name, layout.default_value(f))
+    for f, default in zip(pk.fields, pk.defaults):
+        v = values.get(f.name, default)
         if f.count > 1 and not f.fourcc:
             v = tuple(v)
             if len(v) != f.count:
@@ -124,19 +128,18 @@ def unpack_record(rtype: str, data: bytes, offset: int = 0, item_size: Optional[
     """The fields of one record (arrays as tuples). With item_size smaller than the record
     (a file of an older minor version) the fields beyond it take their defaults."""
     pk = _PACKERS[rtype]
-    st, n = (pk.struct, len(pk.fields)) if item_size is None or item_size >= pk.rec.size \
+    st, n = (pk.struct, len(pk.fields)) if item_size is None or item_size >= pk.size \
         else pk.prefix(item_size)
     raw = st.unpack_from(data, offset)
     out, i = {}, 0
-    for k, f in enumerate(pk.fields):
-        if k >= n:
-            out[f.name] = layout.default_value(f)
-        elif f.count == 1 or f.fourcc:
-            out[f.name] = raw[i]
-            i += 1
+    for name, width in pk.shape[:n]:
+        if width == 1:
+            out[name] = raw[i]
         else:
-            out[f.name] = tuple(raw[i:i + f.count])
-            i += f.count
+            out[name] = raw[i:i + width]
+        i += width
+    for (name, _), value in zip(pk.shape[n:], pk.defaults[n:]):
+        out[name] = value
     return out
 
 
