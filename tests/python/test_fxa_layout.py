@@ -1,0 +1,135 @@
+"""The .fxa layout table (host_tools/fixel/fxa_layout.py) is the one source of the format:
+
+- the committed firmware/core/src/asset/fx_asset_layout.h is what the generator writes now;
+- that header refuses to compile against a fixel/fx_asset.h whose constants differ;
+- docs/asset-format.md's field tables, section list, enumerations and status codes say
+  what the table says (offset, type and name of every field, record sizes, values);
+- fxa.py reads a record of an older minor version (a shorter item_size) with defaults.
+"""
+
+import re
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from fixel import fxa, fxa_layout as layout
+
+ROOT = Path(__file__).resolve().parents[2]
+HEADER = ROOT / "firmware" / "core" / "src" / "asset" / "fx_asset_layout.h"
+DOC = ROOT / "docs" / "asset-format.md"
+
+
+def test_the_committed_header_is_the_generators_output():
+    assert HEADER.read_text() == layout.c_header(), (
+        "fx_asset_layout.h is stale: run `make asset-layout` and commit it")
+    out = subprocess.run(["python3", "-m", "fixel.fxa_layout"], cwd=ROOT / "host_tools",
+                         capture_output=True, text=True, timeout=60, check=True).stdout
+    assert out == HEADER.read_text()
+
+
+def compile_against(tmp_path, header_text):
+    (tmp_path / "fx_asset_layout.h").write_text(header_text)
+    (tmp_path / "t.c").write_text('#include "fx_asset_layout.h"\n'
+                                  "int main(void) { return FXA_SIZEOF_MESH != 80; }\n")
+    return subprocess.run(["gcc", "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror",
+                           f"-I{tmp_path}", f"-I{ROOT}/firmware/core/include", "-c",
+                           str(tmp_path / "t.c"), "-o", str(tmp_path / "t.o")],
+                          capture_output=True, text=True, timeout=60)
+
+
+def test_a_public_constant_that_differs_from_the_table_does_not_compile(tmp_path, monkeypatch):
+    assert compile_against(tmp_path, layout.c_header()).returncode == 0
+    monkeypatch.setitem(layout.ENUMS, "WRAP", dict(layout.ENUMS["WRAP"], MIRROR=3))
+    proc = compile_against(tmp_path, layout.c_header())
+    assert proc.returncode != 0 and "fx__asset_layout_agrees" in proc.stderr
+
+
+def doc_tables():
+    """{record key: (size in its title, [(offset, type, field, rule)])} of the spec."""
+    tables, context, rows, key = {}, "", None, None
+    titles = {r.title: r.key for r in (layout.HEADER, layout.ENTRY, layout.SLOT)}
+    for line in DOC.read_text().splitlines() + [""]:
+        if line.startswith("| offset | type | field | rule |"):
+            m = re.search(r"`([A-Z0-9]{4})`", context)
+            key = m.group(1) if m else next(k for t, k in titles.items() if t in context)
+            size = re.search(r"\((\d+) bytes\)", context)
+            assert key not in tables, f"two tables for {key}"
+            rows = []
+            tables[key] = (int(size.group(1)) if size else None, rows)
+        elif line.startswith("|") and rows is not None:
+            cells = [c.strip() for c in line.strip("|").split("|")]
+            if not set(cells[0]) <= set("- "):
+                rows.append((int(cells[0]), cells[1], cells[2], cells[3]))
+        else:
+            rows = None
+            if line.strip():
+                context = line
+    return tables
+
+
+def test_the_doc_field_tables_are_the_table():
+    tables = doc_tables()
+    assert set(tables) == {r.key for r in layout.ALL_RECORDS}
+    for rec in layout.ALL_RECORDS:
+        size, rows = tables[rec.key]
+        assert size == rec.size, rec.key
+        # "yfov / xmag": the table names the first meaning.
+        got = [(o, t, name.split(" / ")[0]) for o, t, name, _ in rows]
+        assert got == [(f.offset, f.type, f.name) for f in rec.fields], rec.key
+
+
+def test_the_doc_enumerations_are_the_tables():
+    tables = doc_tables()
+    for rec in layout.ALL_RECORDS:
+        rules = {name.split(" / ")[0]: rule for _, _, name, rule in tables[rec.key][1]}
+        for f in rec.fields:
+            if f.enum is None or f.enum in ("TEX", "ATTR"):  # their own tables, below
+                continue
+            if f.enum in layout.FLAG_ENUMS:  # "bit 0 DOUBLE_SIDED, bit 1 UNLIT"
+                pairs = [(1 << int(b), n) for b, n in re.findall(r"bit (\d+) ([A-Z_]+)", rules[f.name])]
+            else:  # "0 OPAQUE, 1 MASK, 2 BLEND"
+                pairs = [(int(v), n) for v, n in re.findall(r"\b(\d+) ([A-Z][A-Z0-9_]+)", rules[f.name])
+                         if n in layout.ENUMS[f.enum]]
+            assert pairs, (rec.key, f.name)
+            assert all(layout.ENUMS[f.enum][n] == v for v, n in pairs), (rec.key, f.name, pairs)
+    text = DOC.read_text()
+    bits = dict((n, int(v, 16)) for v, n in re.findall(r"0x([0-9A-F]{2}) ([A-Z0-9_]+)", text))
+    assert {n: bits[n] for n in layout.ENUMS["ATTR"]} == layout.ENUMS["ATTR"]
+    codes = dict((n, int(v)) for v, n in re.findall(r"^\| (\d) \| ([A-Z0-9]+) \| ", text, re.M))
+    assert {n: codes[n] for n in layout.ENUMS["TEX"]} == layout.ENUMS["TEX"]
+    status = dict((n, int(v)) for n, v in re.findall(r"^\| `FX_ASSET_([A-Z_]+)` \| (-?\d+) \|", text, re.M))
+    assert status == layout.ENUMS["STATUS"]
+
+
+def test_the_doc_section_list_is_the_tables():
+    rows = re.findall(r"^\| `([A-Z0-9]{4})` \| (blob|records) \| [^|]+ \| (\d+) \|", DOC.read_text(), re.M)
+    assert [t for t, _, _ in rows] == [t for t, _, _ in layout.SECTIONS]
+    for t, kind, size in rows:
+        assert (kind == "blob") == (t in layout.BLOB_TYPES)
+        assert int(size) == (layout.RECORDS[t].min_size if t in layout.RECORDS else 1), t
+
+
+@pytest.mark.parametrize("rtype", list(fxa.RECORDS))
+def test_every_record_packs_to_its_size_with_the_table_defaults(rtype):
+    rec = fxa.unpack_record(rtype, fxa.pack_record(rtype, {}))
+    for f in layout.flat_fields(layout.RECORDS[rtype]):
+        assert rec[f.name] == layout.default_value(f), (rtype, f.name)
+    assert len(fxa.pack_record(rtype, {})) == fxa.RECORD_SIZES[rtype] == layout.RECORDS[rtype].size
+
+
+def test_a_shorter_stride_reads_the_fields_it_holds_and_defaults_the_rest():
+    data = fxa.pack_record("MATL", dict(name=7, colormap=3, blend_table=5))
+    rec = fxa.unpack_record("MATL", data, 0, item_size=40)  # as if a minor version had 40 bytes
+    assert rec["name"] == 7 and rec["roughness"] == 255
+    assert rec["colormap"] == fxa.NONE16 and rec["blend_table"] == fxa.NONE16  # beyond 40: defaults
+    assert fxa.unpack_record("MATL", data, 0, item_size=48)["blend_table"] == 5
+
+
+def test_the_rows_are_checked():
+    bad = layout.Record("BAD", "bad", (layout.F(0, "u8", "a"), layout.F(2, "u16", "b")))
+    with pytest.raises(AssertionError, match="offset 2, the previous field ends at 1"):
+        layout._check(bad)
+    bad = layout.Record("BAD", "bad", (layout.F(0, "u8", "a"), layout.F(1, "u16", "b"), layout.F(3, "u8", "c")))
+    with pytest.raises(AssertionError, match="not aligned"):
+        layout._check(bad)
