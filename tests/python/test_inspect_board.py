@@ -17,6 +17,7 @@ tool $B/bin/fixel-asset-check, and a smaller one through a real `fixel inspect` 
 
 import os
 import random
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -170,3 +171,12 @@ def test_inspect_and_the_board_agree_on_every_damage(assets, tmp_path):
         name = fxa.STATUS_NAMES[key[2]]
         assert lines[0] == (f"error: {path}: refused by the board's loader (fx_asset_open): "
                             f"{name} ({key[2]}): {_board.strerror(key[2])}"), key
+
+
+def test_the_docs_example_refusal_is_what_inspect_prints():
+    text = (ROOT / "docs" / "fixel-cli.md").read_text()
+    m = re.search(r"^error: \S+\.fxa: refused by the board's loader \(fx_asset_open\): "
+                  r"(FX_ASSET_\w+) \((-\d+)\): (.+)$", text, re.M)
+    assert m, "docs/fixel-cli.md shows inspect's refusal line"
+    code = int(m.group(2))
+    assert fxa.STATUS_NAMES[code] == m.group(1) and _board.strerror(code) == m.group(3)
