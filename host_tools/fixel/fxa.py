@@ -33,8 +33,8 @@ from . import fxa_layout as layout
 MAGIC = layout.MAGIC
 VERSION_MAJOR = layout.VERSION_MAJOR
 VERSION_MINOR = layout.VERSION_MINOR
-HEADER_SIZE = layout.HEADER.size
-ENTRY_SIZE = layout.ENTRY.size
+HEADER_SIZE = layout.HEADER.min_size
+ENTRY_SIZE = layout.ENTRY.min_size
 SECTION_ALIGN = layout.CONSTANTS["SECTION_MIN_ALIGN"]
 SECTION_MAX_ALIGN = layout.CONSTANTS["SECTION_MAX_ALIGN"]
 BLOB_ALIGN = layout.CONSTANTS["BLOB_ALIGN"]
@@ -64,6 +64,7 @@ class _Packer:
     def __init__(self, rec: layout.Record):
         self.rec = rec
         self.fields = layout.flat_fields(rec)
+        self.sizes = [rec.end(m) for m in range(VERSION_MINOR + 1)]  # by minor version
         self.names = [f.name for f in self.fields]
         # (name, values it unpacks to: 1 for a scalar or fourcc, else the array length)
         self.shape = [(f.name, 1 if f.count == 1 or f.fourcc else f.count) for f in self.fields]
@@ -101,15 +102,24 @@ def crc32(data: bytes) -> int:
     return zlib.crc32(data[at + 4:total], zlib.crc32(data[0:at])) & 0xFFFFFFFF
 
 
-def pack_record(rtype: str, values: dict) -> bytes:
+def needs_minor(rtype: str, values: dict) -> int:
+    """The lowest 1.x minor version whose layout of rtype holds these values."""
+    return layout.needs_minor(_PACKERS[rtype].rec, values)
+
+
+def pack_record(rtype: str, values: dict, minor: Optional[int] = None) -> bytes:
     """One record of type rtype (a fourcc, or HEADER / ENTRY) from a dict of its fields;
-    missing ones take the table's defaults (reserved: 0, references: NONE)."""
+    missing ones take the table's defaults (reserved: 0, references: NONE). It has the layout
+    of 1.minor: by default the lowest that holds the values (needs_minor)."""
     pk = _PACKERS[rtype]
     unknown = set(values) - set(pk.names)
     if unknown:
         raise FxaError(f"{rtype}: unknown record field(s) {sorted(unknown)}")
+    minor = needs_minor(rtype, values) if minor is None else minor
     flat = []
     for f, default in zip(pk.fields, pk.defaults):
+        if f.since > minor:
+            break
         v = values.get(f.name, default)
         if f.count > 1 and not f.fourcc:
             v = tuple(v)
@@ -119,7 +129,8 @@ def pack_record(rtype: str, values: dict) -> bytes:
         else:
             flat.append(v)
     try:
-        return pk.struct.pack(*flat)
+        st = pk.struct if minor >= VERSION_MINOR else pk.prefix(pk.sizes[minor])[0]
+        return st.pack(*flat)
     except struct.error as exc:
         raise FxaError(f"{rtype}: {exc}") from None
 
@@ -161,11 +172,12 @@ class Section:
 class FxaWriter:
     """Collects sections and writes a complete .fxa image (spec sections 1-2)."""
 
-    def __init__(self, version: Tuple[int, int] = (VERSION_MAJOR, VERSION_MINOR)):
-        self.version = version
+    def __init__(self, version: Optional[Tuple[int, int]] = None):
+        self.version = version  # None: the lowest that expresses the records (spec section 6)
         self._blobs: Dict[str, bytearray] = {}
         self._strings: Dict[str, int] = {}
         self._sections: Dict[str, Section] = {}
+        self._minors: Dict[str, int] = {}
 
     def string(self, text: Optional[str]) -> int:
         """The STRS offset of text (stored once), or NONE32 for None."""
@@ -195,15 +207,21 @@ class FxaWriter:
         return len(self._blobs.get(btype, b""))
 
     def records(self, rtype: str, items: Iterable[dict]) -> int:
-        """Sets section rtype to these records; returns the count."""
-        packed = [pack_record(rtype, it) for it in items]
-        self._sections[rtype] = Section(rtype, b"".join(packed), len(packed), RECORD_SIZES[rtype])
+        """Sets section rtype to these records, in the layout of the lowest minor version that
+        holds all of them; returns the count."""
+        items = list(items)
+        minor = max([needs_minor(rtype, it) for it in items] or [0])
+        packed = [pack_record(rtype, it, minor) for it in items]
+        self._sections[rtype] = Section(rtype, b"".join(packed), len(packed),
+                                        _PACKERS[rtype].sizes[minor])
+        self._minors[rtype] = minor
         return len(packed)
 
     def raw_section(self, stype: str, data: bytes, count: int, item_size: int,
                     flags: int = 0, align: int = SECTION_ALIGN) -> None:
         """Any section, as given (for extensions and for tests of the readers)."""
         self._sections[stype] = Section(stype, bytes(data), count, item_size, align, flags)
+        self._minors.pop(stype, None)
 
     def sections(self) -> List[Section]:
         out = [Section(t, bytes(b), len(b), 1) for t, b in self._blobs.items() if b]
@@ -212,10 +230,11 @@ class FxaWriter:
         return sorted(out, key=lambda s: order.get(s.type, len(order)))
 
     def build(self) -> bytes:
-        return build_fxa(self.sections(), self.version)
+        version = self.version or (VERSION_MAJOR, max(self._minors.values(), default=0))
+        return build_fxa(self.sections(), version)
 
 
-def build_fxa(sections: Sequence[Section], version=(VERSION_MAJOR, VERSION_MINOR)) -> bytes:
+def build_fxa(sections: Sequence[Section], version=(VERSION_MAJOR, 0)) -> bytes:
     """Lays out sections after the header and table, each aligned, and fills in the CRC."""
     if len(sections) > MAX_SECTIONS:
         raise FxaError(f"{len(sections)} sections (at most {MAX_SECTIONS})")

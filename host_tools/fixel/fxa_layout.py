@@ -13,9 +13,14 @@ the minor version that added the field. From this table
 The header also checks, at compile time, that the hand-written public constants of
 fixel/fx_asset.h (enumerations, status codes, kind order, sizes) equal this table's.
 
-Adding a field is one row, appended to its record with the next free offset and
-`since=<minor version>` (a 1.x reader of an older minor version skips it: item_size grows).
-The rows are checked on import: contiguous, naturally aligned, sizes a multiple of 4.
+Adding a field is one row, appended to its record with the next free offset, its default
+and `since=<minor version>` (VERSION_MINOR is the newest minor). Then: fxa.py writes a
+section in the layout of the lowest minor that holds its values (a 1.0 file stays 1.0) and
+reads an older file's shorter records with the defaults; the header gets FXA_R_<FIELD> and
+FXA_R_SIZE_1_<m>, and the loader reads the field when the section's stride is at least
+FXA_R_SIZE_1_<m> (a shorter 1.0 record has the default); docs/asset-format.md gets the row
+in its table (the test compares them). The rows are checked on import: contiguous,
+naturally aligned, sizes a multiple of 4, versions in order.
 This module uses only the standard library, so the build runs it with any python3.
 """
 
@@ -434,6 +439,18 @@ def _enum_block(name: str, items: List[Tuple[str, object]], width: int = 96) -> 
     return lines
 
 
+def needs_minor(rec: Record, values: dict) -> int:
+    """The lowest minor version whose layout of rec holds values: the newest `since` of the
+    fields given with other than their default (a writer writes the lowest version)."""
+    need = 0
+    for f in flat_fields(rec):
+        if f.since > need and f.name in values:
+            v = values[f.name]
+            if (tuple(v) if f.count > 1 and not f.fourcc else v) != default_value(f):
+                need = f.since
+    return need
+
+
 def c_header() -> str:
     """firmware/core/src/asset/fx_asset_layout.h."""
     out = [
@@ -443,9 +460,10 @@ def c_header() -> str:
         " * that this file is current.",
         " *",
         " * For each record R of docs/asset-format.md: FXA_R_<FIELD> the byte offset of a field,",
-        " * FXA_R_<FIELD>_LEN the elements of an array field, FXA_SIZEOF_R the record size of",
-        f" * version {VERSION_MAJOR}.{VERSION_MINOR} and FXA_MIN_SIZEOF_R that of 1.0 (the smallest item_size a",
-        " * reader accepts). Not public: included by the loader's files only.",
+        " * FXA_R_<FIELD>_LEN the elements of an array field, FXA_R_SIZE_1_<m> the record size of",
+        " * version 1.m (FXA_R_SIZE_1_0 is the smallest item_size a reader accepts; a field of a",
+        " * later minor version is there when the section's item_size reaches that version's size).",
+        " * Not public: included by the loader's files only.",
         " */",
         "#ifndef FIXEL_FX_ASSET_LAYOUT_H",
         "#define FIXEL_FX_ASSET_LAYOUT_H",
@@ -459,19 +477,19 @@ def c_header() -> str:
             items.append((f"FXA_{rec.key}_{_c_ident(f.name)}", f.offset))
             if f.count > 1:
                 items.append((f"FXA_{rec.key}_{_c_ident(f.name)}_LEN", f.count))
-        items += [(f"FXA_SIZEOF_{rec.key}", rec.size), (f"FXA_MIN_SIZEOF_{rec.key}", rec.min_size)]
+        items += [(f"FXA_{rec.key}_SIZE_1_{m}", rec.end(m)) for m in range(VERSION_MINOR + 1)]
         if len({k for k, _ in items}) != len(items):
             raise AssertionError(f"{rec.key}: two C names alike")
         out += [f"/* {rec.title} */"] + _enum_block(f"fxa_layout_{rec.key.lower()}", items) + [""]
     kinds = ["{{" + ", ".join(f"'{c}'" for c in t) + "}, " +
-             (f"FXA_MIN_SIZEOF_{t}" if t in RECORDS else "1") + "}" for t, _, _ in SECTIONS]
+             (f"FXA_{t}_SIZE_1_0" if t in RECORDS else "1") + "}" for t, _, _ in SECTIONS]
     out += ["/* The fourcc and smallest item_size of each kind, in fx_asset_kind order (blobs: 1). */",
             "#define FXA_KIND_TABLE \\"]
     lines = _wrap_list(kinds, ", ", indent="    ", width=92)
     out += [ln.ljust(92) + " \\" for ln in lines[:-1]] + lines[-1:]
     # Every hand-written constant of fixel/fx_asset.h that the table also fixes: a negative
     # array size (a compile error) if one differs.
-    checks = [f"FX_ASSET_HEADER_SIZE == {HEADER.size}", f"FX_ASSET_ENTRY_SIZE == {ENTRY.size}"]
+    checks = [f"FX_ASSET_HEADER_SIZE == {HEADER.min_size}", f"FX_ASSET_ENTRY_SIZE == {ENTRY.min_size}"]
     checks += [f"FX_ASSET_{k} == {v}" for k, v in CONSTANTS.items()
                if not k.startswith(("SECTION_", "BLOB_"))]
     checks += [f"FX_ASSET_TEX_MAX_LEVELS == {field_of('TEXR', 'levels').count}"]

@@ -31,7 +31,7 @@ def test_the_committed_header_is_the_generators_output():
 def compile_against(tmp_path, header_text):
     (tmp_path / "fx_asset_layout.h").write_text(header_text)
     (tmp_path / "t.c").write_text('#include "fx_asset_layout.h"\n'
-                                  "int main(void) { return FXA_SIZEOF_MESH != 80; }\n")
+                                  "int main(void) { return FXA_MESH_SIZE_1_0 != 80; }\n")
     return subprocess.run(["gcc", "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror",
                            f"-I{tmp_path}", f"-I{ROOT}/firmware/core/include", "-c",
                            str(tmp_path / "t.c"), "-o", str(tmp_path / "t.o")],
@@ -133,3 +133,25 @@ def test_the_rows_are_checked():
     bad = layout.Record("BAD", "bad", (layout.F(0, "u8", "a"), layout.F(1, "u16", "b"), layout.F(3, "u8", "c")))
     with pytest.raises(AssertionError, match="not aligned"):
         layout._check(bad)
+
+
+def test_a_field_of_a_later_minor_version_is_one_row(monkeypatch):
+    """What a 1.1 field looks like: one row with since=1. 1.0 readers and records keep the
+    1.0 size; the writer uses the 1.1 layout only for values that need it."""
+    monkeypatch.setattr(layout, "VERSION_MINOR", 1)
+    monkeypatch.setattr(fxa, "VERSION_MINOR", 1)
+    rec = layout.Record("TEST", "test", (layout.F(0, "u32", "name", layout.NONE),
+                                         layout.F(4, "u16", "count"), layout.F(6, "u16", "reserved"),
+                                         layout.F(8, "fx32[2]", "scale", (65536, 65536), since=1)))
+    layout._check(rec)
+    assert (rec.min_size, rec.size) == (8, 16)
+    assert layout.needs_minor(rec, dict(count=3)) == 0
+    assert layout.needs_minor(rec, dict(scale=(65536, 65536))) == 0  # the default: 1.0 holds it
+    assert layout.needs_minor(rec, dict(scale=(1, 2))) == 1
+    pk = fxa._Packer(rec)
+    monkeypatch.setitem(fxa._PACKERS, "TEST", pk)
+    assert len(fxa.pack_record("TEST", dict(count=3))) == 8
+    new = fxa.pack_record("TEST", dict(count=3, scale=(1, 2)))
+    assert len(new) == 16
+    assert fxa.unpack_record("TEST", new)["scale"] == (1, 2)
+    assert fxa.unpack_record("TEST", new, 0, item_size=8)["scale"] == (65536, 65536)

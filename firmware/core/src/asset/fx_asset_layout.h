@@ -4,9 +4,10 @@
  * that this file is current.
  *
  * For each record R of docs/asset-format.md: FXA_R_<FIELD> the byte offset of a field,
- * FXA_R_<FIELD>_LEN the elements of an array field, FXA_SIZEOF_R the record size of
- * version 1.0 and FXA_MIN_SIZEOF_R that of 1.0 (the smallest item_size a
- * reader accepts). Not public: included by the loader's files only.
+ * FXA_R_<FIELD>_LEN the elements of an array field, FXA_R_SIZE_1_<m> the record size of
+ * version 1.m (FXA_R_SIZE_1_0 is the smallest item_size a reader accepts; a field of a
+ * later minor version is there when the section's item_size reaches that version's size).
+ * Not public: included by the loader's files only.
  */
 #ifndef FIXEL_FX_ASSET_LAYOUT_H
 #define FIXEL_FX_ASSET_LAYOUT_H
@@ -19,20 +20,20 @@ enum fxa_layout_header {
     FXA_HEADER_VERSION_MINOR = 6, FXA_HEADER_CRC32 = 8, FXA_HEADER_TOTAL_SIZE = 12,
     FXA_HEADER_HEADER_SIZE = 16, FXA_HEADER_SECTION_COUNT = 18,
     FXA_HEADER_SECTION_ENTRY_SIZE = 20, FXA_HEADER_FLAGS = 22, FXA_HEADER_RESERVED0 = 24,
-    FXA_HEADER_RESERVED1 = 28, FXA_SIZEOF_HEADER = 32, FXA_MIN_SIZEOF_HEADER = 32
+    FXA_HEADER_RESERVED1 = 28, FXA_HEADER_SIZE_1_0 = 32
 };
 
 /* Section table entry */
 enum fxa_layout_entry {
     FXA_ENTRY_TYPE = 0, FXA_ENTRY_TYPE_LEN = 4, FXA_ENTRY_OFFSET = 4, FXA_ENTRY_SIZE = 8,
     FXA_ENTRY_COUNT = 12, FXA_ENTRY_ITEM_SIZE = 16, FXA_ENTRY_ALIGN = 18, FXA_ENTRY_FLAGS = 20,
-    FXA_ENTRY_RESERVED = 22, FXA_SIZEOF_ENTRY = 24, FXA_MIN_SIZEOF_ENTRY = 24
+    FXA_ENTRY_RESERVED = 22, FXA_ENTRY_SIZE_1_0 = 24
 };
 
 /* Texture slot */
 enum fxa_layout_slot {
     FXA_SLOT_TEXTURE = 0, FXA_SLOT_TEXCOORD = 2, FXA_SLOT_WRAP = 3, FXA_SLOT_MAG_FILTER = 4,
-    FXA_SLOT_MIN_FILTER = 5, FXA_SLOT_RESERVED = 6, FXA_SIZEOF_SLOT = 8, FXA_MIN_SIZEOF_SLOT = 8
+    FXA_SLOT_MIN_FILTER = 5, FXA_SLOT_RESERVED = 6, FXA_SLOT_SIZE_1_0 = 8
 };
 
 /* MESH */
@@ -42,7 +43,7 @@ enum fxa_layout_mesh {
     FXA_MESH_POS_SCALE_LEN = 3, FXA_MESH_UV_OFFSET = 32, FXA_MESH_UV_OFFSET_LEN = 2,
     FXA_MESH_UV_SCALE = 40, FXA_MESH_UV_SCALE_LEN = 2, FXA_MESH_BOUNDS_MIN = 48,
     FXA_MESH_BOUNDS_MIN_LEN = 3, FXA_MESH_BOUNDS_MAX = 60, FXA_MESH_BOUNDS_MAX_LEN = 3,
-    FXA_MESH_FLAGS = 72, FXA_MESH_RESERVED = 76, FXA_SIZEOF_MESH = 80, FXA_MIN_SIZEOF_MESH = 80
+    FXA_MESH_FLAGS = 72, FXA_MESH_RESERVED = 76, FXA_MESH_SIZE_1_0 = 80
 };
 
 /* PRIM */
@@ -51,15 +52,14 @@ enum fxa_layout_prim {
     FXA_PRIM_RESERVED = 6, FXA_PRIM_VERTEX_COUNT = 8, FXA_PRIM_INDEX_COUNT = 12,
     FXA_PRIM_POSITIONS = 16, FXA_PRIM_NORMALS = 20, FXA_PRIM_UV0 = 24, FXA_PRIM_COLORS0 = 28,
     FXA_PRIM_JOINTS0 = 32, FXA_PRIM_WEIGHTS0 = 36, FXA_PRIM_INDICES = 40,
-    FXA_PRIM_FIRST_TARGET = 44, FXA_PRIM_TARGET_COUNT = 46, FXA_SIZEOF_PRIM = 48,
-    FXA_MIN_SIZEOF_PRIM = 48
+    FXA_PRIM_FIRST_TARGET = 44, FXA_PRIM_TARGET_COUNT = 46, FXA_PRIM_SIZE_1_0 = 48
 };
 
 /* MRPH */
 enum fxa_layout_mrph {
     FXA_MRPH_NAME = 0, FXA_MRPH_DEFAULT_WEIGHT = 4, FXA_MRPH_POSITIONS = 8,
     FXA_MRPH_NORMALS = 12, FXA_MRPH_DELTA_SCALE = 16, FXA_MRPH_DELTA_SCALE_LEN = 3,
-    FXA_SIZEOF_MRPH = 28, FXA_MIN_SIZEOF_MRPH = 28
+    FXA_MRPH_SIZE_1_0 = 28
 };
 
 /* MATL */
@@ -69,33 +69,32 @@ enum fxa_layout_matl {
     FXA_MATL_EMISSIVE = 32, FXA_MATL_EMISSIVE_LEN = 3, FXA_MATL_ALPHA_MODE = 35,
     FXA_MATL_ALPHA_CUTOFF = 36, FXA_MATL_FLAGS = 37, FXA_MATL_METALLIC = 38,
     FXA_MATL_ROUGHNESS = 39, FXA_MATL_COLORMAP = 40, FXA_MATL_BLEND_TABLE = 42,
-    FXA_MATL_RESERVED = 44, FXA_SIZEOF_MATL = 48, FXA_MIN_SIZEOF_MATL = 48
+    FXA_MATL_RESERVED = 44, FXA_MATL_SIZE_1_0 = 48
 };
 
 /* TEXR */
 enum fxa_layout_texr {
     FXA_TEXR_NAME = 0, FXA_TEXR_FORMAT = 4, FXA_TEXR_LOG2_WIDTH = 5, FXA_TEXR_LOG2_HEIGHT = 6,
     FXA_TEXR_LEVEL_COUNT = 7, FXA_TEXR_PALETTE = 8, FXA_TEXR_FLAGS = 10, FXA_TEXR_LEVELS = 12,
-    FXA_TEXR_LEVELS_LEN = 11, FXA_SIZEOF_TEXR = 56, FXA_MIN_SIZEOF_TEXR = 56
+    FXA_TEXR_LEVELS_LEN = 11, FXA_TEXR_SIZE_1_0 = 56
 };
 
 /* PALT */
 enum fxa_layout_palt {
     FXA_PALT_NAME = 0, FXA_PALT_COUNT = 4, FXA_PALT_RESERVED = 6, FXA_PALT_ENTRIES = 8,
-    FXA_SIZEOF_PALT = 12, FXA_MIN_SIZEOF_PALT = 12
+    FXA_PALT_SIZE_1_0 = 12
 };
 
 /* CMAP */
 enum fxa_layout_cmap {
     FXA_CMAP_NAME = 0, FXA_CMAP_PALETTE = 4, FXA_CMAP_ROWS = 6, FXA_CMAP_DATA = 8,
-    FXA_CMAP_KIND = 12, FXA_CMAP_FOG_RGB = 13, FXA_CMAP_FOG_RGB_LEN = 3, FXA_SIZEOF_CMAP = 16,
-    FXA_MIN_SIZEOF_CMAP = 16
+    FXA_CMAP_KIND = 12, FXA_CMAP_FOG_RGB = 13, FXA_CMAP_FOG_RGB_LEN = 3, FXA_CMAP_SIZE_1_0 = 16
 };
 
 /* BLND */
 enum fxa_layout_blnd {
     FXA_BLND_PALETTE = 0, FXA_BLND_KIND = 2, FXA_BLND_ALPHA = 3, FXA_BLND_DATA = 4,
-    FXA_BLND_NAME = 8, FXA_SIZEOF_BLND = 12, FXA_MIN_SIZEOF_BLND = 12
+    FXA_BLND_NAME = 8, FXA_BLND_SIZE_1_0 = 12
 };
 
 /* NODE */
@@ -103,60 +102,52 @@ enum fxa_layout_node {
     FXA_NODE_NAME = 0, FXA_NODE_PARENT = 4, FXA_NODE_MESH = 6, FXA_NODE_SKIN = 8,
     FXA_NODE_CAMERA = 10, FXA_NODE_TRANSLATION = 12, FXA_NODE_TRANSLATION_LEN = 3,
     FXA_NODE_ROTATION = 24, FXA_NODE_ROTATION_LEN = 4, FXA_NODE_SCALE = 40,
-    FXA_NODE_SCALE_LEN = 3, FXA_NODE_RESERVED = 52, FXA_SIZEOF_NODE = 56,
-    FXA_MIN_SIZEOF_NODE = 56
+    FXA_NODE_SCALE_LEN = 3, FXA_NODE_RESERVED = 52, FXA_NODE_SIZE_1_0 = 56
 };
 
 /* SKIN */
 enum fxa_layout_skin {
     FXA_SKIN_NAME = 0, FXA_SKIN_JOINT_COUNT = 4, FXA_SKIN_SKELETON = 6, FXA_SKIN_JOINTS = 8,
-    FXA_SKIN_INVERSE_BIND = 12, FXA_SIZEOF_SKIN = 16, FXA_MIN_SIZEOF_SKIN = 16
+    FXA_SKIN_INVERSE_BIND = 12, FXA_SKIN_SIZE_1_0 = 16
 };
 
 /* ANIM */
 enum fxa_layout_anim {
     FXA_ANIM_NAME = 0, FXA_ANIM_FIRST_CHANNEL = 4, FXA_ANIM_CHANNEL_COUNT = 6,
     FXA_ANIM_FIRST_SAMPLER = 8, FXA_ANIM_SAMPLER_COUNT = 10, FXA_ANIM_DURATION = 12,
-    FXA_SIZEOF_ANIM = 16, FXA_MIN_SIZEOF_ANIM = 16
+    FXA_ANIM_SIZE_1_0 = 16
 };
 
 /* CHAN */
 enum fxa_layout_chan {
     FXA_CHAN_NODE = 0, FXA_CHAN_PATH = 2, FXA_CHAN_RESERVED0 = 3, FXA_CHAN_SAMPLER = 4,
-    FXA_CHAN_RESERVED1 = 6, FXA_SIZEOF_CHAN = 8, FXA_MIN_SIZEOF_CHAN = 8
+    FXA_CHAN_RESERVED1 = 6, FXA_CHAN_SIZE_1_0 = 8
 };
 
 /* SAMP */
 enum fxa_layout_samp {
     FXA_SAMP_INTERPOLATION = 0, FXA_SAMP_COMPONENTS = 1, FXA_SAMP_RESERVED = 2,
-    FXA_SAMP_KEY_COUNT = 4, FXA_SAMP_TIMES = 8, FXA_SAMP_VALUES = 12, FXA_SIZEOF_SAMP = 16,
-    FXA_MIN_SIZEOF_SAMP = 16
+    FXA_SAMP_KEY_COUNT = 4, FXA_SAMP_TIMES = 8, FXA_SAMP_VALUES = 12, FXA_SAMP_SIZE_1_0 = 16
 };
 
 /* CAMR */
 enum fxa_layout_camr {
     FXA_CAMR_NAME = 0, FXA_CAMR_TYPE = 4, FXA_CAMR_RESERVED = 5, FXA_CAMR_RESERVED_LEN = 3,
     FXA_CAMR_YFOV = 8, FXA_CAMR_ASPECT = 12, FXA_CAMR_ZNEAR = 16, FXA_CAMR_ZFAR = 20,
-    FXA_SIZEOF_CAMR = 24, FXA_MIN_SIZEOF_CAMR = 24
+    FXA_CAMR_SIZE_1_0 = 24
 };
 
 /* The fourcc and smallest item_size of each kind, in fx_asset_kind order (blobs: 1). */
 #define FXA_KIND_TABLE \
     {{'S', 'T', 'R', 'S'}, 1}, {{'V', 'T', 'X', 'D'}, 1}, {{'I', 'M', 'G', 'D'}, 1},         \
-    {{'A', 'N', 'M', 'D'}, 1}, {{'M', 'E', 'S', 'H'}, FXA_MIN_SIZEOF_MESH},                  \
-    {{'P', 'R', 'I', 'M'}, FXA_MIN_SIZEOF_PRIM},                                             \
-    {{'M', 'R', 'P', 'H'}, FXA_MIN_SIZEOF_MRPH},                                             \
-    {{'M', 'A', 'T', 'L'}, FXA_MIN_SIZEOF_MATL},                                             \
-    {{'T', 'E', 'X', 'R'}, FXA_MIN_SIZEOF_TEXR},                                             \
-    {{'P', 'A', 'L', 'T'}, FXA_MIN_SIZEOF_PALT},                                             \
-    {{'C', 'M', 'A', 'P'}, FXA_MIN_SIZEOF_CMAP},                                             \
-    {{'B', 'L', 'N', 'D'}, FXA_MIN_SIZEOF_BLND},                                             \
-    {{'N', 'O', 'D', 'E'}, FXA_MIN_SIZEOF_NODE},                                             \
-    {{'S', 'K', 'I', 'N'}, FXA_MIN_SIZEOF_SKIN},                                             \
-    {{'A', 'N', 'I', 'M'}, FXA_MIN_SIZEOF_ANIM},                                             \
-    {{'C', 'H', 'A', 'N'}, FXA_MIN_SIZEOF_CHAN},                                             \
-    {{'S', 'A', 'M', 'P'}, FXA_MIN_SIZEOF_SAMP},                                             \
-    {{'C', 'A', 'M', 'R'}, FXA_MIN_SIZEOF_CAMR}
+    {{'A', 'N', 'M', 'D'}, 1}, {{'M', 'E', 'S', 'H'}, FXA_MESH_SIZE_1_0},                    \
+    {{'P', 'R', 'I', 'M'}, FXA_PRIM_SIZE_1_0}, {{'M', 'R', 'P', 'H'}, FXA_MRPH_SIZE_1_0},    \
+    {{'M', 'A', 'T', 'L'}, FXA_MATL_SIZE_1_0}, {{'T', 'E', 'X', 'R'}, FXA_TEXR_SIZE_1_0},    \
+    {{'P', 'A', 'L', 'T'}, FXA_PALT_SIZE_1_0}, {{'C', 'M', 'A', 'P'}, FXA_CMAP_SIZE_1_0},    \
+    {{'B', 'L', 'N', 'D'}, FXA_BLND_SIZE_1_0}, {{'N', 'O', 'D', 'E'}, FXA_NODE_SIZE_1_0},    \
+    {{'S', 'K', 'I', 'N'}, FXA_SKIN_SIZE_1_0}, {{'A', 'N', 'I', 'M'}, FXA_ANIM_SIZE_1_0},    \
+    {{'C', 'H', 'A', 'N'}, FXA_CHAN_SIZE_1_0}, {{'S', 'A', 'M', 'P'}, FXA_SAMP_SIZE_1_0},    \
+    {{'C', 'A', 'M', 'R'}, FXA_CAMR_SIZE_1_0}
 
 /* fixel/fx_asset.h agrees with the layout table (else: a negative array size). */
 typedef char fx__asset_layout_agrees[
