@@ -5,7 +5,8 @@
 
 BOARD_PYEXT := host_tools/fixel/_board$(PY_EXT_SUFFIX)
 BOARD_PYEXT_DEPS := host_tools/board/fx_board_py.c host_tools/setup.py \
-  $(wildcard firmware/core/src/asset/*.c firmware/core/src/asset/*.h firmware/core/include/fixel/*.h)
+  $(wildcard firmware/core/src/asset/*.c firmware/core/src/asset/*.h) \
+  $(wildcard firmware/core/include/fixel/*.h)
 $(BOARD_PYEXT): $(BOARD_PYEXT_DEPS)
 	@mkdir -p $(B)/board/pyext
 	cd host_tools && FIXEL_EXTENSIONS=board ../$(PY) setup.py -q build_ext --inplace --force \
@@ -15,4 +16,4 @@ $(BOARD_PYEXT): $(BOARD_PYEXT_DEPS)
 ALL_BUILDS += $(BOARD_PYEXT)
 
 .PHONY: board-pyext
-board-pyext: $(BOARD_PYEXT) ## the Python extension fixel._board (the board's .fxa loader, for fixel inspect)
+board-pyext: $(BOARD_PYEXT) ## the extension fixel._board: the board's .fxa loader for fixel inspect

@@ -5,10 +5,10 @@ record of each record section — is a table of rows below: offset, type, field,
 the minor version that added the field. From this table
 
 - fxa.py derives its struct formats, defaults and enumerations (the host writer and reader);
-- `PYTHONPATH=host_tools python3 -m fixel.fxa_layout` writes firmware/core/src/asset/fx_asset_layout.h,
-  the offsets, sizes and kind table the C loader reads with (`make asset-layout`; the file is
-  committed, and tests/python/test_fxa_layout.py checks it is current and that the field
-  tables of docs/asset-format.md say the same).
+- `make asset-layout` (`PYTHONPATH=host_tools python3 -m fixel.fxa_layout`) writes
+  firmware/core/src/asset/fx_asset_layout.h, the offsets, sizes and kind table the C loader
+  reads with (the file is committed; tests/python/test_fxa_layout.py checks that it is
+  current and that the field tables of docs/asset-format.md say the same).
 
 The header also checks, at compile time, that the hand-written public constants of
 fixel/fx_asset.h (enumerations, status codes, kind order, sizes) equal this table's.

@@ -80,7 +80,8 @@ static fx_asset_status check_entry(const uint8_t *p, const uint8_t *e, uint32_t 
         return (flags & FXA_SECTION_FLAG_REQUIRED) ? FX_ASSET_ERR_UNSUPPORTED : FX_ASSET_OK;
     if (a->section[kind].data != NULL)
         return FX_ASSET_ERR_DUPLICATE;
-    if (fxa_is_blob(kind) ? item != 1u : (item < fx__asset_kinds[kind].min_record_size || (item & 3u)))
+    if (fxa_is_blob(kind) ? item != 1u
+                          : (item < fx__asset_kinds[kind].min_record_size || (item & 3u)))
         return FX_ASSET_ERR_SECTION_SIZE;
     a->section[kind].data = p + offset;
     a->section[kind].count = count;
@@ -111,7 +112,8 @@ static fx_asset_status check_overlaps(const uint8_t *p, uint32_t hsize, uint32_t
 
 static fx_asset_status check_table(const uint8_t *p, uint32_t table_end, fx_asset *a)
 {
-    uint32_t hsize = fxa_u16(p, FXA_HEADER_HEADER_SIZE), n = fxa_u16(p, FXA_HEADER_SECTION_COUNT), esize = fxa_u16(p, FXA_HEADER_SECTION_ENTRY_SIZE);
+    uint32_t hsize = fxa_u16(p, FXA_HEADER_HEADER_SIZE), n = fxa_u16(p, FXA_HEADER_SECTION_COUNT);
+    uint32_t esize = fxa_u16(p, FXA_HEADER_SECTION_ENTRY_SIZE);
     uint32_t i;
     for (i = 0; i < n; i++) {
         fx_asset_status st = check_entry(p, p + hsize + i * esize, table_end, a->total_size, a);

@@ -306,9 +306,12 @@ static fx_asset_status check_streams(const fx_asset *a, const uint8_t *r, uint32
                                      uint32_t vc)
 {
     static const struct { uint16_t bits; uint8_t field, bytes; } streams[] = {
-        {FX_ASSET_ATTR_POSITION, FXA_PRIM_POSITIONS, 6}, {FX_ASSET_ATTR_NORMAL, FXA_PRIM_NORMALS, 4},
-        {FX_ASSET_ATTR_NORMAL_OCT, FXA_PRIM_NORMALS, 2}, {FX_ASSET_ATTR_UV0, FXA_PRIM_UV0, 4},
-        {FX_ASSET_ATTR_COLOR0, FXA_PRIM_COLORS0, 4}, {FX_ASSET_ATTR_JOINTS0, FXA_PRIM_JOINTS0, 4},
+        {FX_ASSET_ATTR_POSITION, FXA_PRIM_POSITIONS, 6},
+        {FX_ASSET_ATTR_NORMAL, FXA_PRIM_NORMALS, 4},
+        {FX_ASSET_ATTR_NORMAL_OCT, FXA_PRIM_NORMALS, 2},
+        {FX_ASSET_ATTR_UV0, FXA_PRIM_UV0, 4},
+        {FX_ASSET_ATTR_COLOR0, FXA_PRIM_COLORS0, 4},
+        {FX_ASSET_ATTR_JOINTS0, FXA_PRIM_JOINTS0, 4},
         {FX_ASSET_ATTR_WEIGHTS0, FXA_PRIM_WEIGHTS0, 4},
     };
     uint32_t s, normal_bits = FX_ASSET_ATTR_NORMAL | FX_ASSET_ATTR_NORMAL_OCT;
@@ -507,7 +510,8 @@ static fx_asset_status check_nodes(const fx_asset *a)
         if (parent != NONE16 && parent >= i)
             return FX_ASSET_ERR_NODE;
         if (!ref_ok(a, FX_ASSET_MESHES, mesh) || !ref_ok(a, FX_ASSET_SKINS, skin) ||
-            !ref_ok(a, FX_ASSET_CAMERAS, fxa_u16(r, FXA_NODE_CAMERA)) || (skin != NONE16 && mesh == NONE16))
+            !ref_ok(a, FX_ASSET_CAMERAS, fxa_u16(r, FXA_NODE_CAMERA)) ||
+            (skin != NONE16 && mesh == NONE16))
             return FX_ASSET_ERR_REF;
         if (skin != NONE16)
             TRY(check_skinned_mesh(a, mesh, skin));

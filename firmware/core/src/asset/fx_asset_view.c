@@ -146,7 +146,8 @@ fx_asset_status fx_asset_texture(const fx_asset *a, uint32_t i, fx_asset_texture
     view->height = 1u << view->log2_height;
     view->palette = (uint16_t)fxa_u16(r, FXA_TEXR_PALETTE);
     for (l = 0; l < view->level_count; l++)
-        view->levels[l] = fxa_blob_ptr(a, FX_ASSET_IMAGE_DATA, fxa_u32(r, FXA_TEXR_LEVELS + 4u * l));
+        view->levels[l] =
+            fxa_blob_ptr(a, FX_ASSET_IMAGE_DATA, fxa_u32(r, FXA_TEXR_LEVELS + 4u * l));
     return FX_ASSET_OK;
 }
 
