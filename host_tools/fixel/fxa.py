@@ -87,8 +87,15 @@ _PACKERS: Dict[str, _Packer] = {r.key: _Packer(r) for r in layout.ALL_RECORDS}
 # Record layouts of spec section 2: {fourcc: [(field, struct code)]}, nested slots flattened.
 RECORDS: Dict[str, List[Tuple[str, str]]] = {
     t: [(f.name, layout.struct_code(f)) for f in _PACKERS[t].fields] for t in layout.RECORDS}
-RECORD_SIZES = {t: r.size for t, r in layout.RECORDS.items()}
-MIN_RECORD_SIZES = {t: r.min_size for t, r in layout.RECORDS.items()}
+RECORD_SIZES = {t: r.min_size for t, r in layout.RECORDS.items()}  # 1.0
+# The sizes of 1.1 of the records that 1.1 extends (what a reader needs to see the new fields).
+RECORD_SIZES_1_1 = {t: r.end(1) for t, r in layout.RECORDS.items()
+                    if any(f.since == 1 for f in r.fields)}
+MIN_RECORD_SIZES = RECORD_SIZES
+# Material texture slots in record order (bit k of uv1_slots / transform_slots is slot k).
+MATL_SLOTS = tuple(f.name[:-len("_texture")] for f in layout.RECORDS["MATL"].fields
+                   if f.type == "slot")
+UV_TRANSFORM_IDENTITY = layout.UV_TRANSFORM_IDENTITY
 
 
 class FxaError(ValueError):
@@ -105,6 +112,14 @@ def crc32(data: bytes) -> int:
 def needs_minor(rtype: str, values: dict) -> int:
     """The lowest 1.x minor version whose layout of rtype holds these values."""
     return layout.needs_minor(_PACKERS[rtype].rec, values)
+
+
+def minor_of(rtype: str, item_size: int) -> int:
+    """The minor version a section of rtype records of item_size bytes needs: the newest
+    that added fields to rtype and whose record fits in item_size (0: 1.0, or no record)."""
+    sizes = _PACKERS[rtype].sizes if rtype in RECORDS else [item_size]
+    return max([m for m in range(1, len(sizes))
+                if sizes[m - 1] < sizes[m] <= item_size] or [0])
 
 
 def pack_record(rtype: str, values: dict, minor: Optional[int] = None) -> bytes:
@@ -136,11 +151,13 @@ def pack_record(rtype: str, values: dict, minor: Optional[int] = None) -> bytes:
 
 
 def unpack_record(rtype: str, data: bytes, offset: int = 0, item_size: Optional[int] = None) -> dict:
-    """The fields of one record (arrays as tuples). With item_size smaller than the record
-    (a file of an older minor version) the fields beyond it take their defaults."""
+    """The fields of one record (arrays as tuples). With item_size (default: the bytes from
+    offset on) smaller than the record — a file of an older minor version — the fields beyond
+    it take their defaults."""
     pk = _PACKERS[rtype]
-    st, n = (pk.struct, len(pk.fields)) if item_size is None or item_size >= pk.size \
-        else pk.prefix(item_size)
+    if item_size is None:
+        item_size = len(data) - offset
+    st, n = (pk.struct, len(pk.fields)) if item_size >= pk.size else pk.prefix(item_size)
     raw = st.unpack_from(data, offset)
     out, i = {}, 0
     for name, width in pk.shape[:n]:
@@ -177,7 +194,6 @@ class FxaWriter:
         self._blobs: Dict[str, bytearray] = {}
         self._strings: Dict[str, int] = {}
         self._sections: Dict[str, Section] = {}
-        self._minors: Dict[str, int] = {}
 
     def string(self, text: Optional[str]) -> int:
         """The STRS offset of text (stored once), or NONE32 for None."""
@@ -214,14 +230,12 @@ class FxaWriter:
         packed = [pack_record(rtype, it, minor) for it in items]
         self._sections[rtype] = Section(rtype, b"".join(packed), len(packed),
                                         _PACKERS[rtype].sizes[minor])
-        self._minors[rtype] = minor
         return len(packed)
 
     def raw_section(self, stype: str, data: bytes, count: int, item_size: int,
                     flags: int = 0, align: int = SECTION_ALIGN) -> None:
         """Any section, as given (for extensions and for tests of the readers)."""
         self._sections[stype] = Section(stype, bytes(data), count, item_size, align, flags)
-        self._minors.pop(stype, None)
 
     def sections(self) -> List[Section]:
         out = [Section(t, bytes(b), len(b), 1) for t, b in self._blobs.items() if b]
@@ -230,7 +244,8 @@ class FxaWriter:
         return sorted(out, key=lambda s: order.get(s.type, len(order)))
 
     def build(self) -> bytes:
-        version = self.version or (VERSION_MAJOR, max(self._minors.values(), default=0))
+        version = self.version or (VERSION_MAJOR, max([minor_of(s.type, s.item_size)
+                                                       for s in self._sections.values()] or [0]))
         return build_fxa(self.sections(), version)
 
 

@@ -33,7 +33,7 @@ from typing import Dict, List, Optional, Tuple
 
 MAGIC = b"FXAS"
 VERSION_MAJOR = 1
-VERSION_MINOR = 0
+VERSION_MINOR = 1
 NONE = "NONE"  # a default: the all-ones value of the field's width (absent reference)
 
 # Limits and constants of the format (spec 1.1, 1.2, 2.3, 2.6, 2.11).
@@ -98,8 +98,11 @@ class Field:
 
     @property
     def count(self) -> int:
-        m = re.search(r"\[(\d+)\]$", self.type)
-        return int(m.group(1)) if m else 1
+        """Elements of an array field (fx32[5][5]: 25, stored flat), 1 for a scalar."""
+        n = 1
+        for d in re.findall(r"\[(\d+)\]", self.type):
+            n *= int(d)
+        return n
 
     @property
     def fourcc(self) -> bool:
@@ -132,6 +135,8 @@ def F(offset, type_, name, default=0, since=0, enum=None) -> Field:
 
 
 # ---- the table ------------------------------------------------------------------------
+
+UV_TRANSFORM_IDENTITY = (0, 0, 0, 65536, 65536)  # KHR_texture_transform: offset u, v; rotation; scale u, v
 
 SLOT = Record("SLOT", "Texture slot", (
     F(0, "u16", "texture", NONE),
@@ -198,6 +203,7 @@ RECORD_TABLE: Tuple[Record, ...] = (
         F(40, "u32", "indices", NONE),
         F(44, "u16", "first_target"),
         F(46, "u16", "target_count"),
+        F(48, "u32", "uv1", NONE, since=1),
     )),
     Record("MRPH", "MRPH", (
         F(0, "u32", "name", NONE),
@@ -221,6 +227,14 @@ RECORD_TABLE: Tuple[Record, ...] = (
         F(40, "u16", "colormap", NONE),
         F(42, "u16", "blend_table", NONE),
         F(44, "u32", "reserved"),
+        F(48, "slot", "occlusion_texture", since=1),
+        F(56, "slot", "metallic_roughness_texture", since=1),
+        F(64, "u8", "uv1_slots", since=1),          # bit k: slot k samples uv1
+        F(65, "u8", "transform_slots", since=1),    # bit k: slot k has transforms[k]
+        F(66, "u8", "occlusion_strength", 255, since=1),
+        F(67, "u8", "reserved_1_1", since=1),
+        F(68, "fx32", "normal_scale", 65536, since=1),
+        F(72, "fx32[5][5]", "transforms", UV_TRANSFORM_IDENTITY * 5, since=1),
     )),
     Record("TEXR", "TEXR", (
         F(0, "u32", "name", NONE),

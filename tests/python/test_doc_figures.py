@@ -56,21 +56,21 @@ def assert_figure(measured_bytes, kb, what):
 
 
 def test_asset_loader_code_size_matches_the_asset_format_doc(tmp_path):
-    quoted("asset-format.md", "for a Cortex-M0+: 10.8 KB at -Os, 13.3 KB at -O2")
+    quoted("asset-format.md", "for a Cortex-M0+: 11.5 KB at -Os, 14.4 KB at -O2")
     lib = lib_sizes()
     o2 = sum(lib[n.replace(".c", ".o")] for n in ASSET_SOURCES)
-    assert_figure(o2, 13.3, "loader at -O2")  # measured 13308
+    assert_figure(o2, 14.4, "loader at -O2")  # measured 14360 (.fxa 1.1)
     os_total = 0
     for n in ASSET_SOURCES:
         obj = tmp_path / n.replace(".c", ".o")
         subprocess.run([PREFIX + "gcc", *M0_FLAGS, "-Os", "-c", str(source(n)), "-o", str(obj)], check=True)
         os_total += sum(sizes(obj).values())
-    assert_figure(os_total, 10.8, "loader at -Os")  # measured 10823
+    assert_figure(os_total, 11.5, "loader at -Os")  # measured 11543 (.fxa 1.1)
 
 
 def test_texture_code_sizes_match_the_textures_doc(tmp_path):
     quoted("textures.md", "Code size at -O2 on Cortex-M0+: textured span loops 18.3 KB, of which the generic loop 13.3 KB")
-    quoted("textures.md", "set-up 7.0 KB (shared with untextured triangles), sampler and builder 3.3 KB")
+    quoted("textures.md", "set-up 7.5 KB (shared with untextured triangles), sampler and builder 3.3 KB")
     lib = lib_sizes()
     assert_figure(lib["fx_span_tex.o"], 18.3, "textured span loops")       # measured 18320
     # the generic loop alone: the same file without the specialised loops
@@ -78,5 +78,5 @@ def test_texture_code_sizes_match_the_textures_doc(tmp_path):
     subprocess.run([PREFIX + "gcc", *M0_FLAGS, "-O2", "-I", str(ROOT / "firmware" / "core" / "src"),
                     "-DFX_CONFIG_SPECIALISED=0", "-c", str(source("fx_span_tex.c")), "-o", str(obj)], check=True)
     assert_figure(sum(sizes(obj).values()), 13.3, "generic textured loop")  # measured 13320
-    assert_figure(lib["fx_setup.o"], 7.0, "triangle set-up")                # measured 6988
+    assert_figure(lib["fx_setup.o"], 7.5, "triangle set-up")                # measured 7528
     assert_figure(lib["fx_texture.o"], 3.3, "sampler and MIP builder")      # measured 3344

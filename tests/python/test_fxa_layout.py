@@ -46,25 +46,37 @@ def test_a_public_constant_that_differs_from_the_table_does_not_compile(tmp_path
 
 
 def doc_tables():
-    """{record key: (size in its title, [(offset, type, field, rule)])} of the spec."""
-    tables, context, rows, key = {}, "", None, None
+    """{record key: (size in its title, [(offset, type, field, rule)])} of the spec. A table
+    belongs to the record that the paragraph above it, or else its heading, names (a
+    `FOURCC`, or a title); a later table of the same record (the fields a minor version
+    appends) continues it."""
+    tables, para, rows, new_para, heading = {}, [], None, True, ""
     titles = {r.title: r.key for r in (layout.HEADER, layout.ENTRY, layout.SLOT)}
-    for line in DOC.read_text().splitlines() + [""]:
+    for line in DOC.read_text().splitlines():
         if line.startswith("| offset | type | field | rule |"):
-            m = re.search(r"`([A-Z0-9]{4})`", context)
-            key = m.group(1) if m else next(k for t, k in titles.items() if t in context)
-            size = re.search(r"\((\d+) bytes\)", context)
-            assert key not in tables, f"two tables for {key}"
-            rows = []
-            tables[key] = (int(size.group(1)) if size else None, rows)
-        elif line.startswith("|") and rows is not None:
+            # The paragraph just above names the record and its size, else the heading does.
+            key = size = None
+            for context in (" ".join(para), heading):
+                m = re.search(r"`([A-Z0-9]{4})`", context)
+                key = key or (m.group(1) if m else next((k for t, k in titles.items()
+                                                         if t in context), None))
+                m = re.search(r"\((\d+) bytes\)", context)
+                size = size or m
+            if key not in tables:
+                tables[key] = (int(size.group(1)) if size else None, [])
+            rows = tables[key][1]
+        elif line.startswith("|"):
             cells = [c.strip() for c in line.strip("|").split("|")]
-            if not set(cells[0]) <= set("- "):
+            if rows is not None and not set(cells[0]) <= set("- "):
                 rows.append((int(cells[0]), cells[1], cells[2], cells[3]))
+            new_para = True
+        elif line.startswith("#"):
+            heading, para, rows, new_para = line, [], None, True
+        elif line.strip():
+            para = (para if not new_para else []) + [line]
+            rows, new_para = None, False
         else:
-            rows = None
-            if line.strip():
-                context = line
+            rows, new_para = None, True
     return tables
 
 
@@ -73,7 +85,7 @@ def test_the_doc_field_tables_are_the_table():
     assert set(tables) == {r.key for r in layout.ALL_RECORDS}
     for rec in layout.ALL_RECORDS:
         size, rows = tables[rec.key]
-        assert size == rec.size, rec.key
+        assert size == rec.min_size, rec.key  # the title gives the 1.0 size
         # "yfov / xmag": the table names the first meaning.
         got = [(o, t, name.split(" / ")[0]) for o, t, name, _ in rows]
         assert got == [(f.offset, f.type, f.name) for f in rec.fields], rec.key
@@ -103,11 +115,17 @@ def test_the_doc_enumerations_are_the_tables():
 
 
 def test_the_doc_section_list_is_the_tables():
-    rows = re.findall(r"^\| `([A-Z0-9]{4})` \| (blob|records) \| [^|]+ \| (\d+) \|", DOC.read_text(), re.M)
+    rows = re.findall(r"^\| `([A-Z0-9]{4})` \| (blob|records) \| [^|]+ \| ([^|]+) \|", DOC.read_text(), re.M)
     assert [t for t, _, _ in rows] == [t for t, _, _ in layout.SECTIONS]
-    for t, kind, size in rows:
+    for t, kind, sizes in rows:
         assert (kind == "blob") == (t in layout.BLOB_TYPES)
-        assert int(size) == (layout.RECORDS[t].min_size if t in layout.RECORDS else 1), t
+        # "48" or "48 (1.1: 52)": the 1.0 size and that of each minor version that grew it
+        rec = layout.RECORDS.get(t)
+        want = f"{rec.min_size}" if rec else "1"
+        for m in range(1, layout.VERSION_MINOR + 1):
+            if rec and rec.end(m) != rec.end(m - 1):
+                want += f" (1.{m}: {rec.end(m)})"
+        assert sizes.strip() == want, t
 
 
 @pytest.mark.parametrize("rtype", list(fxa.RECORDS))
@@ -115,7 +133,7 @@ def test_every_record_packs_to_its_size_with_the_table_defaults(rtype):
     rec = fxa.unpack_record(rtype, fxa.pack_record(rtype, {}))
     for f in layout.flat_fields(layout.RECORDS[rtype]):
         assert rec[f.name] == layout.default_value(f), (rtype, f.name)
-    assert len(fxa.pack_record(rtype, {})) == fxa.RECORD_SIZES[rtype] == layout.RECORDS[rtype].size
+    assert len(fxa.pack_record(rtype, {})) == fxa.RECORD_SIZES[rtype] == layout.RECORDS[rtype].min_size
 
 
 def test_a_shorter_stride_reads_the_fields_it_holds_and_defaults_the_rest():

@@ -45,6 +45,9 @@ MODELS = [
     ("khronos/InterpolationTest/glTF-Binary/InterpolationTest.glb", dict(max_texture=8)),
     ("khronos/RiggedSimple/glTF-Binary/RiggedSimple.glb", {}),
     ("khronos/BoxVertexColors/glTF-Binary/BoxVertexColors.glb", {}),
+    # .fxa 1.1: occlusion and metallic-roughness slots, KHR_texture_transform, uv1
+    ("khronos/Cube/glTF/Cube.gltf", dict(max_texture=4)),
+    ("khronos/TextureTransformTest/glTF/TextureTransformTest.gltf", dict(max_texture=4)),
     ("asset-generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf", {}),
     ("asset-generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_09.gltf", {}),
     ("asset-generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_12.gltf", {}),
@@ -65,6 +68,7 @@ def assets():
         assert _board.open(out[name]) == 0, name
     kinds = set().union(*(fxa.read_fxa(d).sections for d in out.values()))
     assert kinds == set(fxa.BLOB_TYPES) | set(fxa.RECORDS), "every section type is damaged"
+    assert {fxa.read_fxa(d).version for d in out.values()} == {(1, 0), (1, 1)}
     return out
 
 
@@ -147,7 +151,8 @@ def test_inspect_and_the_board_agree_on_every_damage(assets, tmp_path):
         path.write_bytes(image)
         files.append((key, path))
     for key, path in files:
-        proc = subprocess.run([str(CHECK), str(path)], capture_output=True, text=True, timeout=60)
+        proc = subprocess.run([str(CHECK), str(path)], capture_output=True, text=True,
+                              errors="replace", timeout=60)  # names are bytes
         status_line = proc.stdout.splitlines()[0]
         code = int(status_line.split()[1])
         assert code == key[2], (key, status_line)
@@ -162,7 +167,7 @@ def test_inspect_and_the_board_agree_on_every_damage(assets, tmp_path):
             continue
         seen.add(key[2])
         proc = subprocess.run([str(FIXEL), "inspect", str(path)], capture_output=True,
-                              text=True, timeout=60)
+                              text=True, errors="replace", timeout=60)
         if key[2] == 0:
             assert proc.returncode == 0 and proc.stderr == "", (key, proc.stderr)
             continue

@@ -7,6 +7,7 @@
 #define FIXEL_FX_ASSET_INTERNAL_H
 
 #include "fixel/fx_asset.h"
+#include "fx_asset_layout.h"
 
 /* Byte-wise little-endian reads: independent of the host's byte order and alignment, and
  * free of aliasing questions while the loader validates. */
@@ -33,6 +34,17 @@ typedef struct fxa_kind_info {
     uint16_t min_record_size;
 } fxa_kind_info;
 extern const fxa_kind_info fx__asset_kinds[FX_ASSET_KIND_COUNT];
+
+/* Material texture slot k, the bit k of the 1.1 fields uv1_slots and transform_slots: base,
+ * emissive, normal (1.0), occlusion, metallic-roughness (1.1); offsets from fx_asset_layout.h. */
+#define FXA_MATL_SLOTS 5u
+static inline uint32_t fxa_matl_slot(uint32_t k)
+{
+    return k < 3u ? FXA_MATL_BASE_TEXTURE + FXA_SLOT_SIZE_1_0 * k
+                  : FXA_MATL_OCCLUSION_TEXTURE + FXA_SLOT_SIZE_1_0 * (k - 3u);
+}
+/* Slot k's KHR_texture_transform in MATL.transforms: offset u, v; rotation; scale u, v. */
+static inline uint32_t fxa_matl_transform(uint32_t k) { return FXA_MATL_TRANSFORMS + 20u * k; }
 
 static inline int fxa_is_blob(int kind) { return kind <= FX_ASSET_ANIM_DATA; }
 
