@@ -1,24 +1,73 @@
-"""The `fixel` command line. Every sub-command has --help; errors are one line on stderr."""
+"""The `fixel` command line. Its conventions are every host program's (docs/fixel-cli.md,
+"Conventions"; the C programs get them from sim/common/fx_cli.c): --help and --version on
+stdout with exit status 0, a usage error one `error:` line naming the option (exit 2), a
+failure one `error:` line (exit 1), warnings and progress on stderr, results on stdout, output
+folders created, and a closed output pipe (`fixel inspect x.fxa | head -1`) ends quietly."""
 
 import argparse
 import os
+import signal
 import sys
 
 from . import __version__
+
+# What a shell reports for a program that SIGPIPE stopped, as the C programs end then.
+CLOSED_PIPE_STATUS = 128 + signal.SIGPIPE
 
 
 class CliError(Exception):
     """An error meant for the user: printed as one `error:` line, exit status 1."""
 
 
+class UsageError(CliError):
+    """A bad option value: one `error:` line naming the option and the value, exit status 2."""
+
+
+class _StdoutFailed(Exception):
+    """Standard output could not take the results (a full disk): a failure of its own."""
+
+
 class _Parser(argparse.ArgumentParser):
-    """argparse, but a usage error is one `error:` line (no usage dump), exit status 2."""
+    """argparse, but a usage error is one `error:` line (no usage dump), exit status 2, and
+    every command and sub-command takes --version."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.add_argument("--version", action="version", version=f"fixel {__version__}",
+                          help="print the version and exit")
+
+    def _print_message(self, message, file=None):
+        # argparse's own swallows write errors: let main() see a closed pipe or a full disk.
+        if message:
+            try:
+                (file or sys.stderr).write(message)
+            except BrokenPipeError:
+                raise
+            except OSError as exc:
+                raise _StdoutFailed(exc.strerror or str(exc)) from None
 
     def error(self, message):
-        files = [a for a in sys.argv[1:] if a.lower().endswith((".gltf", ".glb", ".fxa", ".h"))]
-        where = files[0] if files else self.prog
-        print(f"error: {where}: {message} (see {self.prog} --help)", file=sys.stderr)
+        print(f"error: {message} (see {self.prog} --help)", file=sys.stderr)
         sys.exit(2)
+
+    def unrecognized(self, extras):
+        """The arguments argparse left over, named as the C programs name them."""
+        first = extras[0]
+        if first.startswith("-") and first != "-":
+            self.error(f"unrecognized option '{first.split('=', 1)[0]}'")
+        self.error(f"unexpected argument '{first}'")
+
+
+def _make_parent(path):
+    """Creates the folder an output file goes into, as every command does."""
+    folder = os.path.dirname(path)
+    if folder and not os.path.isdir(folder):
+        try:
+            os.makedirs(folder, exist_ok=True)
+        except (FileExistsError, NotADirectoryError):
+            raise CliError(f"{path}: cannot create the folder {folder}: a file is in the way") from None
+        except OSError as exc:
+            raise CliError(f"{path}: cannot create the folder {folder}: {exc.strerror or exc}") from None
 
 
 CONVERT_HELP = """\
@@ -97,10 +146,10 @@ def _int_option(args, name, lo, hi, pow2=False):
     try:
         v = int(raw)
     except (TypeError, ValueError):
-        raise CliError(f"{args.input}: {flag} must be an integer, got {raw!r}") from None
+        raise UsageError(f"{flag}: expected an integer, got {raw!r}") from None
     if not lo <= v <= hi or (pow2 and v & (v - 1)):
         kind = "a power of two " if pow2 else ""
-        raise CliError(f"{args.input}: {flag} must be {kind}{lo}..{hi}, got {v}")
+        raise UsageError(f"{flag}: expected {kind}{lo}..{hi}, got {v}")
     return v
 
 
@@ -109,13 +158,13 @@ def _convert_options(args):
     from .bake_textures import FORMATS
 
     if args.normals not in ("int8", "oct"):
-        raise CliError(f"{args.input}: --normals must be int8 or oct, got {args.normals!r}")
+        raise UsageError(f"--normals: expected int8 or oct, got {args.normals!r}")
     if args.texture_format not in tuple(FORMATS) + ("auto",):
-        raise CliError(f"{args.input}: --texture-format must be one of "
-                       f"{', '.join(list(FORMATS) + ['auto'])}, got {args.texture_format!r}")
+        raise UsageError(f"--texture-format: expected one of "
+                         f"{', '.join(list(FORMATS) + ['auto'])}, got {args.texture_format!r}")
     palette = args.palette or "median-cut"
     if palette not in ("median-cut", "kmeans") and not os.path.isfile(palette):
-        raise CliError(f"{palette}: --palette is median-cut, kmeans or an existing file")
+        raise UsageError(f"--palette: expected median-cut, kmeans or an existing file, got {palette!r}")
     resample = None
     if args.resample is not None:
         try:
@@ -123,7 +172,7 @@ def _convert_options(args):
         except ValueError:
             resample = -1.0
         if not 0 < resample <= 1000:
-            raise CliError(f"{args.input}: --resample must be a rate in Hz, 0 < HZ <= 1000, got {args.resample!r}")
+            raise UsageError(f"--resample: expected a rate in Hz, 0 < HZ <= 1000, got {args.resample!r}")
     return Options(normals=args.normals, max_texture=_int_option(args, "max_texture", 1, 1024, True),
                    mips=args.mips, texture_format=args.texture_format, palette=palette,
                    palette_given=args.palette is not None,
@@ -158,16 +207,13 @@ def _run_convert(args):
     ext = os.path.splitext(out)[1].lower()
     if ext not in (".fxa", ".h"):
         raise CliError(f"{out}: the output must end in .fxa or .h")
-    outdir = os.path.dirname(os.path.abspath(out))
-    if not os.path.isdir(outdir):
-        raise CliError(f"{out}: output directory {os.path.dirname(out) or '.'} does not exist")
     from . import bake_report
 
     try:
         budget = bake_report.parse_size(args.flash_budget)
     except ValueError:
-        raise CliError(f"{args.input}: --flash-budget must be a size in bytes, K or M "
-                       f"(e.g. 512K, 2M), got {args.flash_budget!r}") from None
+        raise UsageError(f"--flash-budget: expected a size in bytes, K or M "
+                         f"(e.g. 512K, 2M), got {args.flash_budget!r}") from None
     load = dict(allow_external_uris=args.allow_external_uris,
                 max_image_pixels=_int_option(args, "max_image_pixels", 1, 1 << 40))
     if opt.progress:  # decoding large images is the slow part of the import
@@ -181,6 +227,7 @@ def _run_convert(args):
         print(f"warning: {args.input}: {w}", file=sys.stderr)
     if args.strict and result.warnings:
         raise CliError(f"{args.input}: {len(result.warnings)} warning(s) and --strict: {out} not written")
+    _make_parent(out)
     try:
         convert.write_output(result.data, out, args.input)
     except OSError as exc:
@@ -227,7 +274,6 @@ def build_parser() -> argparse.ArgumentParser:
         prog="fixel",
         description="Host tools for fixel, the fixed-point rasteriser for microcontrollers.",
     )
-    parser.add_argument("--version", action="version", version=f"fixel {__version__}")
     parser.add_argument("--debug", action="store_true", help="show a traceback on errors")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     version = sub.add_parser("version", help="print the host tools' version")
@@ -237,28 +283,73 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def main(argv=None) -> int:
+def _run(argv):
     parser = build_parser()
-    args = parser.parse_args(argv)
+    # Left-over arguments are reported by the sub-command they were given to, not by `fixel`.
+    args, extras = parser.parse_known_args(argv)
+    if extras:
+        subparsers = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+        (subparsers.choices.get(args.command) or parser).unrecognized(extras)
     if not getattr(args, "run", None):
         parser.print_help()
         return 0
     try:
         args.run(args)
+    except UsageError as exc:
+        if args.debug:
+            raise
+        print(f"error: {exc} (see fixel {args.command} --help)", file=sys.stderr)
+        return 2
     except CliError as exc:
         if args.debug:
             raise
         print(f"error: {exc}", file=sys.stderr)
         return 1
+    except BrokenPipeError:
+        raise
     except Exception as exc:  # a bug or an unforeseen input: still one line
         if args.debug:
             raise
+        if isinstance(exc, OSError):
+            _flush_stdout()  # when it was writing the results that failed, main() says so
         where = getattr(args, "input", None) or getattr(args, "file", None) or "fixel"
         msg = " ".join(str(exc).split()) or type(exc).__name__
         print(f"error: {where}: {type(exc).__name__}: {msg} (run with --debug for a traceback)",
               file=sys.stderr)
         return 1
     return 0
+
+
+def _flush_stdout():
+    try:
+        sys.stdout.flush()
+    except BrokenPipeError:
+        raise
+    except OSError as exc:
+        raise _StdoutFailed(exc.strerror or str(exc)) from None
+
+
+def _drop_stdout():
+    """Nothing is left for Python to flush (and fail on) at exit."""
+    os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+
+
+def main(argv=None) -> int:
+    try:
+        try:
+            status = _run(argv)
+        except SystemExit as exc:  # argparse: --help, --version and usage errors
+            status = exc.code
+        _flush_stdout()  # a write error shows here, inside the handlers, not at exit
+        return status
+    except BrokenPipeError:
+        # The reader stopped reading (`| head -1`): no message.
+        _drop_stdout()
+        return CLOSED_PIPE_STATUS
+    except _StdoutFailed as exc:
+        _drop_stdout()
+        print(f"error: cannot write standard output: {exc}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

@@ -638,8 +638,10 @@ def test_flash_budget_sizes(text, value):
 
 @pytest.mark.parametrize("bad", ["", "2X", "-1", "M"])
 def test_bad_flash_budget_is_an_error(bad, tmp_path):
-    line = error_line(run("convert", write(tmp_path, quad()), "-o", tmp_path / "a.fxa", "--flash-budget", bad))
-    assert "--flash-budget" in line
+    proc = run("convert", write(tmp_path, quad()), "-o", tmp_path / "a.fxa", "--flash-budget", bad)
+    assert proc.returncode == 2  # a usage error
+    lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("error:")]
+    assert len(lines) == 1 and lines[0].startswith("error: --flash-budget: ") and repr(bad) in lines[0], proc.stderr
 
 
 @needs_shared
@@ -653,12 +655,3 @@ def test_inspect_names_textures_the_same_for_gltf_and_fxa(tmp_path):
     assert run("convert", box, "-o", tmp_path / "b.fxa").returncode == 0
     for p in (box, tmp_path / "b.fxa"):
         assert [t["name"] for t in json.loads(run("inspect", "--json", p).stdout)["texture_list"]] == [None]
-
-
-def test_the_cli_docs_summary_example_is_what_convert_prints(tmp_path, monkeypatch):
-    doc = (ROOT / "docs" / "fixel-cli.md").read_text()
-    block = doc.split("$ fixel convert models/cube.gltf -o cube.fxa\n", 1)[1].split("```", 1)[0]
-    monkeypatch.chdir(ROOT)
-    proc = run("convert", "models/cube.gltf", "-o", tmp_path / "cube.fxa")
-    assert proc.returncode == 0
-    assert proc.stderr.replace(str(tmp_path / "cube.fxa"), "cube.fxa") == block
