@@ -94,8 +94,7 @@ static void write_frame(const outputs *o, const fx_emu_panel *e, uint32_t n)
 
 static void on_replay_frame(void *user, const fx_emu_panel *e, uint32_t n)
 {
-    write_frame((const outputs *)user, e, n);
-    ((outputs *)user)->out = ((outputs *)user)->out; /* the last frame is written after */
+    write_frame((const outputs *)user, e, n); /* --out, the last frame, is written after */
 }
 
 /* The demo as an fx_app: what the same app gives a board's port. */
@@ -107,17 +106,14 @@ typedef struct demo_state {
 
 static demo_state demo;
 
+/* The app's init: the panel's size at its rotation (the context is set up in main, whose
+ * static band buffers it uses). */
 static fx_status demo_app_init(void *state, const fx_port *port, fx_panel *p)
 {
     demo_state *d = (demo_state *)state;
-    fx_target_config cfg;
     (void)port;
-    memset(&cfg, 0, sizeof cfg);
     d->width = p->width;
     d->height = p->height;
-    cfg.width = p->width;
-    cfg.height = p->height;
-    cfg.band_height = -1; /* set by the caller below */
     return FX_OK;
 }
 

@@ -24,7 +24,7 @@ static int is_ssd(const fx_emu_panel *e)
     return e->desc->controller == FX_CTL_SSD1306;
 }
 
-/* Power-on / SWRESET defaults (ST7789V 9.1.2 "Default value" table: MADCTL 0, COLMOD 0x66,
+/* Power-on / SWRESET defaults (the ST7789V SWRESET description and reset table: MADCTL 0, COLMOD 0x66,
  * sleep in, display off, inversion off, CASET 0..239, RASET 0..319). */
 static void mipi_defaults(fx_emu_panel *e)
 {
@@ -38,7 +38,7 @@ static void mipi_defaults(fx_emu_panel *e)
 
 static void ssd_defaults(fx_emu_panel *e)
 {
-    /* SSD1306 reset state (datasheet 8.9): page addressing, columns 0..127, pages 0..7,
+    /* SSD1306 reset state (datasheet, reset circuit): page addressing, columns 0..127, pages 0..7,
      * no remap, COM scan increment, normal display, display off. */
     e->s_mode = 2, e->s_cs = 0, e->s_ce = 127, e->s_ps = 0, e->s_pe = 7, e->s_col = 0, e->s_page = 0;
     e->s_remap = 0, e->s_comdec = 0, e->s_inverse = 0, e->s_on = 0, e->s_all_on = 0, e->s_need = 0;
@@ -81,7 +81,7 @@ void fx_emu_panel_reset_line(fx_emu_panel *e, int level, uint64_t now_ns)
     }
 }
 
-/* A command byte at time now: the waits of ST7789V 9.1.2 / 9.1.11 / 9.1.12 (ILI9341 and
+/* A command byte at time now: the waits of the ST7789V SWRESET, SLPIN and SLPOUT descriptions (ILI9341 and
  * GC9A01A the same), and the 5 ms / 120 ms after a hardware reset (ST7789V tRT). */
 static void check_timing(fx_emu_panel *e, int cmd, uint64_t now)
 {
@@ -129,7 +129,7 @@ static void mipi_command(fx_emu_panel *e, int cmd, uint64_t now)
 }
 
 /* One pixel at the write cursor, through MADCTL: MV exchanges the cursor's column and row,
- * then MX mirrors the RAM column, MY the RAM row (ST7789V 8.12 "Address control"). */
+ * then MX mirrors the RAM column, MY the RAM row (the ST7789V MADCTL description and memory address control). */
 static void mipi_pixel(fx_emu_panel *e, unsigned v565)
 {
     int mv = (e->madctl & 0x20) != 0, a = mv ? e->cy : e->cx, b = mv ? e->cx : e->cy;
@@ -182,7 +182,7 @@ static void mipi_data(fx_emu_panel *e, uint8_t byte)
     }
 }
 
-/* SSD1306 parameter bytes per command (datasheet rev 1.1, table 9-1). */
+/* SSD1306 parameter bytes per command (datasheet rev 1.1, command table). */
 static int ssd_params(int c)
 {
     switch (c) {

@@ -102,8 +102,8 @@ TEST(PanelInit, MalformedTablesAreRefused)
     EXPECT_EQ(fx_panel_run_init(r->b(), runs_past, sizeof runs_past, 0), FX_ERR_ARG);
 }
 
-// ST7789V 9.1.2 SWRESET: 5 ms before the next command, 120 ms before SLPOUT;
-// 9.1.12 SLPOUT: 5 ms before the next command, 120 ms before SLPIN.
+// ST7789V SWRESET (01h): 5 ms before the next command, 120 ms before SLPOUT;
+// SLPOUT (11h): 5 ms before the next command, 120 ms before SLPIN.
 TEST(EmuDelays, CommandsTooSoonAfterSwresetOrSlpoutAreReported)
 {
     for (const fx_panel_desc *d : {&fx_panel_st7789_240x240, &fx_panel_ili9341_240x320, &fx_panel_gc9a01_240x240}) {
@@ -131,8 +131,8 @@ TEST(EmuDelays, CommandsTooSoonAfterSwresetOrSlpoutAreReported)
     }
 }
 
-// CASET/RASET/RAMWR (ST7789V 9.1.20-22): pixels fill the window column by column, row by
-// row, and wrap to its start; RAMWRC (9.1.35) continues where the write stopped.
+// CASET/RASET/RAMWR (ST7789V 2Ah/2Bh/2Ch): pixels fill the window column by column, row by
+// row, and wrap to its start; RAMWRC (3Ch) continues where the write stopped.
 TEST(EmuWindow, CasetRasetRamwrFillTheWindowOnly)
 {
     auto r = rig(&fx_panel_st7789_240x320);
@@ -162,7 +162,7 @@ TEST(EmuWindow, CasetRasetRamwrFillTheWindowOnly)
     EXPECT_EQ(r->ram565(10, 258), 0u);
 }
 
-// MADCTL (ST7789V 9.1.28): MY mirrors the rows, MX the columns, MV exchanges them.
+// MADCTL (ST7789V 36h): MY mirrors the rows, MX the columns, MV exchanges them.
 TEST(EmuMadctl, RotationAndMirroring)
 {
     struct { uint8_t madctl; int x, y; } cases[] = {
@@ -252,7 +252,7 @@ TEST(EmuGlass, RoundMaskOfGc9a01)
     EXPECT_EQ(g[(120 * 240 + 0) * 3], 255);      // the circle touches the edge's middle
 }
 
-// SSD1306 (datasheet 10.1.3 / 10.1.4): page addressing and horizontal addressing, 1 bit
+// SSD1306 (datasheet: 20h addressing modes): page addressing and horizontal addressing, 1 bit
 // per pixel, bit 0 the top row of the page.
 TEST(EmuSsd1306, PagesAndAddressingModes)
 {

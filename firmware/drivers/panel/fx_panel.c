@@ -2,11 +2,11 @@
  * fx_panel.c — the panel driver common to every controller (fixel/fx_panel.h): the init
  * table runner, panel-mipi-dbi files, rotation, windows, band flush with format expansion.
  *
- * MIPI DCS command codes (ST7789V datasheet v1.6 section 9.1, ILI9341 v1.11 section 8.2,
- * GC9A01A v1.0 section 6.2 use the same codes):
+ * MIPI DCS command codes (the command lists of the ST7789V, ILI9341 and GC9A01A datasheets
+ * use the same codes):
  *   0x01 SWRESET  0x11 SLPOUT  0x20 INVOFF  0x21 INVON  0x29 DISPON  0x2A CASET
  *   0x2B RASET    0x2C RAMWR   0x36 MADCTL  0x3A COLMOD
- * SSD1306 (datasheet rev 1.1, section 10): 0x21 column address, 0x22 page address,
+ * SSD1306 (datasheet rev 1.1, command table): 0x21 column address, 0x22 page address,
  *   0xA6/0xA7 normal/inverse, 0xAF display on, 0xA0/0xA1 segment remap, 0xC0/0xC8 COM scan.
  */
 #include "fixel/fx_panel.h"
@@ -165,7 +165,7 @@ fx_status fx_panel_init(fx_panel *p, const fx_panel_desc *desc, const fx_bus *bu
         cmds[0] = (desc->flags & FX_PANEL_INVERT) ? 0xA7u : 0xA6u;
         cmds[1] = 0xAFu; /* display on */
         fx_bus_command_bytes(bus, cmds, 2);
-        /* SSD1306: 100 ms after 0xAF before the display is stable (datasheet 8.9 power on) */
+        /* SSD1306: 100 ms after 0xAF before the display is stable (datasheet, power-on sequence) */
         fx_bus_delay_ms(bus, 100);
     } else {
         fx_bus_command(bus, (desc->flags & FX_PANEL_INVERT) ? DCS_INVON : DCS_INVOFF, 0, 0);

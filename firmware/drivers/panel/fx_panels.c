@@ -2,14 +2,14 @@
  * fx_panels.c — the panels: init tables (fixel/fx_panel.h format: command, count,
  * parameters; 0x00, 1, ms is a delay), RAM offsets and MADCTL per rotation, clocks.
  *
- * Delays, as the datasheets give them (ST7789V v1.6 9.1.2 / 9.1.12, ILI9341 v1.11 8.2.2 /
- * 8.2.12, same wording):
+ * Delays, as the datasheets give them (the SWRESET, SLPIN and SLPOUT command descriptions of
+ * the ST7789V and ILI9341 datasheets, same wording):
  *   SWRESET: 5 ms before the next command; 120 ms before SLPOUT (reset during sleep out).
  *   SLPOUT:  5 ms before the next command; 120 ms before SLPIN.
  *   SLPIN:   5 ms before the next command; 120 ms before SLPOUT.
  * The tables wait 120 ms after SWRESET and 10 ms after SLPOUT.
  *
- * MADCTL bits (ST7789V 9.1.28, ILI9341 8.2.29, GC9A01A the same): MY 0x80 row order,
+ * MADCTL bits (the MADCTL (36h) description of ST7789V and ILI9341; GC9A01A the same): MY 0x80 row order,
  * MX 0x40 column order, MV 0x20 row/column exchange, ML 0x10, BGR 0x08, MH 0x04.
  */
 #include <string.h>
@@ -68,7 +68,7 @@ static const uint8_t gc9a01_init[] = {
     0x11, 0, DELAY(120), /* SLPOUT */
 };
 
-/* SSD1306 (datasheet rev 1.1, 8.9 and the application note's software init; parameters
+/* SSD1306 (datasheet rev 1.1 power-on sequence and the application note's software init; parameters
  * are command bytes): display off, clock, multiplex 64, offset 0, start line 0, charge pump
  * on, horizontal addressing, segment remap, COM scan decrement, COM pins, contrast,
  * pre-charge, VCOMH, resume RAM display, no scrolling. */

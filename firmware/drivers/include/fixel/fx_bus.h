@@ -7,7 +7,7 @@
  *                for its parameters and for pixel data.
  *   FX_BUS_I2C   SSD1306 over I2C: no DC line; every transaction starts with a control byte,
  *                0x00 (Co = 0, D/C# = 0: command stream) or 0x40 (D/C# = 1: data stream)
- *                (SSD1306 datasheet rev 1.1, 8.1.5.2).
+ *                (SSD1306 datasheet rev 1.1, I2C-bus write data).
  *
  * Bulk pixel data goes through fx_bus_write_async(): a port may start a DMA and return; it
  * calls the done callback when the transfer ends. Every helper that toggles DC or CS first
@@ -57,7 +57,7 @@ typedef struct fx_bus {
     uint32_t clock_hz;   /* the clock the port runs the bus at (for the driver's warning) */
 } fx_bus;
 
-/* SSD1306 I2C control bytes (datasheet 8.1.5.2). */
+/* SSD1306 I2C control bytes (datasheet, I2C-bus write data). */
 #define FX_I2C_CONTROL_COMMAND 0x00u
 #define FX_I2C_CONTROL_DATA 0x40u
 
