@@ -17,13 +17,14 @@
 #include "fx_cli.h"
 #include "fx_emu.h"
 #include "fx_png.h"
+#include "gif_write.h"
 #include "tri_count.h"
 
 #define MAX_BAND_BYTES (320 * 64 * 3)
 
 static const char usage_text[] =
     "usage: fixel-sim [--headless] [--panel NAME] [--frames N] [--out FILE.png] [--out-dir DIR]\n"
-    "                 [--raw-dir DIR] [--trace FILE] [--spi-mhz MHZ] [--json] ...\n"
+    "                 [--raw-dir DIR] [--gif FILE.gif] [--trace FILE] [--spi-mhz MHZ] [--json] ...\n"
     "       fixel-sim --replay TRACE [--out FILE.png] [--out-dir DIR] [--raw-dir DIR] [--json]\n"
     "Runs the demo through a panel driver, the bus HAL and an emulated panel controller, and\n"
     "prints a one-line summary of the run (or --json).\n"
@@ -40,6 +41,7 @@ static const char usage_text[] =
     "  --out FILE.png      the last frame, from the panel RAM through the glass\n"
     "  --out-dir DIR       every frame as DIR/frame-0000.png, ...\n"
     "  --raw-dir DIR       every frame's panel RAM as received, DIR/frame-0000.raw, ...\n"
+    "  --gif FILE.gif      every frame as an animated GIF (RGB332 colours, 25 frames/s)\n"
     "  --trace FILE        the bus trace (docs/bus-trace.md)\n"
     "  --replay TRACE      decode a bus trace into the emulated panel instead of running\n"
     "  --json              the summary as JSON\n"
@@ -47,7 +49,7 @@ static const char usage_text[] =
     "  --version           the version\n";
 
 enum { OPT_HEADLESS = FX_CLI_OPT, OPT_PANEL, OPT_FRAMES, OPT_ROTATION, OPT_FORMAT, OPT_BAND, OPT_SPI, OPT_OUT,
-       OPT_OUT_DIR, OPT_RAW_DIR, OPT_TRACE, OPT_REPLAY, OPT_JSON };
+       OPT_OUT_DIR, OPT_RAW_DIR, OPT_TRACE, OPT_REPLAY, OPT_JSON, OPT_GIF };
 
 static fx_emu_panel emu;
 static fx_emu_bus ebus;
@@ -169,12 +171,13 @@ int main(int argc, char **argv)
         {"spi-mhz", required_argument, NULL, OPT_SPI},     {"out", required_argument, NULL, OPT_OUT},
         {"out-dir", required_argument, NULL, OPT_OUT_DIR}, {"raw-dir", required_argument, NULL, OPT_RAW_DIR},
         {"trace", required_argument, NULL, OPT_TRACE},     {"replay", required_argument, NULL, OPT_REPLAY},
-        {"json", no_argument, NULL, OPT_JSON},             FX_CLI_STANDARD_OPTIONS};
+        {"json", no_argument, NULL, OPT_JSON},             {"gif", required_argument, NULL, OPT_GIF},
+        FX_CLI_STANDARD_OPTIONS};
     static const char *const panel_names[] = {"st7789-240x240", "st7789-240x320", "st7789-135x240", "ili9341",
                                               "gc9a01", "ssd1306", "ssd1306-i2c"};
     static const char *const format_names[] = {"native", "rgb565le", "rgb332", "l8", "rgb888"};
     static const fx_format formats[] = {FX_FMT_COUNT, FX_FMT_RGB565_LE, FX_FMT_RGB332, FX_FMT_L8, FX_FMT_RGB888};
-    const char *panel_name = "st7789-240x240", *trace_path = NULL, *replay = NULL;
+    const char *panel_name = "st7789-240x240", *trace_path = NULL, *replay = NULL, *gif_path = NULL;
     int frames = DEMO_FRAMES_PER_TURN, rotation = 0, format_i = 0, band_h = 40, json = 0;
     double mhz = 0;
     outputs o = {NULL, NULL, NULL};
@@ -195,6 +198,7 @@ int main(int argc, char **argv)
         case OPT_TRACE: trace_path = optarg; break;
         case OPT_REPLAY: replay = optarg; break;
         case OPT_JSON: json = 1; break;
+        case OPT_GIF: gif_path = optarg; break;
         }
     }
     if (optind < argc)
@@ -204,6 +208,12 @@ int main(int argc, char **argv)
         if (n < 5 || strcmp(o.out + n - 4, ".png") != 0)
             fx_cli_usage_error("--out: expected a FILE.png, got '%s'", o.out);
         fx_cli_make_parent(o.out);
+    }
+    if (gif_path) {
+        size_t n = strlen(gif_path);
+        if (n < 5 || strcmp(gif_path + n - 4, ".gif") != 0)
+            fx_cli_usage_error("--gif: expected a FILE.gif, got '%s'", gif_path);
+        fx_cli_make_parent(gif_path);
     }
     if (o.out_dir)
         fx_cli_make_dir(o.out_dir);
@@ -253,6 +263,12 @@ int main(int argc, char **argv)
                 "(datasheet limit %.2f MHz)\n", hz / 1e6, desc->spi_hz_common / 1e6, desc->name,
                 desc->spi_hz_max / 1e6);
 
+    FILE *gif = NULL;
+    if (gif_path) {
+        gif = fopen(gif_path, "wb");
+        if (!gif || gif_begin(gif, desc->width, desc->height) != 0)
+            fx_cli_fail("%s: cannot write the GIF: %s", gif_path, strerror(errno));
+    }
     fx_port port = {&ebus.bus, NULL, NULL, &ebus};
     fx_app app = {"demo", desc->name, rotation, format, band_h, demo_app_init, demo_app_frame, &demo};
     if (fx_panel_init(&panel, desc, port.bus, app.rotation, app.format, NULL, 0) != FX_OK)
@@ -296,7 +312,14 @@ int main(int argc, char **argv)
         tri_count_mesh(&tc, &demo.pipe, &anchor_sphere, &f.sphere_mvp);
         tri_count_mesh(&tc, &demo.pipe, &anchor_cube, &f.cube_mvp);
         write_frame(&o, &emu, (uint32_t)n);
+        if (gif) {
+            fx_emu_panel_glass(&emu, glass);
+            if (gif_frame(gif, desc->width, desc->height, glass, 4) != 0)
+                fx_cli_fail("%s: cannot write the GIF: %s", gif_path, strerror(errno));
+        }
     }
+    if (gif && (gif_end(gif) != 0 || fclose(gif) != 0))
+        fx_cli_fail("%s: cannot write the GIF: %s", gif_path, strerror(errno));
     if (o.out)
         write_glass(o.out, &emu);
     if (trace_file && fclose(trace_file) != 0)

@@ -112,3 +112,19 @@ def test_bad_trace_and_bad_values(tmp_path):
     assert proc.returncode == 2 and "--spi-mhz" in proc.stderr and "'fast'" in proc.stderr
     proc = subprocess.run([str(SIM), "--panel", "ssd1306", "--format", "rgb332"], capture_output=True, text=True)
     assert proc.returncode == 2 and "cannot take 'rgb332'" in proc.stderr
+
+
+def test_gif_holds_every_frame_in_rgb332(tmp_path):
+    import numpy as np
+    from PIL import Image, ImageSequence
+
+    sim("--frames", 3, "--gif", tmp_path / "a" / "demo.gif", "--out-dir", tmp_path / "png")
+    sim("--frames", 3, "--gif", tmp_path / "b.gif")
+    data = (tmp_path / "a" / "demo.gif").read_bytes()
+    assert data.startswith(b"GIF89a") and data == (tmp_path / "b.gif").read_bytes()
+    frames = [np.asarray(f.convert("RGB")).astype(int) for f in ImageSequence.Iterator(Image.open(tmp_path / "b.gif"))]
+    assert len(frames) == 3
+    for i, got in enumerate(frames):
+        png = np.asarray(Image.open(tmp_path / "png" / f"frame-{i:04d}.png").convert("RGB")).astype(int)
+        want = np.stack([(png[..., 0] >> 5) * 255 // 7, (png[..., 1] >> 5) * 255 // 7, (png[..., 2] >> 6) * 255 // 3], -1)
+        assert (got == want).all(), i
