@@ -41,6 +41,7 @@ TEST_SUITES += $(HOST_TESTS:%=--gtest %) $(SAN_TESTS:%=--gtest %) \
 
 # Conformance suites (oracle helper): Mesa llvmpipe through OSMesa as the independent reference.
 LDLIBS_test_mesa_coverage := -lOSMesa
+LDLIBS_test_asset_draw := -lstb  # stb_image_write: the synthetic models' PNG textures
 
 # The runner's own tests (tests/python/test_run_tests.py) drive a small GoogleTest binary:
 # a test fixture, not a program of the project, so not in $(B)/bin.

@@ -34,6 +34,8 @@
 #include "reference/fxref.h"
 #include "reference/fxref_texture.h"
 
+#include <stb_image_write.h>
+
 namespace {
 
 const std::string kShared = "../shared/models/";
@@ -329,7 +331,7 @@ Result render_compare(const fx_asset *a, const Camera &cam, int band_height = 0,
 struct Case {
     const char *name;
     std::string path;
-    double max_mismatch;  // fraction of the 128 x 128 pixels
+    long max_mismatch;    // pixels of the 128 x 128 frame
     double min_psnr;      // dB over the pixels both drew
 };
 
@@ -345,21 +347,24 @@ TEST_P(AssetDrawOracle, SceneMatchesTheFloatOracle) {
     std::printf("[ asset-draw ] %-32s core %5ld px, oracle %5ld px, coverage mismatch %ld px (%.3f%%), PSNR %.2f dB\n",
                 c.name, r.core_px, r.ref_px, r.mismatch, 100.0 * r.coverage_mismatch, r.psnr);
     EXPECT_GT(r.ref_px, kW * kH / 20) << "the model should fill part of the frame";
-    EXPECT_LE(r.coverage_mismatch, c.max_mismatch);
+    EXPECT_LE(r.mismatch, c.max_mismatch);
     EXPECT_GE(r.psnr, c.min_psnr);
 }
 
+// Bounds: just outside what was measured (printed by the test). Box, teapot: the same
+// pixels (PSNR > 300 dB); cube: NEAREST magnification of a 32 x 32 texture, where a pixel
+// whose uv lies within rounding of a texel edge takes the neighbour texel (full contrast).
 const Case kCases[] = {
-    {"khronos/Box", kShared + "khronos/Box/glTF/Box.gltf", 0.002, 40},
-    {"khronos/BoxTextured", kShared + "khronos/BoxTextured/glTF/BoxTextured.gltf", 0.002, 25},
-    {"khronos/BoxVertexColors", kShared + "khronos/BoxVertexColors/glTF/BoxVertexColors.gltf", 0.002, 35},
-    {"khronos/Duck", kShared + "khronos/Duck/glTF/Duck.gltf", 0.004, 25},
-    {"khronos/TextureSettingsTest", kShared + "khronos/TextureSettingsTest/glTF/TextureSettingsTest.gltf", 0.004, 20},
+    {"khronos/Box", kShared + "khronos/Box/glTF/Box.gltf", 4, 100},
+    {"khronos/BoxTextured", kShared + "khronos/BoxTextured/glTF/BoxTextured.gltf", 4, 39},
+    {"khronos/BoxVertexColors", kShared + "khronos/BoxVertexColors/glTF/BoxVertexColors.gltf", 4, 52},
+    {"khronos/Duck", kShared + "khronos/Duck/glTF/Duck.gltf", 8, 47},
+    {"khronos/TextureSettingsTest", kShared + "khronos/TextureSettingsTest/glTF/TextureSettingsTest.gltf", 4, 46.5},
     {"khronos/TextureLinearInterpolationTest",
-     kShared + "khronos/TextureLinearInterpolationTest/glTF/TextureLinearInterpolationTest.gltf", 0.004, 20},
-    {"models/cube", "models/cube.gltf", 0.002, 30},
-    {"models/torus", "models/torus.gltf", 0.004, 30},
-    {"models/teapot", "models/teapot.gltf", 0.004, 30},
+     kShared + "khronos/TextureLinearInterpolationTest/glTF/TextureLinearInterpolationTest.gltf", 10, 46},
+    {"models/cube", "models/cube.gltf", 4, 27.5},
+    {"models/torus", "models/torus.gltf", 4, 60},
+    {"models/teapot", "models/teapot.gltf", 4, 100},
 };
 
 INSTANTIATE_TEST_SUITE_P(Models, AssetDrawOracle, ::testing::ValuesIn(kCases),
@@ -369,5 +374,270 @@ INSTANTIATE_TEST_SUITE_P(Models, AssetDrawOracle, ::testing::ValuesIn(kCases),
                                  if (!std::isalnum((unsigned char)ch)) ch = '_';
                              return n;
                          });
+
+// ---- a synthetic quad per material feature (glTF written here, converted, drawn) ----
+
+std::string b64(const std::vector<uint8_t> &in) {
+    static const char *t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (size_t i = 0; i < in.size(); i += 3) {
+        uint32_t v = (uint32_t)in[i] << 16 | (i + 1 < in.size() ? in[i + 1] << 8 : 0) | (i + 2 < in.size() ? in[i + 2] : 0);
+        out += t[v >> 18];
+        out += t[(v >> 12) & 63];
+        out += i + 1 < in.size() ? t[(v >> 6) & 63] : '=';
+        out += i + 2 < in.size() ? t[v & 63] : '=';
+    }
+    return out;
+}
+
+void png_sink(void *ctx, void *data, int size) {
+    auto *v = (std::vector<uint8_t> *)ctx;
+    v->insert(v->end(), (uint8_t *)data, (uint8_t *)data + size);
+}
+
+struct QuadSpec {
+    std::string alpha_mode = "OPAQUE";
+    double cutoff = 0.5;
+    bool double_sided = false;
+    double factor[4] = {1, 1, 1, 1};
+    bool textured = false;
+    int wrap = 10497;               // REPEAT
+    int mag = 9728, min = 9728;     // NEAREST
+    double uv_max = 1.0;            // uv 0 .. uv_max across the quad
+};
+
+// A quad (-1..1)^2 at z = 0, counter-clockwise seen from +z; 4 x 4 texture whose column x
+// has alpha 32 + 64 x and colour (255, 64 x, 0) / checker blue.
+std::string write_quad(const QuadSpec &q, const std::string &name) {
+    float pos[12] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+    float uv[8] = {0, (float)q.uv_max, (float)q.uv_max, (float)q.uv_max, (float)q.uv_max, 0, 0, 0};
+    uint16_t idx[6] = {0, 1, 2, 0, 2, 3};
+    std::vector<uint8_t> buf(sizeof pos + sizeof uv + sizeof idx);
+    std::memcpy(buf.data(), pos, sizeof pos);
+    std::memcpy(buf.data() + sizeof pos, uv, sizeof uv);
+    std::memcpy(buf.data() + sizeof pos + sizeof uv, idx, sizeof idx);
+    uint8_t tex[4 * 4 * 4];
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) {
+            uint8_t *t = tex + (y * 4 + x) * 4;
+            t[0] = 255;
+            t[1] = (uint8_t)(64 * x);
+            t[2] = ((x + y) & 1) ? 255 : 0;
+            t[3] = (uint8_t)(32 + 64 * x);
+        }
+    std::vector<uint8_t> png;
+    stbi_write_png_to_func(png_sink, &png, 4, 4, 4, tex, 16);
+    char mat[512];
+    std::snprintf(mat, sizeof mat,
+                  "{\"pbrMetallicRoughness\":{\"baseColorFactor\":[%g,%g,%g,%g]%s},\"alphaMode\":\"%s\","
+                  "\"alphaCutoff\":%g,\"doubleSided\":%s}",
+                  q.factor[0], q.factor[1], q.factor[2], q.factor[3], q.textured ? ",\"baseColorTexture\":{\"index\":0}" : "",
+                  q.alpha_mode.c_str(), q.cutoff, q.double_sided ? "true" : "false");
+    std::string g = "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0}],"
+                    "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0,\"TEXCOORD_0\":1},\"indices\":2,"
+                    "\"material\":0}]}],\"materials\":[" + std::string(mat) + "],";
+    if (q.textured)
+        g += "\"textures\":[{\"source\":0,\"sampler\":0}],\"images\":[{\"uri\":\"data:image/png;base64," + b64(png) +
+             "\"}],\"samplers\":[{\"magFilter\":" + std::to_string(q.mag) + ",\"minFilter\":" + std::to_string(q.min) +
+             ",\"wrapS\":" + std::to_string(q.wrap) + ",\"wrapT\":" + std::to_string(q.wrap) + "}],";
+    g += "\"buffers\":[{\"byteLength\":" + std::to_string(buf.size()) + ",\"uri\":\"data:application/octet-stream;base64," +
+         b64(buf) + "\"}],\"bufferViews\":[{\"buffer\":0,\"byteOffset\":0,\"byteLength\":48},"
+         "{\"buffer\":0,\"byteOffset\":48,\"byteLength\":32},{\"buffer\":0,\"byteOffset\":80,\"byteLength\":12}],"
+         "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":4,\"type\":\"VEC3\",\"min\":[-1,-1,0],"
+         "\"max\":[1,1,0]},{\"bufferView\":1,\"componentType\":5126,\"count\":4,\"type\":\"VEC2\"},"
+         "{\"bufferView\":2,\"componentType\":5123,\"count\":6,\"type\":\"SCALAR\"}]}";
+    std::string path = "build/test-asset-draw-" + std::to_string(getpid()) + "-" + name + ".gltf";
+    std::ofstream(path) << g;
+    return path;
+}
+
+// Camera on the +z axis (or -z: from behind) looking at the quad, which fills ~70% of the frame.
+Camera quad_camera(bool behind = false) {
+    Camera cam;
+    fx_mat4_perspective(&cam.proj, F(0.8), FX_ONE, F(0.5), F(10));
+    fx_mat4_look_at(&cam.view, fx_vec3_make(0, 0, behind ? F(-3) : F(3)), fx_vec3_make(0, 0, 0),
+                    fx_vec3_make(0, FX_ONE, 0));
+    return cam;
+}
+
+struct Quad {
+    Asset asset;
+    Result r;
+    Quad(const QuadSpec &q, const std::string &name, bool behind = false)
+        : asset([&] {
+              std::string p = write_quad(q, name);
+              return p;
+          }()) {
+        std::remove(("build/test-asset-draw-" + std::to_string(getpid()) + "-" + name + ".gltf").c_str());
+        if (asset.ok) r = render_compare(&asset.a, quad_camera(behind));
+    }
+    uint8_t px(int x, int y, int c) const { return r.frame[((size_t)y * kW + x) * 3 + c]; }
+};
+
+TEST(AssetDrawMaterial, MaskCutoffDropsThePixelsBelowIt) {
+    QuadSpec q;
+    q.textured = true;
+    Quad opaque(q, "opaque");
+    q.alpha_mode = "MASK";
+    q.cutoff = 0.5;  // columns 0, 1 (alpha 32, 96) fail, 2, 3 (160, 224) pass
+    Quad mask(q, "mask");
+    q.cutoff = 0.05;  // every column passes
+    Quad low(q, "masklow");
+    ASSERT_TRUE(opaque.asset.ok && mask.asset.ok && low.asset.ok);
+    std::printf("[ asset-draw ] quad opaque %ld px, MASK 0.5 %ld px (mismatch %ld), MASK 0.05 %ld px\n",
+                opaque.r.core_px, mask.r.core_px, mask.r.mismatch, low.r.core_px);
+    EXPECT_GT(opaque.r.core_px, 4000);
+    EXPECT_NEAR((double)mask.r.core_px / opaque.r.core_px, 0.5, 0.03);
+    EXPECT_EQ(low.r.core_px, opaque.r.core_px);
+    EXPECT_LE(mask.r.mismatch, 4);  // and the oracle agrees which
+    // The left half (low alpha) is gone, the right half is there.
+    EXPECT_FALSE(mask.r.core_cov[(size_t)64 * kW + 40]);
+    EXPECT_TRUE(mask.r.core_cov[(size_t)64 * kW + 88]);
+}
+
+TEST(AssetDrawMaterial, DoubleSidedDisablesBackFaceCulling) {
+    QuadSpec q;
+    Quad front(q, "front"), back(q, "back", true);
+    q.double_sided = true;
+    Quad back2(q, "back2", true);
+    ASSERT_TRUE(front.asset.ok && back.asset.ok && back2.asset.ok);
+    EXPECT_GT(front.r.core_px, 4000);
+    EXPECT_EQ(back.r.core_px, 0) << "single-sided seen from behind is culled";
+    EXPECT_EQ(back2.r.core_px, front.r.core_px) << "double-sided is drawn from behind";
+    EXPECT_EQ(back.r.mismatch + back2.r.mismatch, 0);
+}
+
+TEST(AssetDrawMaterial, BaseColourFactorScalesTheColour) {
+    QuadSpec q;
+    q.factor[0] = 0.5;
+    q.factor[1] = 1.0;
+    q.factor[2] = 0.25;
+    Quad plain(q, "factor");
+    q.textured = true;
+    Quad tex(q, "factortex");
+    ASSERT_TRUE(plain.asset.ok && tex.asset.ok);
+    EXPECT_NEAR(plain.px(64, 64, 0), 128, 1);
+    EXPECT_NEAR(plain.px(64, 64, 1), 255, 1);
+    EXPECT_NEAR(plain.px(64, 64, 2), 64, 1);
+    // Texel red 255 x 0.5; the oracle agrees everywhere.
+    EXPECT_NEAR(tex.px(64, 64, 0), 128, 2);
+    EXPECT_GE(plain.r.psnr, 100);
+    EXPECT_GE(tex.r.psnr, 40);
+}
+
+TEST(AssetDrawMaterial, WrapAndFilterMapOntoTheSampler) {
+    fx_asset_texture_slot slot;
+    std::memset(&slot, 0, sizeof slot);
+    const struct { uint8_t asset; uint8_t core; } wraps[] = {
+        {FX_ASSET_WRAP_REPEAT, FX_WRAP_REPEAT}, {FX_ASSET_WRAP_CLAMP, FX_WRAP_CLAMP}, {FX_ASSET_WRAP_MIRROR, FX_WRAP_MIRROR}};
+    for (auto w : wraps) {
+        slot.wrap_s = w.asset;
+        slot.wrap_t = wraps[(w.asset + 1) % 3].asset;
+        fx_sampler s = fx_asset_draw_sampler(&slot);
+        EXPECT_EQ(s.wrap_u, w.core);
+        EXPECT_EQ(s.wrap_v, wraps[(w.asset + 1) % 3].core);
+    }
+    const struct { uint8_t mag, min, core; } filters[] = {
+        {FX_ASSET_FILTER_NEAREST, FX_ASSET_FILTER_NEAREST, FX_FILTER_NEAREST},
+        {FX_ASSET_FILTER_LINEAR, FX_ASSET_FILTER_LINEAR, FX_FILTER_BILINEAR},
+        {FX_ASSET_FILTER_NEAREST, FX_ASSET_FILTER_LINEAR, FX_FILTER_NEAREST},
+        {FX_ASSET_FILTER_LINEAR, FX_ASSET_FILTER_NEAREST_MIPMAP_NEAREST, FX_FILTER_NEAREST_MIPMAP_NEAREST},
+        {FX_ASSET_FILTER_LINEAR, FX_ASSET_FILTER_LINEAR_MIPMAP_NEAREST, FX_FILTER_BILINEAR_MIPMAP_NEAREST},
+        {FX_ASSET_FILTER_LINEAR, FX_ASSET_FILTER_NEAREST_MIPMAP_LINEAR, FX_FILTER_TRILINEAR},
+        {FX_ASSET_FILTER_LINEAR, FX_ASSET_FILTER_LINEAR_MIPMAP_LINEAR, FX_FILTER_TRILINEAR},
+    };
+    for (auto f : filters) {
+        slot.mag_filter = f.mag;
+        slot.min_filter = f.min;
+        EXPECT_EQ(fx_asset_draw_sampler(&slot).filter, f.core) << (int)f.mag << " " << (int)f.min;
+    }
+    // Rendered: uv 0..2 across the quad; clamp, repeat and mirror give different pictures,
+    // each the oracle's.
+    QuadSpec q;
+    q.textured = true;
+    q.uv_max = 2.0;
+    q.wrap = 33071;
+    Quad clamp(q, "clamp");
+    q.wrap = 10497;
+    Quad repeat(q, "repeat");
+    q.wrap = 33648;
+    Quad mirror(q, "mirror");
+    q.wrap = 10497;
+    q.mag = 9729;
+    q.min = 9729;
+    Quad linear(q, "linear");
+    ASSERT_TRUE(clamp.asset.ok && repeat.asset.ok && mirror.asset.ok && linear.asset.ok);
+    auto differ = [](const Quad &a, const Quad &b) {
+        long n = 0;
+        for (size_t i = 0; i < a.r.frame.size(); ++i) n += a.r.frame[i] != b.r.frame[i];
+        return n;
+    };
+    std::printf("[ asset-draw ] wrap quads PSNR clamp %.2f repeat %.2f mirror %.2f linear %.2f dB\n", clamp.r.psnr,
+                repeat.r.psnr, mirror.r.psnr, linear.r.psnr);
+    EXPECT_GT(differ(clamp, repeat), 1000);
+    EXPECT_GT(differ(mirror, repeat), 1000);
+    EXPECT_GT(differ(linear, repeat), 1000);
+    for (const Quad *x : {&clamp, &repeat, &mirror, &linear}) {
+        EXPECT_LE(x->r.mismatch, 4);
+        EXPECT_GE(x->r.psnr, 55);  // measured: nearest > 300 dB, bilinear 56.6 dB
+    }
+}
+
+TEST(AssetDrawScene, BinModeAndBandsGiveThePictureLoopsPixels) {
+    const std::string path = kShared + "khronos/TextureSettingsTest/glTF/TextureSettingsTest.gltf";
+    if (!exists(path)) GTEST_SKIP() << path << " is not there";
+    Asset asset(path);
+    ASSERT_TRUE(asset.ok);
+    Camera cam = frame_scene(&asset.a);
+    Result full = render_compare(&asset.a, cam);
+    Result banded = render_compare(&asset.a, cam, 16);
+    Result binned = render_compare(&asset.a, cam, 16, 256 * 1024);
+    EXPECT_EQ(full.frame, banded.frame);
+    EXPECT_EQ(full.frame, binned.frame);
+}
+
+TEST(AssetDrawErrors, BadIndicesAndUnopenedAssetsAreErrors) {
+    QuadSpec q;
+    Asset asset(write_quad(q, "err"));
+    std::remove(("build/test-asset-draw-" + std::to_string(getpid()) + "-err.gltf").c_str());
+    ASSERT_TRUE(asset.ok);
+    harness::Options o;
+    harness::CoreTarget core(o);
+    fx_pipeline pipe;
+    ASSERT_EQ(fx_pipeline_init(&pipe, &core.ctx, nullptr, 0), FX_OK);
+    static fx_asset_draw d;
+    fx_asset zero;
+    std::memset(&zero, 0, sizeof zero);
+    EXPECT_EQ(fx_asset_draw_init(&d, &pipe, &zero, nullptr, nullptr, nullptr), FX_ERR_ARG);
+    EXPECT_EQ(fx_draw_asset_primitive(&d, 0, nullptr), FX_ERR_ARG);
+    EXPECT_EQ(fx_asset_draw_init(nullptr, &pipe, &asset.a, nullptr, nullptr, nullptr), FX_ERR_ARG);
+    EXPECT_EQ(fx_asset_draw_init(&d, nullptr, &asset.a, nullptr, nullptr, nullptr), FX_ERR_ARG);
+    ASSERT_EQ(fx_asset_draw_init(&d, &pipe, &asset.a, nullptr, nullptr, nullptr), FX_OK);
+    core.render(base_state(), [&](fx_context *) {
+        EXPECT_EQ(fx_draw_asset_primitive(&d, 0, nullptr), FX_OK);
+        EXPECT_EQ(fx_draw_asset_primitive(&d, 1, nullptr), FX_ERR_RANGE);
+        EXPECT_EQ(fx_draw_asset_primitive(&d, 0xFFFFFFFFu, nullptr), FX_ERR_RANGE);
+        EXPECT_EQ(fx_draw_asset_mesh(&d, 1, nullptr), FX_ERR_RANGE);
+        EXPECT_EQ(fx_draw_asset_node(&d, 1, nullptr), FX_ERR_RANGE);
+        EXPECT_EQ(fx_draw_asset_node(&d, 0, nullptr), FX_OK);
+    });
+    fx_mat4 m;
+    EXPECT_EQ(fx_asset_node_world(&asset.a, 7, &m), FX_ERR_RANGE);
+    fx_texture t;
+    EXPECT_EQ(fx_asset_draw_texture(&asset.a, 0, &t), FX_ERR_RANGE);  // no textures in it
+    // A corrupted byte: the loader refuses it, so the drawer never sees it.
+    std::vector<uint32_t> bad = asset.words;
+    ((uint8_t *)bad.data())[100] ^= 0x5A;
+    fx_asset b;
+    EXPECT_NE(fx_asset_open(bad.data(), bad.back(), &b), FX_ASSET_OK);
+    EXPECT_EQ(fx_asset_draw_init(&d, &pipe, &b, nullptr, nullptr, nullptr), FX_ERR_ARG);
+    // A view whose primitive count was tampered with after open (a bug in the caller):
+    // the primitive's range is checked against the PRIM section, nothing is read past it.
+    fx_asset t2 = asset.a;
+    t2.section[FX_ASSET_PRIMITIVES].count = 0;
+    ASSERT_EQ(fx_asset_draw_init(&d, &pipe, &t2, nullptr, nullptr, nullptr), FX_OK);
+    EXPECT_EQ(fx_draw_asset_primitive(&d, 0, nullptr), FX_ERR_RANGE);
+    EXPECT_EQ(fx_draw_asset_mesh(&d, 0, nullptr), FX_ERR_RANGE);
+}
 
 }  // namespace
