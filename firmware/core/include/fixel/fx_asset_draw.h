@@ -2,7 +2,7 @@
  * fx_asset_draw.h — draws the meshes of an opened .fxa asset (fx_asset.h) directly, in one
  * call per primitive, per node (with its descendants) or per scene (every node).
  *
- *   static fx_asset_draw d;                       // ~1.6 KB: see RAM below
+ *   static fx_asset_draw d;                       // 1,376 bytes: see RAM below
  *   fx_asset_draw_init(&d, &pipe, &asset, &proj, &view, &base_state);
  *   ... inside the band loop of fx_render.h:
  *   fx_draw_asset_scene(&d, NULL);                // or fx_draw_asset_primitive / _node
@@ -38,9 +38,9 @@
  * fx_draw_triangles(indices = NULL). Every index is checked against the vertex count
  * before use (the loader checked them too): a bad one stops the call with FX_ERR_RANGE.
  *
- * RAM: sizeof(fx_asset_draw), 1,776 bytes on 32-bit targets (the scratch: 3 *
+ * RAM: sizeof(fx_asset_draw), 1,376 bytes on 32-bit targets (the scratch: 3 *
  * FX_ASSET_DRAW_BATCH vertices of 24 bytes = 1,152; two 4x4 matrices 128; the base state;
- * one fx_texture and fx_sampler). Stack: about 300 bytes (a node's world matrix and views).
+ * one fx_texture and fx_sampler). Stack: under 1 KB (the node walk's matrices and views).
  *
  * Bin mode: the context keeps the texture binding by pointer until the frame is replayed,
  * so textured primitives of different materials need a descriptor each: give
