@@ -12,6 +12,12 @@ key=$(cat scripts/bootstrap.sh scripts/apt-packages.txt host_tools/pyproject.tom
 if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$key" ] && [ "${1:-}" != "--force" ]; then
   exit 0
 fi
+# A tree whose .venv links to another tree's (the docs test's scratch copy) must not rebuild
+# it from here: the venv's editable install would then point into this tree.
+if [ -L "$venv" ]; then
+  echo "error: bootstrap: $venv links to $(readlink -f "$venv"): run scripts/bootstrap.sh in the tree it belongs to" >&2
+  exit 1
+fi
 
 mapfile -t pkgs < <(grep -vE '^\s*(#|$)' scripts/apt-packages.txt)
 missing=()
