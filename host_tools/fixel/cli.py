@@ -247,6 +247,12 @@ def _add_inspect(sub):
     p.add_argument("--json", action="store_true",
                    help="print the same figures as JSON (integer keys nodes, meshes, triangles, "
                         "vertices, textures, joints, animations; details under other keys)")
+    p.add_argument("--allow-external-uris", action="store_true",
+                   help="a glTF's buffer and image URIs may be absolute, file:// or outside its "
+                        "folder (as for convert)")
+    p.add_argument("--max-image-pixels", default=str(1 << 24), metavar="N",
+                   help="refuse a glTF image with more than N pixels before decoding it "
+                        "(default 16777216, as for convert)")
     p.set_defaults(run=_run_inspect)
 
 
@@ -258,8 +264,10 @@ def _run_inspect(args):
         raise CliError(f"{path}: is a directory")
     if not os.path.exists(path):
         raise CliError(f"{path}: no such file")
+    load = dict(allow_external_uris=args.allow_external_uris,
+                max_image_pixels=_int_option(args, "max_image_pixels", 1, 1 << 40))
     try:
-        s = inspect.summary(path)
+        s = inspect.summary(path, **load)
     except gltf.GltfError as exc:
         raise CliError(f"{path}: {exc.message}") from None
     except inspect.InspectError as exc:

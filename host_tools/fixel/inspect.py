@@ -109,8 +109,8 @@ def summary_fxa(data: bytes) -> dict:
     return out
 
 
-def summary_gltf(path: str) -> dict:
-    m = gltf.load(path)
+def summary_gltf(path: str, **load_options) -> dict:
+    m = gltf.load(path, **load_options)
     textures = []
     for t in m.textures:
         im = m.images[t.source] if t.source >= 0 else None
@@ -136,14 +136,15 @@ def summary_gltf(path: str) -> dict:
     return out
 
 
-def summary(path: str) -> dict:
+def summary(path: str, **load_options) -> dict:
     """The figures of a file; InspectError / gltf.GltfError / OSError for bad input.
-    A file that starts like an .fxa or is named .fxa is what the board's loader says of it."""
+    A file that starts like an .fxa or is named .fxa is what the board's loader says of it;
+    load_options go to gltf.load for a glTF (allow_external_uris, max_image_pixels)."""
     with open(path, "rb") as fh:
         head = fh.read(4)
         if head == fxa.MAGIC or str(path).lower().endswith(".fxa"):
             return summary_fxa(head + fh.read())
-    return summary_gltf(path)
+    return summary_gltf(path, **load_options)
 
 
 def text(path: str, s: dict) -> str:

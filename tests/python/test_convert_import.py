@@ -564,6 +564,10 @@ def test_uris_leaving_the_folder_are_refused_unless_allowed(kind, tmp_path):
     assert proc.returncode == 0, proc.stderr
     assert run("convert", write(tmp_path, quad(), "inline.gltf"), "-o", tmp_path / "b.fxa").returncode == 0
     assert (tmp_path / "a.fxa").read_bytes() == (tmp_path / "b.fxa").read_bytes()
+    # inspect checks a glTF as convert does, with the same option
+    assert "--allow-external-uris" in error_line(run("inspect", src))
+    seen = run("inspect", "--json", src, "--allow-external-uris")
+    assert seen.returncode == 0 and json.loads(seen.stdout)["triangles"] == 2, seen.stderr
 
 
 def test_a_symlink_out_of_the_folder_is_refused(tmp_path):
