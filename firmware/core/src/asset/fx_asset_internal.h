@@ -1,11 +1,13 @@
 /*
  * fx_asset_internal.h — what the asset loader's files share: little-endian field reads,
- * the record sizes of version 1.0, and record access. Not public.
+ * the known kinds, and record access. Not public. The offsets of every field are in the
+ * generated fx_asset_layout.h.
  */
 #ifndef FIXEL_FX_ASSET_INTERNAL_H
 #define FIXEL_FX_ASSET_INTERNAL_H
 
 #include "fixel/fx_asset.h"
+#include "fx_asset_layout.h"
 
 /* Byte-wise little-endian reads: independent of the host's byte order and alignment, and
  * free of aliasing questions while the loader validates. */
@@ -26,26 +28,23 @@ static inline int32_t fxa_i32(const uint8_t *p, uint32_t off)
     return (u & 0x80000000u) ? -(int32_t)(~u) - 1 : (int32_t)u;
 }
 
-/* The fourcc and the 1.0 record size of each known section (blobs: 1). */
+/* The fourcc and the smallest record size (that of 1.0) of each known section (blobs: 1). */
 typedef struct fxa_kind_info {
     char fourcc[4];
-    uint16_t record_size;
+    uint16_t min_record_size;
 } fxa_kind_info;
 extern const fxa_kind_info fx__asset_kinds[FX_ASSET_KIND_COUNT];
 
-/* Record sizes of .fxa 1.1 (fields appended to 1.0's): a section whose item_size is at least
- * this holds them; a shorter one (1.0) reads as their defaults. */
-#define FXA_PRIM_SIZE_1_1 52u
-#define FXA_MATL_SIZE_1_1 172u
+/* Material texture slot k, the bit k of the 1.1 fields uv1_slots and transform_slots: base,
+ * emissive, normal (1.0), occlusion, metallic-roughness (1.1); offsets from fx_asset_layout.h. */
 #define FXA_MATL_SLOTS 5u
-/* Offset of material texture slot k: base, emissive, normal (1.0), occlusion, metallic-roughness. */
-static inline uint32_t fxa_matl_slot(uint32_t k) { return k < 3u ? 8u + 8u * k : 48u + 8u * (k - 3u); }
-#define FXA_MATL_UV1_SLOTS 64u
-#define FXA_MATL_TRANSFORM_SLOTS 65u
-#define FXA_MATL_OCCLUSION_STRENGTH 66u
-#define FXA_MATL_NORMAL_SCALE 68u
-#define FXA_MATL_TRANSFORMS 72u /* 5 x (offset fx32[2], rotation fx32, scale fx32[2]) */
-#define FXA_PRIM_UV1 48u
+static inline uint32_t fxa_matl_slot(uint32_t k)
+{
+    return k < 3u ? FXA_MATL_BASE_TEXTURE + FXA_SLOT_SIZE_1_0 * k
+                  : FXA_MATL_OCCLUSION_TEXTURE + FXA_SLOT_SIZE_1_0 * (k - 3u);
+}
+/* Slot k's KHR_texture_transform in MATL.transforms: offset u, v; rotation; scale u, v. */
+static inline uint32_t fxa_matl_transform(uint32_t k) { return FXA_MATL_TRANSFORMS + 20u * k; }
 
 static inline int fxa_is_blob(int kind) { return kind <= FX_ASSET_ANIM_DATA; }
 
