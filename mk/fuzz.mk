@@ -39,9 +39,9 @@ $(B)/bin/fixel-asset-seeds: tests/fuzz/asset_seeds.cpp tests/unit/test_asset_bui
 	$(HOST_CXX) $(HOST_OPT) $(TEST_CXXFLAGS) -Isim/common -o $@ tests/fuzz/asset_seeds.cpp \
 	  $(B)/host/fx_cli_for_cxx.o $(B)/host/libfixel.a
 
-# The loader's part of the core (fx_asset*.c, fx_crc32.c: all it links against) is compiled
+# The loader (asset/: fx_asset*.c, fx_crc32.c: all it links against) is compiled
 # into the fuzzer by clang with the fuzzer's instrumentation.
-FUZZ_CORE_SRCS := $(shell find firmware/core/src -name 'fx_asset*.c' -o -name 'fx_crc32.c')
+FUZZ_CORE_SRCS := $(shell find firmware/core/src/asset -name 'fx_asset*.c' -o -name 'fx_crc32.c')
 $(B)/fuzz/fuzz_asset: tests/fuzz/fuzz_asset.c $(FUZZ_CORE_SRCS) $(CORE_HDRS)
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -std=c99 -Wall -Wextra -Werror $(FUZZ_ALL_INC) -o $@ \
