@@ -558,8 +558,7 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
             fx__edge_step(&S->r);
             FX__ROW_DOWN();
         }
-    }
-    while (y < yend) {
+    } else while (y < yend) {
         const int n = yend - y < FX__WALK_ROWS ? yend - y : FX__WALK_ROWS;
         int16_t xs[2 * FX__WALK_ROWS]; /* each row's first pixel and end, clamped to [0, w] */
         int k;
