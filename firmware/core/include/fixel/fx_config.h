@@ -30,6 +30,12 @@
  *   FX_HAVE_DIV64      a 64-by-32-bit divide instruction worth using (x86-64, AArch64)
  *   FX_HAVE_DIV32      a 32-bit divide instruction (x86, AArch64, ARMv7-M and later)
  *   FX_HAVE_INT128     the compiler has a 128-bit integer type
+ *   FX_ASM_THUMB2      inline assembly for Thumb-2 M-profile cores (ARMv7-M: Cortex-M3/M4/
+ *                      M7), FX_ASM_THUMB1 for ARMv6-M: the store-multiple loop of the
+ *                      buffer fill (fx__fill16). GNU C only; FX_NO_ASM defined takes the
+ *                      portable C beside it (tests/checks/core_fill_qemu.sh runs both)
+ *   FX_HAVE_VEC16      16-byte vector stores (GNU vector types) the target does in one
+ *                      instruction: SSE2 (x86-64), NEON (AArch64)
  * Every core gives the same bits: an arithmetic primitive is defined as an exact function
  * (for example floor(2^63 / d)) and only its implementation depends on the architecture.
  */
@@ -107,6 +113,24 @@
 #define FX_HAVE_BUILTIN_CLZ 0
 #define FX_HAVE_MAY_ALIAS 0
 #define FX_MAY_ALIAS
+#endif
+
+/* Inline assembly and vector types (see above). */
+#if !defined(FX_NO_ASM) && defined(__GNUC__) && defined(__thumb2__) && defined(__ARM_ARCH_PROFILE) && \
+    __ARM_ARCH_PROFILE == 'M'
+#define FX_ASM_THUMB2 1
+#else
+#define FX_ASM_THUMB2 0
+#endif
+#if !defined(FX_NO_ASM) && defined(__GNUC__) && defined(__thumb__) && FX_ARCH_ARMV6M
+#define FX_ASM_THUMB1 1
+#else
+#define FX_ASM_THUMB1 0
+#endif
+#if !defined(FX_NO_ASM) && defined(__GNUC__) && (defined(__SSE2__) || defined(__aarch64__))
+#define FX_HAVE_VEC16 1
+#else
+#define FX_HAVE_VEC16 0
 #endif
 
 /* Byte order: 16-bit texels are read with one load where the target is little-endian. */

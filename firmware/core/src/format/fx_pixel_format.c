@@ -62,13 +62,107 @@ typedef uint64_t FX_MAY_ALIAS fx_fill_word;
 typedef uint32_t fx_fill_word;
 #endif
 
-/* Fill n uint16 at p (2-aligned) with v: word-wide stores, sixteen per iteration (the
- * clear is a frame's longest loop: the loop overhead is then 2 of 18 instructions). */
+/* The block loop of fx__fill16 where the target stores more than 8 bytes an instruction:
+ * fill_blocks(q, n, w) stores w (the value in every 16-bit lane) over the most whole blocks
+ * of FILL_BLOCK halves that n >= FILL_BLOCK halves from q (FILL_ALIGN-aligned) hold, and
+ * returns their end (the count runs down by blocks: no divide). Store-multiple on the
+ * M-profile cores (ten registers, 40 bytes, on Thumb-2; five, 20 bytes, on Thumb-1), 16-byte
+ * vector stores elsewhere; the portable word loop below does the rest (and everything on
+ * other targets, or with FX_NO_ASM). tests/checks/core_fill_qemu.sh compares each with the
+ * portable loop on QEMU, tests/unit/test_raster_formats.cpp the host's. */
+#if FX_ASM_THUMB2
+#define FILL_ALIGN 4u
+#define FILL_BLOCK 80u /* four STM of 40 bytes */
+static uint16_t *fill_blocks(uint16_t *q, size_t n, uint32_t w)
+{
+    register uint16_t *rq __asm__("r0") = q;
+    register size_t rk __asm__("r1") = n - FILL_BLOCK; /* blocks after this one, in halves */
+    register uint32_t rw __asm__("r2") = w;
+    __asm__ __volatile__("mov r3, r2\n\t"
+                         "mov r4, r2\n\t"
+                         "mov r5, r2\n\t"
+                         "mov r6, r2\n\t"
+                         "mov r8, r2\n\t"
+                         "mov r9, r2\n\t"
+                         "mov r10, r2\n\t"
+                         "mov r11, r2\n\t"
+                         "mov r12, r2\n"
+                         "1:\n\t"
+                         "stmia r0!, {r2-r6, r8-r12}\n\t"
+                         "stmia r0!, {r2-r6, r8-r12}\n\t"
+                         "stmia r0!, {r2-r6, r8-r12}\n\t"
+                         "stmia r0!, {r2-r6, r8-r12}\n\t"
+                         "subs r1, r1, #80\n\t"
+                         "bcs 1b"
+                         : "+r"(rq), "+r"(rk)
+                         : "r"(rw)
+                         : "r3", "r4", "r5", "r6", "r8", "r9", "r10", "r11", "r12", "cc", "memory");
+    return rq;
+}
+#elif FX_ASM_THUMB1
+#define FILL_ALIGN 4u
+#define FILL_BLOCK 40u /* four STM of 20 bytes (r7 left alone: it may be the frame pointer) */
+/* (GCC takes Thumb-1 inline assembly in the divided syntax: sub r1, #40 is SUBS) */
+static uint16_t *fill_blocks(uint16_t *q, size_t n, uint32_t w)
+{
+    register uint16_t *rq __asm__("r0") = q;
+    register size_t rk __asm__("r1") = n - FILL_BLOCK; /* blocks after this one, in halves */
+    register uint32_t rw __asm__("r2") = w;
+    __asm__ __volatile__("mov r3, r2\n\t"
+                         "mov r4, r2\n\t"
+                         "mov r5, r2\n\t"
+                         "mov r6, r2\n"
+                         "1:\n\t"
+                         "stmia r0!, {r2-r6}\n\t"
+                         "stmia r0!, {r2-r6}\n\t"
+                         "stmia r0!, {r2-r6}\n\t"
+                         "stmia r0!, {r2-r6}\n\t"
+                         "sub r1, #40\n\t"
+                         "bcs 1b"
+                         : "+l"(rq), "+l"(rk)
+                         : "l"(rw)
+                         : "r3", "r4", "r5", "r6", "cc", "memory");
+    return rq;
+}
+#elif FX_HAVE_VEC16
+#define FILL_ALIGN 16u
+#define FILL_BLOCK 256u /* 32 stores of 16 bytes */
+typedef uint32_t fx_fill_vec __attribute__((__vector_size__(16), __may_alias__));
+static uint16_t *fill_blocks(uint16_t *q, size_t n, uint32_t w)
+{
+    const fx_fill_vec x = {w, w, w, w};
+    fx_fill_vec *o = (fx_fill_vec *)(void *)q;
+    size_t k = n / FILL_BLOCK;
+    for (; k; k--, o += 32) {
+        o[0] = x, o[1] = x, o[2] = x, o[3] = x, o[4] = x, o[5] = x, o[6] = x, o[7] = x;
+        o[8] = x, o[9] = x, o[10] = x, o[11] = x, o[12] = x, o[13] = x, o[14] = x, o[15] = x;
+        o[16] = x, o[17] = x, o[18] = x, o[19] = x, o[20] = x, o[21] = x, o[22] = x, o[23] = x;
+        o[24] = x, o[25] = x, o[26] = x, o[27] = x, o[28] = x, o[29] = x, o[30] = x, o[31] = x;
+    }
+    return (uint16_t *)(void *)o;
+}
+#endif
+
+/* Fill n uint16 at p (2-aligned) with v: the block loop above where there is one, then
+ * word-wide stores, sixteen per iteration (the clear is a frame's longest loop: the loop
+ * overhead is then 2 of 18 instructions). */
 void fx__fill16(uint16_t *p, size_t n, uint16_t v)
 {
     fx_fill_word w = (fx_fill_word)v * (fx_fill_word)0x0001000100010001ull;
     fx_fill_word *q;
     size_t m, i;
+#ifdef FILL_BLOCK
+    if (n >= FILL_BLOCK + FILL_ALIGN / 2 && !((uintptr_t)p & 1u)) {
+        uint16_t *end;
+        while ((uintptr_t)p % FILL_ALIGN) {
+            *p++ = v;
+            n--;
+        }
+        end = fill_blocks(p, n, (uint32_t)v * 0x10001u);
+        n -= (size_t)(end - p);
+        p = end;
+    }
+#endif
     while (n && ((uintptr_t)p % sizeof(fx_fill_word))) {
         *p++ = v;
         n--;
