@@ -33,9 +33,12 @@
  *   FX_ASM_THUMB2      inline assembly for Thumb-2 M-profile cores (ARMv7-M: Cortex-M3/M4/
  *                      M7), FX_ASM_THUMB1 for ARMv6-M: the store-multiple loop of the
  *                      buffer fill (fx__fill16). GNU C only; FX_NO_ASM defined takes the
- *                      portable C beside it (tests/checks/core_fill_qemu.sh runs both)
+ *                      portable C beside it (tests/checks/core_fast_paths_qemu.sh runs both)
  *   FX_HAVE_VEC16      16-byte vector stores (GNU vector types) the target does in one
  *                      instruction: SSE2 (x86-64), NEON (AArch64)
+ *   FX_HAVE_SSE2       SSE2 intrinsics (x86-64), FX_HAVE_SIMD32 the ARMv7E-M DSP ones
+ *                      (Cortex-M4/M7, arm_acle.h): the index check (vertex/fx_indices.c).
+ *                      FX_NO_ASM leaves these out too
  * Every core gives the same bits: an arithmetic primitive is defined as an exact function
  * (for example floor(2^63 / d)) and only its implementation depends on the architecture.
  */
@@ -131,6 +134,16 @@
 #define FX_HAVE_VEC16 1
 #else
 #define FX_HAVE_VEC16 0
+#endif
+#if !defined(FX_NO_ASM) && defined(__SSE2__)
+#define FX_HAVE_SSE2 1
+#else
+#define FX_HAVE_SSE2 0
+#endif
+#if !defined(FX_NO_ASM) && defined(__ARM_FEATURE_SIMD32) && defined(__GNUC__)
+#define FX_HAVE_SIMD32 1
+#else
+#define FX_HAVE_SIMD32 0
 #endif
 
 /* Byte order: 16-bit texels are read with one load where the target is little-endian. */

@@ -68,7 +68,7 @@ typedef uint32_t fx_fill_word;
  * returns their end (the count runs down by blocks: no divide). Store-multiple on the
  * M-profile cores (ten registers, 40 bytes, on Thumb-2; five, 20 bytes, on Thumb-1), 16-byte
  * vector stores elsewhere; the portable word loop below does the rest (and everything on
- * other targets, or with FX_NO_ASM). tests/checks/core_fill_qemu.sh compares each with the
+ * other targets, or with FX_NO_ASM). tests/checks/core_fast_paths_qemu.sh compares each with the
  * portable loop on QEMU, tests/unit/test_raster_formats.cpp the host's. */
 #if FX_ASM_THUMB2
 #define FILL_ALIGN 4u

@@ -503,18 +503,8 @@ static fx_status fetcher_begin(fetcher *f, fx_pipeline *p, const fx_vertex_array
     if (!p || !va || !va->position)
         return FX_ERR_ARG;
     if (indices) {
-        if (va->count <= 0xFFFFu) {
-            /* index - count < 0 for every index: the sign bits ANDed, no branch per index */
-            const uint32_t n = va->count;
-            uint32_t all = 0x80000000u;
-            for (k = 0; k + 4 <= count; k += 4)
-                all &= ((uint32_t)indices[k] - n) & ((uint32_t)indices[k + 1] - n) &
-                       ((uint32_t)indices[k + 2] - n) & ((uint32_t)indices[k + 3] - n);
-            for (; k < count; k++)
-                all &= (uint32_t)indices[k] - n;
-            if (!(all & 0x80000000u))
-                return FX_ERR_RANGE;
-        }
+        if (!fx__indices_below(indices, count, va->count))
+            return FX_ERR_RANGE;
     } else if (count > va->count) {
         return FX_ERR_RANGE;
     }

@@ -31,6 +31,10 @@
  * tag_base = tag_gen << 17 | 1, plus the index. */
 #define FXP_TAG(p, i) ((p)->tag_base + (uint32_t)(i))
 
+/* fx_indices.c: 1 when each of the count indices at ix is below n (always for n > 0xFFFF,
+ * whose indices all fit). */
+int fx__indices_below(const uint16_t *ix, uint32_t count, uint32_t n);
+
 /* fx_clip.c */
 uint32_t fx__pipe_outcode(const fx_pipeline *p, const fx_clip_vertex *v);
 /* Triangle / line / point whose vertices are cache entries (outcode and, for
