@@ -20,7 +20,8 @@ struct Spy {
     std::vector<SpyTri> tris;
     std::vector<SpyLine> lines;
     std::vector<SpyPoint> points;
-    void clear() { tris.clear(); lines.clear(); points.clear(); }
+    std::vector<int64_t> kept_area2;   // the area2 of each fx__raster_triangle_kept call
+    void clear() { tris.clear(); lines.clear(); points.clear(); kept_area2.clear(); }
 };
 
 inline Spy &spy() { static Spy s; return s; }
@@ -31,9 +32,10 @@ extern "C" void fx_raster_triangle(fx_context *, const fx_raster_vertex *v0,
     spy().tris.push_back(SpyTri{{*v0, *v1, *v2}});
 }
 extern "C" void fx__raster_triangle_kept(fx_context *, const fx_raster_vertex *v0,
-                                         const fx_raster_vertex *v1, const fx_raster_vertex *v2, int64_t)
+                                         const fx_raster_vertex *v1, const fx_raster_vertex *v2, int64_t area2)
 {
     spy().tris.push_back(SpyTri{{*v0, *v1, *v2}});
+    spy().kept_area2.push_back(area2);
 }
 extern "C" void fx_raster_line(fx_context *, const fx_raster_vertex *v0, const fx_raster_vertex *v1)
 {

@@ -283,6 +283,56 @@ TEST_F(PipelineDraw, VertexCacheMatchesNoCache)
     }
 }
 
+// The cull state on each of the indexed draw's paths (no cache, a small one that evicts,
+// one that holds the mesh; fx_pipeline.c has a copy of its loop for back-face culling):
+// the triangles kept are those of the FX_CULL_NONE draw (every non-degenerate one) whose
+// shoelace sign the state keeps, in order, each with its exact doubled area.
+TEST_F(PipelineDraw, CullModesOnEveryCachePath)
+{
+    Mesh m = grid(12);
+    fx_vertex_arrays va = m.va();
+    std::vector<uint16_t> idx = grid_indices(12);
+    std::mt19937 rng(2);
+    std::shuffle(idx.begin(), idx.end(), rng);   // both windings, some degenerate
+    idx.insert(idx.end(), {5, 5, 9, 20, 21, 20}); // repeated indices: zero area
+    init(0);
+    ASSERT_EQ(fx_draw_triangles(&p, &va, idx.data(), (uint32_t)idx.size()), FX_OK);
+    const std::vector<SpyTri> all = spy().tris;
+    ASSERT_LE(all.size() + 2, idx.size() / 3);   // the zero-area ones dropped, nothing clipped
+    auto area64 = [](const SpyTri &t) {
+        const fx_raster_vertex &a = t.v[0], &b = t.v[1], &c = t.v[2];
+        return (int64_t)(b.x - a.x) * (c.y - a.y) - (int64_t)(c.x - a.x) * (b.y - a.y);
+    };
+    size_t neg = 0, pos = 0;
+    for (const SpyTri &t : all) {
+        ASSERT_NE(area64(t), 0);
+        (area64(t) < 0 ? neg : pos)++;
+    }
+    ASSERT_GT(neg, 10u);
+    ASSERT_GT(pos, 10u);
+    for (fx_cull cull : {FX_CULL_NONE, FX_CULL_BACK, FX_CULL_FRONT}) {
+        std::vector<SpyTri> want;
+        for (const SpyTri &t : all) {
+            const int64_t a = area64(t);
+            if (a != 0 && !(cull == FX_CULL_BACK && a > 0) && !(cull == FX_CULL_FRONT && a < 0))
+                want.push_back(t);
+        }
+        for (size_t slots : {0, 7, 144}) {
+            init(slots);
+            ctx.state.cull = (uint8_t)cull;
+            ASSERT_EQ(fx_draw_triangles(&p, &va, idx.data(), (uint32_t)idx.size()), FX_OK);
+            ASSERT_EQ(spy().tris.size(), want.size()) << "cull " << cull << " slots " << slots;
+            ASSERT_EQ(spy().kept_area2.size(), want.size());
+            for (size_t t = 0; t < want.size(); t++) {
+                for (int k = 0; k < 3; k++)
+                    ASSERT_TRUE(same_vertex(spy().tris[t].v[k], want[t].v[k]))
+                        << "cull " << cull << " slots " << slots << " tri " << t;
+                ASSERT_EQ(spy().kept_area2[t], area64(want[t]));
+            }
+        }
+    }
+}
+
 // Integer extremes in object space and matrices: no overflow under the san build, and
 // everything handed over stays inside the guard band.
 TEST_F(PipelineDraw, ExtremeInputsStayClean)

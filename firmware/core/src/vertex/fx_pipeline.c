@@ -618,8 +618,10 @@ static void emit_line(fetcher *f, uint32_t ka, uint32_t kb)
 /* The hot loop of an indexed list: everything in registers. Vertex i lives in slot
  * i & mask (mask all ones when the whole mesh fits); a triangle whose third vertex evicted
  * one of the first two (only possible with a smaller cache) takes the general path. */
+/* cull_back: the state culls back faces (a constant of each copy): a triangle is then kept
+ * when area2 < 0, one 64-bit sign test (fx__culled's other cases have their own copy). */
 static FX_INLINE void draw_indexed(fetcher *f, const uint16_t *ix, uint32_t count, uint32_t mask,
-                                   const int may_evict)
+                                   const int may_evict, const int cull_back)
 {
     fx_pipeline *const p = f->p;
     const fx_vertex_arrays *const va = f->va;
@@ -640,10 +642,17 @@ static FX_INLINE void draw_indexed(fetcher *f, const uint16_t *ix, uint32_t coun
         if (may_evict && moved && (a->tag != base + ia || b->tag != base + ib)) {
             const uint32_t k = (uint32_t)(ix - first);
             emit_triangle(f, k, k + 1, k + 2);
-        } else if (!((a->outcode | b->outcode | c->outcode) & (FX_CLIP_MASK | FX_VIEW_ALL)))
-            accept(ctx, a, b, c);
-        else
+        } else if (!((a->outcode | b->outcode | c->outcode) & (FX_CLIP_MASK | FX_VIEW_ALL))) {
+            if (cull_back) {
+                const int64_t area2 = fx__area2(&a->out, &b->out, &c->out);
+                if (area2 < 0) /* = !fx__culled(ctx, area2) for FX_CULL_BACK */
+                    fx__raster_triangle_kept(ctx, &a->out, &b->out, &c->out, area2);
+            } else {
+                accept(ctx, a, b, c);
+            }
+        } else {
             fx__pipe_triangle(p, a, b, c);
+        }
     }
 }
 
@@ -655,12 +664,18 @@ fx_status fx_draw_triangles(fx_pipeline *p, const fx_vertex_arrays *va,
     fx_status s = fetcher_begin(&f, p, va, indices, count);
     if (s != FX_OK)
         return s;
-    if (indices && f.direct) {
-        draw_indexed(&f, indices, count, 0xFFFFu, 0);
-        return FX_OK;
-    }
     if (indices && p->cache) {
-        draw_indexed(&f, indices, count, f.slot_mask, 1);
+        /* the cull state is the draw call's: nothing a triangle's drawing or recording does
+         * changes it */
+        const int back = p->ctx->state.cull == FX_CULL_BACK;
+        if (f.direct && back)
+            draw_indexed(&f, indices, count, 0xFFFFu, 0, 1);
+        else if (f.direct)
+            draw_indexed(&f, indices, count, 0xFFFFu, 0, 0);
+        else if (back)
+            draw_indexed(&f, indices, count, f.slot_mask, 1, 1);
+        else
+            draw_indexed(&f, indices, count, f.slot_mask, 1, 0);
         return FX_OK;
     }
     for (k = 0; k + 2 < count; k += 3)
