@@ -90,9 +90,11 @@ typedef struct fx_clip_vertex {
 /* One slot of the post-transform vertex cache (48 bytes). The caller provides an array
  * of them (fx_pipeline_init); the fields are the pipeline's business. */
 typedef struct fx_pipeline_vertex {
+    uint32_t tag;            /* draw-call generation << 17 | source index + 1; 0 = empty
+                              * (first: out not at offset 0 keeps GCC from holding the slots'
+                              * offsets on the stack in the draw loop, fx_pipeline.c) */
     fx_raster_vertex out;    /* projected vertex, valid when no clip bit is set */
     fx32 cx, cy, cz;         /* clip x, y, z (clip w is out.w) */
-    uint32_t tag;            /* draw-call generation << 17 | source index + 1; 0 = empty */
     uint32_t outcode;        /* FX_CLIP_* bits, see fx_clip.c */
 } fx_pipeline_vertex;
 

@@ -639,14 +639,18 @@ static FX_INLINE void draw_indexed(fetcher *f, const uint16_t *ix, uint32_t coun
             transform(p, va, ib, b), moved = 1;
         if (c->tag != base + ic)
             transform(p, va, ic, c), moved = 1;
-        if (may_evict && moved && (a->tag != base + ia || b->tag != base + ib)) {
+        /* a slot is written only by the transform of a vertex that maps to it: a later
+         * vertex can have evicted an earlier one only if their slots are the same (equal
+         * indices too, then: the general path gives the same) */
+        if (may_evict && moved && (a == c || b == c || a == b)) {
             const uint32_t k = (uint32_t)(ix - first);
             emit_triangle(f, k, k + 1, k + 2);
         } else if (!((a->outcode | b->outcode | c->outcode) & (FX_CLIP_MASK | FX_VIEW_ALL))) {
             if (cull_back) {
-                const int64_t area2 = fx__area2(&a->out, &b->out, &c->out);
+                const fx_raster_vertex *const ra = &a->out, *const rb = &b->out, *const rc = &c->out;
+                const int64_t area2 = fx__area2(ra, rb, rc);
                 if (area2 < 0) /* = !fx__culled(ctx, area2) for FX_CULL_BACK */
-                    fx__raster_triangle_kept(ctx, &a->out, &b->out, &c->out, area2);
+                    fx__raster_triangle_kept(ctx, ra, rb, rc, area2);
             } else {
                 accept(ctx, a, b, c);
             }
