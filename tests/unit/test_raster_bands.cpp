@@ -240,6 +240,59 @@ TEST(RasterBands, BinModeStoresASharedVertexOnce) {
     }
 }
 
+// Every arena size, from one too small for the tables to one with room to spare, for a
+// mesh of shared vertices (the recording's dedupe hits, misses and the room checks of each
+// vertex and record): the frame is the picture loop's, the frame fails with
+// FX_ERR_ARENA_FULL exactly below the size a frame reports using, nothing is written
+// outside the arena; narrow (Gouraud) and wide (textured) vertices.
+TEST(RasterBands, EveryArenaSizeGivesTheSameFrame) {
+    const int NX = 6, NY = 5;
+    std::vector<fx_raster_vertex> grid;
+    for (int j = 0; j <= NY; j++)
+        for (int i = 0; i <= NX; i++)
+            grid.push_back(V(16 * (7 + i * 23) + 3, 16 * (4 + j * 21) + 5, (uint8_t)(i * 40), (uint8_t)(j * 50),
+                             (uint8_t)(i ^ j), 255, (uint32_t)(i + j) << 21));
+    auto at = [&](int i, int j) { return &grid[(size_t)j * (NX + 1) + (size_t)i]; };
+    uint16_t tex565[8 * 8];
+    for (int i = 0; i < 64; i++)
+        tex565[i] = (uint16_t)(i * 1021);
+    fx_texture tex{};
+    ASSERT_EQ(fx_texture_init(&tex, FX_TEX_RGB565, 8, 8, tex565, nullptr), FX_OK);
+    fx_sampler smp{};
+    for (bool textured : {false, true}) {
+        auto draw = [&](fx_context *ctx) {
+            fx_state st;
+            fx_state_default(&st);
+            st.cull = FX_CULL_NONE;
+            fx_set_state(ctx, &st);
+            if (textured) {
+                ASSERT_EQ(fx_bind_texture(ctx, &tex, &smp), FX_OK);
+            }
+            for (int j = 0; j < NY; j++)
+                for (int i = 0; i < NX; i++) {
+                    fx_raster_triangle(ctx, at(i, j), at(i + 1, j), at(i + 1, j + 1));
+                    fx_raster_triangle(ctx, at(i, j), at(i + 1, j + 1), at(i, j + 1));
+                }
+        };
+        Target ref(W, H, H, FX_FMT_RGB565_LE, false);
+        ref.run(draw);
+        Target big(W, H, 8, FX_FMT_RGB565_LE, true, 1 << 16);
+        big.run(draw);
+        ASSERT_EQ(fx_frame_status(&big.ctx), FX_OK);
+        ASSERT_EQ(big.frame, ref.frame);
+        const size_t used = fx_context_arena_used(&big.ctx);
+        ASSERT_GT(used, 12u * 2 * NX * NY);
+        for (size_t bytes = 8; bytes <= used + 64; bytes += bytes < 600 ? 37 : 4) {
+            Target t(W, H, 8, FX_FMT_RGB565_LE, true, bytes);
+            t.run(draw);
+            ASSERT_EQ(t.frame, ref.frame) << bytes << " textured " << textured;
+            ASSERT_EQ(fx_frame_status(&t.ctx), bytes >= used ? FX_OK : FX_ERR_ARENA_FULL) << bytes;
+            ASSERT_LE(fx_context_arena_used(&t.ctx), bytes);
+            ASSERT_TRUE(t.guards_ok()) << bytes;
+        }
+    }
+}
+
 TEST(RasterBands, PingPongWaitsBeforeReuseAndFlushesEachBand) {
     Scene sc(3, 20);
     for (bool two : {false, true}) {

@@ -313,15 +313,108 @@ static int wide_state(const fx_context *ctx)
     return (ctx->key & (FX_K_CHUNK | FX_K_TEX)) != 0;
 }
 
+#if FX_HAVE_MAY_ALIAS && FX_LITTLE_ENDIAN
+typedef uint32_t FX_MAY_ALIAS fx_arena_word;
+
+/* pool_vertex for a narrow vertex, with the record end and pool start in *used, *pool:
+ * the same slot, test and layout (the four words compared at once). */
+static FX_INLINE unsigned pool_narrow(uint8_t *arena, const fx_raster_vertex *v, size_t used, size_t *pool)
+{
+    fx_arena_word *slot = (fx_arena_word *)(void *)arena + (((uintptr_t)v >> 4) & (DEDUPE_SLOTS - 1)), *p;
+    const uint32_t e = *slot;
+    if ((e >> 16) == 1u) {
+        p = (fx_arena_word *)(void *)(arena + (size_t)(e & 0xFFFFu) * 4u);
+        if (p[0] == (uint32_t)v->x && p[1] == (uint32_t)v->y && p[2] == v->z && p[3] == rgba_of(v))
+            return e & 0xFFFFu;
+    }
+    if (*pool - used < 16u)
+        return 0;
+    *pool -= 16u;
+    p = (fx_arena_word *)(void *)(arena + *pool);
+    p[0] = (uint32_t)v->x, p[1] = (uint32_t)v->y, p[2] = v->z, p[3] = rgba_of(v);
+    *slot = (uint32_t)(*pool / 4u) | 1u << 16;
+    return (unsigned)(*pool / 4u);
+}
+
+/* append_prim for a triangle of narrow vertices, row0 < row1 inside the frame: the same
+ * records and pool, the record written as three words (little-endian: kind REC_TRI, size
+ * and next 0; row1 and v[0]; v[1] and v[2]). */
+static FX_INLINE int append_tri_narrow(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
+                                       const fx_raster_vertex *v2, int row0, int row1)
+{
+    size_t used, pool;
+    unsigned r0, r1, r2, ref, b0, b1;
+    uint16_t *bands, *tails;
+    uint8_t *arena;
+    fx_arena_word *r;
+    if (!ctx->arena_pool || (ctx->bin_state_dirty && !append_state(ctx)))
+        return 0;
+    arena = ctx->arena;
+    used = ctx->arena_used;
+    pool = ctx->arena_pool;
+    if ((r0 = pool_narrow(arena, v0, used, &pool)) == 0 || (r1 = pool_narrow(arena, v1, used, &pool)) == 0 ||
+        (r2 = pool_narrow(arena, v2, used, &pool)) == 0 || pool - used < sizeof(rec_prim)) {
+        ctx->arena_pool = pool;
+        return 0;
+    }
+    ctx->arena_pool = pool;
+    ref = (unsigned)(used / 4u);
+    r = (fx_arena_word *)(void *)(arena + used);
+    r[0] = REC_TRI;
+    r[1] = (uint32_t)row1 | (uint32_t)r0 << 16;
+    r[2] = (uint32_t)r1 | (uint32_t)r2 << 16;
+    ctx->arena_used = used + sizeof(rec_prim);
+    b0 = (unsigned)band_of(ctx, row0);
+    b1 = (unsigned)band_of(ctx, row1 - 1) + 1u;
+    bands = (uint16_t *)(void *)(arena + BANDS_AT); /* band_array(ctx, 0) */
+    {
+        const unsigned nb = ctx->bin_bands;
+        tails = bands + nb;
+        tails[nb + b0]++; /* the counts (append_prim) */
+        if (b1 < nb)
+            tails[nb + b1]--;
+    }
+    if (tails[b0])
+        ((rec_prim *)(void *)(arena + (size_t)tails[b0] * 4u))->next = (uint16_t)ref;
+    else
+        bands[b0] = (uint16_t)ref;
+    tails[b0] = (uint16_t)ref;
+    return 1;
+}
+typedef char fx__rec_prim_is_three_words[sizeof(rec_prim) == 12 && offsetof(rec_prim, row1) == 4 &&
+                                         offsetof(rec_prim, v) == 6 && offsetof(rec_prim, next) == 2 ? 1 : -1];
+#endif
+
+/* The wide copy of append_prim for a triangle (out of line: the narrow one is the hot one). */
+static FX_NOINLINE int append_tri_wide(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
+                                       const fx_raster_vertex *v2, int row0, int row1)
+{
+    const fx_raster_vertex *v[3];
+    v[0] = v0, v[1] = v1, v[2] = v2;
+    return append_prim(ctx, REC_TRI, 0, row0, row1, v, 3, 1);
+}
+
 int fx__bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
                      const fx_raster_vertex *v2)
 {
-    const fx_raster_vertex *v[3];
     const int row0 = fx__ceil16(min3(v0->y, v1->y, v2->y) - 8), row1 = fx__ceil16(max3(v0->y, v1->y, v2->y) - 8);
-    v[0] = v0, v[1] = v1, v[2] = v2;
     /* one copy per vertex size: the narrow one (plain Gouraud) is the hot one */
-    return wide_state(ctx) ? append_prim(ctx, REC_TRI, 0, row0, row1, v, 3, 1)
-                           : append_prim(ctx, REC_TRI, 0, row0, row1, v, 3, 0);
+    if (wide_state(ctx))
+        return append_tri_wide(ctx, v0, v1, v2, row0, row1);
+#if FX_HAVE_MAY_ALIAS && FX_LITTLE_ENDIAN
+    {
+        const int r0 = row0 < 0 ? 0 : row0, r1 = row1 > ctx->height ? ctx->height : row1;
+        if (r0 >= r1)
+            return 1; /* touches no row of the frame: nothing to keep */
+        return append_tri_narrow(ctx, v0, v1, v2, r0, r1);
+    }
+#else
+    {
+        const fx_raster_vertex *v[3];
+        v[0] = v0, v[1] = v1, v[2] = v2;
+        return append_prim(ctx, REC_TRI, 0, row0, row1, v, 3, 0);
+    }
+#endif
 }
 
 int fx__bin_line(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1)
