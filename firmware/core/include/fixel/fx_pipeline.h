@@ -90,11 +90,19 @@ typedef struct fx_clip_vertex {
 /* One slot of the post-transform vertex cache (48 bytes). The caller provides an array
  * of them (fx_pipeline_init); the fields are the pipeline's business. */
 typedef struct fx_pipeline_vertex {
-    uint32_t tag;            /* draw-call generation << 17 | source index + 1; 0 = empty
-                              * (first: out not at offset 0 keeps GCC from holding the slots'
-                              * offsets on the stack in the draw loop, fx_pipeline.c) */
+#if FX_ARCH_ARMV6M
     fx_raster_vertex out;    /* projected vertex, valid when no clip bit is set */
     fx32 cx, cy, cz;         /* clip x, y, z (clip w is out.w) */
+    uint32_t tag;            /* draw-call generation << 17 | source index + 1; 0 = empty */
+#else
+    /* (cz first: GCC addresses the field at offset 0 of a slot from the cache's base,
+     * which in the draw loop (fx_pipeline.c) costs stack spills on ARMv7-M and x86-64;
+     * ARMv6-M does best with out first) */
+    fx32 cz;
+    uint32_t tag;
+    fx_raster_vertex out;
+    fx32 cx, cy;
+#endif
     uint32_t outcode;        /* FX_CLIP_* bits, see fx_clip.c */
 } fx_pipeline_vertex;
 
