@@ -148,8 +148,8 @@ static uint16_t *fill_blocks(uint16_t *q, size_t n, uint32_t w)
  * overhead is then 2 of 18 instructions). */
 void fx__fill16(uint16_t *p, size_t n, uint16_t v)
 {
-    fx_fill_word w = (fx_fill_word)v * (fx_fill_word)0x0001000100010001ull;
-    fx_fill_word *q;
+    const uint32_t v2 = (uint32_t)v * 0x10001u;
+    fx_fill_word w, *q;
     size_t m, i;
 #ifdef FILL_BLOCK
     if (n >= FILL_BLOCK + FILL_ALIGN / 2 && !((uintptr_t)p & 1u)) {
@@ -158,11 +158,14 @@ void fx__fill16(uint16_t *p, size_t n, uint16_t v)
             *p++ = v;
             n--;
         }
-        end = fill_blocks(p, n, (uint32_t)v * 0x10001u);
+        end = fill_blocks(p, n, v2);
         n -= (size_t)(end - p);
         p = end;
+        if (!n)
+            return; /* (a band's rows are often whole blocks) */
     }
 #endif
+    w = (fx_fill_word)v2 | (fx_fill_word)v2 << 16 << 16; /* v in every lane (<< 32 in two steps: w may be 32 bits) */
     while (n && ((uintptr_t)p % sizeof(fx_fill_word))) {
         *p++ = v;
         n--;

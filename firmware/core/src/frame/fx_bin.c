@@ -318,23 +318,28 @@ typedef uint32_t FX_MAY_ALIAS fx_arena_word;
 
 /* pool_vertex for a narrow vertex, with the record end and pool start in *used, *pool:
  * the same slot, test and layout (the four words compared at once). */
-static FX_INLINE unsigned pool_narrow(uint8_t *arena, const fx_raster_vertex *v, size_t used, size_t *pool)
-{
-    fx_arena_word *slot = (fx_arena_word *)(void *)arena + (((uintptr_t)v >> 4) & (DEDUPE_SLOTS - 1)), *p;
-    const uint32_t e = *slot;
-    if ((e >> 16) == 1u) {
-        p = (fx_arena_word *)(void *)(arena + (size_t)(e & 0xFFFFu) * 4u);
-        if (p[0] == (uint32_t)v->x && p[1] == (uint32_t)v->y && p[2] == v->z && p[3] == rgba_of(v))
-            return e & 0xFFFFu;
-    }
-    if (*pool - used < 16u)
-        return 0;
-    *pool -= 16u;
-    p = (fx_arena_word *)(void *)(arena + *pool);
-    p[0] = (uint32_t)v->x, p[1] = (uint32_t)v->y, p[2] = v->z, p[3] = rgba_of(v);
-    *slot = (uint32_t)(*pool / 4u) | 1u << 16;
-    return (unsigned)(*pool / 4u);
-}
+/* ref = the pool reference of narrow vertex v (pool_vertex's slot, test and layout), the
+ * pool start in the local pool; to full when there is no room. A hit goes on with no test. */
+#define POOL_NARROW(v, ref)                                                                     \
+    do {                                                                                        \
+        fx_arena_word *slot_ = (fx_arena_word *)(void *)arena + (((uintptr_t)(v) >> 4) & (DEDUPE_SLOTS - 1)), *p_; \
+        const uint32_t e_ = *slot_;                                                             \
+        if ((e_ >> 16) == 1u) {                                                                 \
+            p_ = (fx_arena_word *)(void *)(arena + (size_t)(e_ & 0xFFFFu) * 4u);                \
+            if (p_[0] == (uint32_t)(v)->x && p_[1] == (uint32_t)(v)->y && p_[2] == (v)->z &&    \
+                p_[3] == rgba_of(v)) {                                                          \
+                (ref) = e_ & 0xFFFFu;                                                           \
+                break;                                                                          \
+            }                                                                                   \
+        }                                                                                       \
+        if (pool - used < 16u)                                                                  \
+            goto full;                                                                          \
+        pool -= 16u;                                                                            \
+        p_ = (fx_arena_word *)(void *)(arena + pool);                                           \
+        p_[0] = (uint32_t)(v)->x, p_[1] = (uint32_t)(v)->y, p_[2] = (v)->z, p_[3] = rgba_of(v); \
+        (ref) = (unsigned)(pool / 4u);                                                          \
+        *slot_ = (uint32_t)(ref) | 1u << 16;                                                    \
+    } while (0)
 
 /* append_prim for a triangle of narrow vertices, row0 < row1 inside the frame: the same
  * records and pool, the record written as three words (little-endian: kind REC_TRI, size
@@ -352,11 +357,11 @@ static FX_INLINE int append_tri_narrow(fx_context *ctx, const fx_raster_vertex *
     arena = ctx->arena;
     used = ctx->arena_used;
     pool = ctx->arena_pool;
-    if ((r0 = pool_narrow(arena, v0, used, &pool)) == 0 || (r1 = pool_narrow(arena, v1, used, &pool)) == 0 ||
-        (r2 = pool_narrow(arena, v2, used, &pool)) == 0 || pool - used < sizeof(rec_prim)) {
-        ctx->arena_pool = pool;
-        return 0;
-    }
+    POOL_NARROW(v0, r0);
+    POOL_NARROW(v1, r1);
+    POOL_NARROW(v2, r2);
+    if (pool - used < sizeof(rec_prim))
+        goto full;
     ctx->arena_pool = pool;
     ref = (unsigned)(used / 4u);
     r = (fx_arena_word *)(void *)(arena + used);
@@ -380,7 +385,11 @@ static FX_INLINE int append_tri_narrow(fx_context *ctx, const fx_raster_vertex *
         bands[b0] = (uint16_t)ref;
     tails[b0] = (uint16_t)ref;
     return 1;
+full:
+    ctx->arena_pool = pool;
+    return 0;
 }
+#undef POOL_NARROW
 typedef char fx__rec_prim_is_three_words[sizeof(rec_prim) == 12 && offsetof(rec_prim, row1) == 4 &&
                                          offsetof(rec_prim, v) == 6 && offsetof(rec_prim, next) == 2 ? 1 : -1];
 #endif
@@ -394,8 +403,8 @@ static FX_NOINLINE int append_tri_wide(fx_context *ctx, const fx_raster_vertex *
     return append_prim(ctx, REC_TRI, 0, row0, row1, v, 3, 1);
 }
 
-int fx__bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
-                     const fx_raster_vertex *v2)
+static FX_INLINE int bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
+                                  const fx_raster_vertex *v2)
 {
     const int row0 = fx__ceil16(min3(v0->y, v1->y, v2->y) - 8), row1 = fx__ceil16(max3(v0->y, v1->y, v2->y) - 8);
     /* one copy per vertex size: the narrow one (plain Gouraud) is the hot one */
@@ -415,6 +424,15 @@ int fx__bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raste
         return append_prim(ctx, REC_TRI, 0, row0, row1, v, 3, 0);
     }
 #endif
+}
+
+void fx__bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
+                      const fx_raster_vertex *v2)
+{
+    if (!ctx->arena_full && !bin_triangle(ctx, v0, v1, v2)) {
+        ctx->arena_full = 1; /* this frame falls back to the picture loop (fx_render.h) */
+        ctx->status = FX_ERR_ARENA_FULL;
+    }
 }
 
 int fx__bin_line(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1)

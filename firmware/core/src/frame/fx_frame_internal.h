@@ -47,9 +47,11 @@ void fx__raster_triangle_kept(fx_context *ctx, const fx_raster_vertex *v0, const
  * none for them. */
 fx_status fx__state_changed(fx_context *ctx);
 
-/* Bin mode (fx_bin.c). Each record function returns 0 when the arena is full. */
-int fx__bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
-                     const fx_raster_vertex *v2);
+/* Bin mode (fx_bin.c). Each record function returns 0 when the arena is full; the
+ * triangle's (the hot one) records it itself, as fx__raster_triangle_kept would: the frame's
+ * arena_full and FX_ERR_ARENA_FULL, and nothing more is recorded once it is full. */
+void fx__bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
+                      const fx_raster_vertex *v2);
 int fx__bin_line(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1);
 int fx__bin_point(fx_context *ctx, const fx_raster_vertex *v, int size);
 /* A new frame: empty records, pool and dedupe table. */

@@ -18,15 +18,14 @@ static void arena_full(fx_context *ctx)
 void fx__raster_triangle_kept(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
                               const fx_raster_vertex *v2, int64_t area2)
 {
-    if (ctx->mode == FX_MODE_IDLE)
-        return;
 #if FX_CONFIG_BIN
     if (ctx->mode == FX_MODE_RECORD) {
-        if (!ctx->arena_full && !fx__bin_triangle(ctx, v0, v1, v2))
-            arena_full(ctx);
+        fx__bin_triangle(ctx, v0, v1, v2); /* (arena_full's work too: a tail call) */
         return;
     }
 #endif
+    if (ctx->mode == FX_MODE_IDLE)
+        return;
     {
         /* fx__draw_triangle, with the rows it covers in this band noted (fx__touch) */
         fx_tri_walk W;
