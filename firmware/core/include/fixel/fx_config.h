@@ -25,6 +25,9 @@
  *   FX_ARCH_ARMV6M     ARMv6-M (Cortex-M0/M0+/M1): no 32x32->64 multiply, no divide, so
  *                      the core's 64-bit products are composed of 16-bit pieces inline and
  *                      reciprocals come from a table and Newton steps
+ *   FX_ARCH_ARMV7M     ARMv7-M / ARMv8-M Mainline (Cortex-M3/M4/M7/M33): Thumb-2 with 13
+ *                      usable registers; the untextured span loops walk their edges ahead
+ *                      of the spans there (span/fx_span_body.h)
  *   FX_MUL_HALVES      64-bit products composed of 16-bit halves (ARMv6-M; a host test
  *                      defines FX_MUL64_HALVES to run that code)
  *   FX_HAVE_DIV64      a 64-by-32-bit divide instruction worth using (x86-64, AArch64)
@@ -62,6 +65,12 @@
 #define FX_ARCH_ARMV6M 1
 #else
 #define FX_ARCH_ARMV6M 0
+#endif
+
+#if defined(__ARM_ARCH_7M__) || defined(__ARM_ARCH_7EM__) || defined(__ARM_ARCH_8M_MAIN__)
+#define FX_ARCH_ARMV7M 1
+#else
+#define FX_ARCH_ARMV7M 0
 #endif
 
 /* 64-bit products from 16-bit halves: on ARMv6-M, or on a host to test that code. */

@@ -275,54 +275,82 @@ static FX_INLINE int fx__frag_tex(const fx_span *S, uint32_t key, uint8_t *p, in
 }
 #endif
 
-/* n pixels from (x, y) rightwards: p, d their colour and depth addresses, v the values at
- * the first, s the per-pixel steps. */
-/* n pixels from (x, y) rightwards: p, d their colour and depth addresses, *vp the values
- * at the first (stepped to the pixel after the last), *sp the per-pixel steps. The texel is
- * fetched only for a fragment that passed the depth test. */
+/* Two loop shapes, chosen per core by measured counts (docs/bench.md), the same pixels
+ * either way: untextured runs index their pixels from the run's end except on ARMv6-M
+ * (whose eight low registers prefer stepped pointers), textured runs step pointers (their
+ * registers are taken); untextured trapezoids walk their edges ahead of the spans on
+ * ARMv7-M, perspective ones everywhere (fx__walk). */
+#define FX__BY_INDEX(key) (!FX_ARCH_ARMV6M && !((key) & FX_K_TEX))
+#define FX__WALK_AHEAD(key) (FX__USE_Q(key) || (FX_ARCH_ARMV7M && !((key) & FX_K_TEX)))
+
+/* One pixel at (x, y): p, d its colour and depth addresses, *v its values (then stepped by
+ * *s to the next pixel's). The texel is fetched only for a fragment that passed the depth
+ * test. */
+static FX_INLINE void fx__pixel(const fx_span *S, const fx_tview *tv, uint32_t key, uint8_t *p,
+                                uint16_t *d, int x, int y, fx_px *v, const fx_px *s, int32_t lod,
+                                const void *pick)
+{
+    const unsigned zz = v->z >> 15;
+    (void)lod, (void)S, (void)tv, (void)pick;
+    /* one fragment site (the generic loops stay compact): depth test, then colour */
+    if (!(key & FX_K_DEPTH) || fx__depth_pass(key, zz, *d)) {
+        int kept = 1;
+#if FX_CONFIG_TEXTURE
+        if (key & FX_K_TEX)
+            kept = fx__frag_tex(S, key, p, x, y, v,
+                                (key & FX_K_INDEXED) ? 0u
+                                                     : fx__texel(S, tv, key, v->u, v->v, lod, (const fx__tex_pick *)pick),
+                                lod);
+        else
+#endif
+            fx__frag_plain(S->ctx, key, p, x, y, v->r, v->g, v->b, v->a);
+        if ((key & FX_K_DEPTH) && (key & FX_K_DWRITE) && kept)
+            *d = (uint16_t)zz;
+    }
+    if (FX__USE_Z(key))
+        v->z += s->z;
+    if (FX__USE_RGB(key)) {
+        v->r += s->r;
+        v->g += s->g;
+        v->b += s->b;
+    }
+    if (FX__USE_A(key))
+        v->a += s->a;
+    if (FX__USE_UV(key)) {
+        v->u += s->u;
+        v->v += s->v;
+    }
+}
+
+/* n pixels from (x, y) rightwards: p, d their colour and depth addresses (d NULL without a
+ * depth test), *vp the values at the first (stepped to the pixel after the last), *sp the
+ * per-pixel steps. */
 static FX_INLINE void fx__run(const fx_span *S, const fx_tview *tv, uint32_t key, uint8_t *p,
                               uint16_t *d, int n, int x, int y, fx_px *vp, const fx_px *sp, int32_t lod)
 {
     const int bpp = fx__bpp(key);
     const fx_px s = *sp;
     fx_px v = *vp;
+    const void *pick = NULL;
     int i;
 #if FX_CONFIG_TEXTURE
     fx__tex_pick pk; /* the filters resolved once for the run (fx__texel) */
     pk.level = 0, pk.frac = 0, pk.linear = 0;
     if ((key & FX_K_TEX) && !FX__TEX565N(key) && !(key & (FX_K_INDEXED | FX_K_REF)))
         fx__tex_pick_for(S->ctx->tex, S->ctx->sampler, lod, &pk);
+    pick = &pk;
 #endif
-    (void)lod, (void)S, (void)tv;
-    for (i = 0; i < n; i++) {
-        const unsigned zz = v.z >> 15;
-        /* one fragment site (the generic loops stay compact): depth test, then colour */
-        if (!(key & FX_K_DEPTH) || fx__depth_pass(key, zz, d[i])) {
-            int kept = 1;
-#if FX_CONFIG_TEXTURE
-            if (key & FX_K_TEX)
-                kept = fx__frag_tex(S, key, p, x + i, y, &v,
-                                    (key & FX_K_INDEXED) ? 0u : fx__texel(S, tv, key, v.u, v.v, lod, &pk), lod);
-            else
-#endif
-                fx__frag_plain(S->ctx, key, p, x + i, y, v.r, v.g, v.b, v.a);
-            if ((key & FX_K_DEPTH) && (key & FX_K_DWRITE) && kept)
-                d[i] = (uint16_t)zz;
-        }
-        p += bpp;
-        if (FX__USE_Z(key))
-            v.z += s.z;
-        if (FX__USE_RGB(key)) {
-            v.r += s.r;
-            v.g += s.g;
-            v.b += s.b;
-        }
-        if (FX__USE_A(key))
-            v.a += s.a;
-        if (FX__USE_UV(key)) {
-            v.u += s.u;
-            v.v += s.v;
-        }
+    if (FX__BY_INDEX(key)) {
+        /* indexed from the run's end, i = -n .. -1: one counter steps both buffers */
+        uint8_t *const pe = p + n * bpp;
+        uint16_t *const de = (key & FX_K_DEPTH) ? d + n : NULL;
+        ptrdiff_t k;
+        for (k = -n; k < 0; k++)
+            fx__pixel(S, tv, key, pe + k * bpp, (key & FX_K_DEPTH) ? de + k : NULL, x + n + (int)k, y, &v, &s,
+                      lod, pick);
+    } else {
+        for (i = 0; i < n; i++, p += bpp)
+            fx__pixel(S, tv, key, p, (key & FX_K_DEPTH) ? d + i : NULL, x + i, y, &v, &s, lod, pick);
     }
     *vp = v;
 }

@@ -48,7 +48,7 @@ typedef struct fx_span_entry {
 } fx_span_entry;
 
 #define FX__SPAN_DEFINE(name, key) \
-    static void name(fx_span *s) { fx__walk(s, (key), FX__USE_Q(key)); }
+    static void name(fx_span *s) { fx__walk(s, (key), FX__WALK_AHEAD(key)); }
 #define FX__SPAN_ENTRY(name, key) {(key), name},
 
 /* The generic loops take the key at run time, but for the bits their family fixes: the
