@@ -253,6 +253,14 @@ static FX_INLINE uint32_t fx__div16_k(uint32_t P, uint32_t m, int s, int k)
         const uint32_t t = (P >> 16) * m + (((P & 0xFFFFu) * m) >> 16);
         return (t >> (sh - 16)) + ((t >> (sh - 17)) & 1u);
     }
+#else
+    if (sh >= 17 && sh <= 32) {
+        /* the common case with a 32 x 32 -> 64 multiply: P (m 2^(32 - sh)) (m 2^(32 - sh)
+         * <= 2^31) has the quotient in its high word and the bit below the cut on top of its
+         * low word, with no 64-bit shift */
+        const uint64_t w = (uint64_t)P * (m << (32 - sh));
+        return (uint32_t)(w >> 32) + ((uint32_t)w >> 31);
+    }
 #endif
     p = fx__umul16(P, m);
     if (sh <= 0)

@@ -1,0 +1,33 @@
+// The native (32 x 32 -> 64 multiply) forms of fx_arith.h's span arithmetic against exact
+// arithmetic — the forms x86-64 and ARMv7-M run; test_arith.cpp covers the ARMv6-M ones.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <random>
+
+#include "math/fx_arith.h"
+
+static_assert(!FX_MUL_HALVES, "the native forms");
+
+// The perspective divide of the chunks, P m 2^(s - 17 - k) rounded half up, modulo 2^32:
+// over every shift, with the fast path's edges (shift 17 and 32) and the largest m hit often.
+TEST(ArithNative, ChunkDivide)
+{
+    std::mt19937_64 rng(29);
+    for (int i = 0; i < 3000000; i++) {
+        const uint64_t x = rng();
+        const uint32_t P = (uint32_t)x >> ((x >> 59) % 8);
+        const uint32_t m = (x >> 32) % 8 == 0 ? 65536u : 32768u + (uint32_t)((x >> 35) % 32769u); /* [2^15, 2^16] */
+        const int s = (int)((x >> 48) % 32), k = (int)((x >> 53) % 29), sh = 17 + k - s;
+        const uint64_t p = (uint64_t)P * m;
+        const uint32_t want = sh <= 0 ? (uint32_t)p << -sh : (uint32_t)((p + ((uint64_t)1 << (sh - 1))) >> sh);
+        ASSERT_EQ(fx__div16_k(P, m, s, k), want) << P << " " << m << " " << s << " " << k;
+    }
+    for (int sh = 17; sh <= 32; sh++)
+        for (uint32_t P : {0u, 1u, 0x7FFFFFFFu, 0x80000000u, 0xFFFFFFFFu})
+            for (uint32_t m : {32768u, 65535u, 65536u}) {
+                const uint64_t p = (uint64_t)P * m;
+                ASSERT_EQ(fx__div16_k(P, m, 0, sh - 17), (uint32_t)((p + ((uint64_t)1 << (sh - 1))) >> sh))
+                    << P << " " << m << " " << sh;
+            }
+}
