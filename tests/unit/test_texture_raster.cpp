@@ -170,6 +170,45 @@ TEST(TextureRaster, SpecialisedLoopsEqualTheReferenceLoop) {
     EXPECT_EQ(tested, 4 * 4 * 2 * 2 * 2 * 3);
 }
 
+// REPEAT on both axes addresses texels by two masks where the texture has at most 2^16
+// texels (the row index from v scaled by the width), and by the general wrap above that:
+// square and non-square sizes on both sides of the limit, coordinates that wrap several
+// periods either side of 0, affine and perspective, against the reference sampler.
+TEST(TextureRaster, RepeatOnEverySizeEqualsTheReferenceLoop) {
+    const int sizes[][2] = {{32, 32}, {64, 16}, {16, 128}, {1, 256}, {256, 1}, {256, 256}, {512, 256}, {1024, 64}};
+    int tested = 0;
+    for (const auto &sz : sizes) {
+        const int w = sz[0], h = sz[1];
+        std::vector<uint16_t> t((size_t)w * h);
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++)
+                t[(size_t)y * w + x] = (uint16_t)((((uint32_t)x * 73856093u) ^ ((uint32_t)y * 19349663u)) >> 9); /* no period */
+        fx_texture tex{};
+        ASSERT_EQ(fx_texture_init(&tex, FX_TEX_RGB565, w, h, t.data(), nullptr), FX_OK) << w << "x" << h;
+        for (int step : {0, 8})
+            for (double rep : {1.0, 3.7}) {
+                auto tris = tilted_quad(50, rep);
+                for (Tri &tr : tris)
+                    for (int k = 0; k < 3; k++)
+                        tr[k].r = (uint8_t)(90 + 50 * k), tr[k].u -= 1.3 * rep, tr[k].v += 0.45 - 2.1 * rep;
+                fx_state st = state(step, FX_TEXENV_MODULATE);
+                st.depth_test = 1;
+                fx_sampler fast = sampler(FX_FILTER_NEAREST, FX_WRAP_REPEAT, 0);
+                fx_sampler ref = sampler(FX_FILTER_NEAREST, FX_WRAP_REPEAT, 1);
+                Render a, b;
+                a.run(tris, &tex, &fast, st);
+                b.run(tris, &tex, &ref, st);
+                int drawn = 0;
+                for (uint16_t p : a.px)
+                    drawn += p != a.px[0];
+                ASSERT_GT(drawn, 1000) << w << "x" << h;
+                ASSERT_EQ(a.px, b.px) << w << "x" << h << " step " << step << " rep " << rep;
+                tested++;
+            }
+    }
+    EXPECT_EQ(tested, 8 * 2 * 2);
+}
+
 TEST(TextureRaster, MixedFiltersOnAQuadBothMagnifiedAndMinified) {
     // A quad tilted 80 degrees, 32 x 32 texels once across: magnified at the near edge,
     // minified at the far one. mag NEAREST + min LINEAR equals all-nearest where magnified

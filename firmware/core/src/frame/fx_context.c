@@ -128,7 +128,7 @@ uint32_t fx__state_key(const fx_context *ctx)
         key |= FX_K_TEX | FX_K_TFMT(tex->format) | fx__key_filter(sm) | FX_K_ENV(st->texenv);
         if (st->alpha_test)
             key |= FX_K_ATEST;
-        if (sm->wrap_u == FX_WRAP_REPEAT && sm->wrap_v == FX_WRAP_REPEAT)
+        if (sm->wrap_u == FX_WRAP_REPEAT && sm->wrap_v == FX_WRAP_REPEAT && tex->log2_w + tex->log2_h <= 16)
             key |= FX_K_REPEAT;
         if (st->persp_step)
             key |= FX_K_PUV;

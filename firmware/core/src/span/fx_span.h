@@ -48,7 +48,7 @@
 #define FX_K_FILTER_SHIFT 18        /* the min filter (fx_min_filter), 3 bits */
 #define FX_K_ENV_SHIFT 21           /* fx_texenv, 2 bits */
 #define FX_K_ATEST (1u << 23)       /* alpha test */
-#define FX_K_REPEAT (1u << 24)      /* both axes REPEAT: texel address by mask */
+#define FX_K_REPEAT (1u << 24)      /* both axes REPEAT, at most 2^16 texels: address by mask */
 #define FX_K_PUV (1u << 25)         /* u, v perspective-correct */
 #define FX_K_INDEXED (1u << 26)     /* I8 target, I8/I4 texture shaded by the colour map */
 #define FX_K_REF (1u << 27)         /* sampler->reference: the reference sampler per pixel */

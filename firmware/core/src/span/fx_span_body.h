@@ -49,6 +49,7 @@ typedef struct fx_tview {
     const uint8_t *texels;   /* level 0 */
     int lw, lh;              /* log2 of its size */
     int wrap_u, wrap_v;
+    uint32_t umask, vmask;   /* FX_K_REPEAT: 2^lw - 1 and (2^lh - 1) 2^lw (fx__texel) */
 } fx_tview;
 
 #define FX__FMT(key) ((key) & FX_K_FMT_MASK)
@@ -180,6 +181,10 @@ static FX_INLINE void fx__frag_plain(const fx_context *ctx, uint32_t key, uint8_
     (!((key) & (FX_K_REF | FX_K_INDEXED | FX_K_MAG)) && FX__TFMT(key) == FX_TEX_RGB565 &&          \
      FX__MIN(key) == FX_MIN_NEAREST)
 
+/* RGB565 nearest with both axes REPEAT, where registers allow (not ARMv6-M): v scaled by
+ * 2^lw for the run, so that the texel's offset is two masks (fx__texel, fx__run). */
+#define FX__V_SCALED(key) (!FX_ARCH_ARMV6M && FX__TEX565N(key) && ((key) & FX_K_REPEAT))
+
 /* The texel at (u, v) for the shading pass: the raw RGB565 word on the specialised path,
  * else the sampler's RGBA as r | g << 8 | b << 16 | a << 24: through the run's pick (the
  * filters resolved for its lambda), or the reference sampler per pixel (FX_K_REF). */
@@ -189,6 +194,11 @@ static FX_INLINE uint32_t fx__texel(const fx_span *S, const fx_tview *tv, uint32
     if (FX__TEX565N(key)) {
         const int lw = tv->lw, lh = tv->lh;
         int tx = (int32_t)u >> 16, ty = (int32_t)v >> 16;
+        if (FX__V_SCALED(key)) {
+            /* v comes scaled by 2^lw (fx__run): bits 16.. of it are ty 2^lw modulo the
+             * texture (lw + lh <= 16), so the offset is two masks, no shift by lw */
+            return fx__tex_u16(tv->texels + 2 * (size_t)(((v >> 16) & tv->vmask) | ((u >> 16) & tv->umask)));
+        }
         if (key & FX_K_REPEAT) {
             tx &= (1 << lw) - 1;
             ty &= (1 << lh) - 1;
@@ -329,11 +339,16 @@ static FX_INLINE void fx__run(const fx_span *S, const fx_tview *tv, uint32_t key
                               uint16_t *d, int n, int x, int y, fx_px *vp, const fx_px *sp, int32_t lod)
 {
     const int bpp = fx__bpp(key);
-    const fx_px s = *sp;
+    fx_px s = *sp;
     fx_px v = *vp;
     const void *pick = NULL;
     int i;
 #if FX_CONFIG_TEXTURE
+    if (FX__V_SCALED(key)) {
+        /* the texel row by mask (fx__texel): v and its step scaled by 2^lw, modulo 2^32 */
+        v.v <<= tv->lw;
+        s.v <<= tv->lw;
+    }
     fx__tex_pick pk; /* the filters resolved once for the run (fx__texel) */
     pk.level = 0, pk.frac = 0, pk.linear = 0;
     if ((key & FX_K_TEX) && !FX__TEX565N(key) && !(key & (FX_K_INDEXED | FX_K_REF)))
@@ -352,6 +367,8 @@ static FX_INLINE void fx__run(const fx_span *S, const fx_tview *tv, uint32_t key
         for (i = 0; i < n; i++, p += bpp)
             fx__pixel(S, tv, key, p, (key & FX_K_DEPTH) ? d + i : NULL, x + i, y, &v, &s, lod, pick);
     }
+    if (FX__V_SCALED(key))
+        v.v = vp->v + (uint32_t)n * sp->v; /* unscaled */
     *vp = v;
 }
 
@@ -584,6 +601,8 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
         tv.texels = (const uint8_t *)tex->level[0];
         tv.lw = tex->log2_w, tv.lh = tex->log2_h;
         tv.wrap_u = S->ctx->sampler->wrap_u, tv.wrap_v = S->ctx->sampler->wrap_v;
+        tv.umask = (1u << tv.lw) - 1u;
+        tv.vmask = ((1u << tv.lh) - 1u) << tv.lw;
         /* an affine triangle's lambda: the set-up computes it for the MIP min filters; the
          * mag / min choice of the others needs it too (the same value from the planes) */
         if (!(key & FX_K_PUV) && FX__NEED_LOD(key) && FX__MIN(key) < FX_MIN_NEAREST_MIPMAP_NEAREST)
@@ -594,6 +613,7 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
     {
         tv.texels = NULL;
         tv.lw = tv.lh = tv.wrap_u = tv.wrap_v = 0;
+        tv.umask = tv.vmask = 0;
     }
 #define FX__ROW_DOWN()                                                                              \
     do {                                                                                            \
