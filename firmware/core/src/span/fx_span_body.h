@@ -333,10 +333,9 @@ static FX_INLINE void fx__pixel(const fx_span *S, const fx_tview *tv, uint32_t k
 }
 
 /* n pixels from (x, y) rightwards: p, d their colour and depth addresses (d NULL without a
- * depth test), *vp the values at the first (stepped to the pixel after the last), *sp the
- * per-pixel steps. */
+ * depth test), *vp the values at the first, *sp the per-pixel steps. */
 static FX_INLINE void fx__run(const fx_span *S, const fx_tview *tv, uint32_t key, uint8_t *p,
-                              uint16_t *d, int n, int x, int y, fx_px *vp, const fx_px *sp, int32_t lod)
+                              uint16_t *d, int n, int x, int y, const fx_px *vp, const fx_px *sp, int32_t lod)
 {
     const int bpp = fx__bpp(key);
     fx_px s = *sp;
@@ -367,9 +366,6 @@ static FX_INLINE void fx__run(const fx_span *S, const fx_tview *tv, uint32_t key
         for (i = 0; i < n; i++, p += bpp)
             fx__pixel(S, tv, key, p, (key & FX_K_DEPTH) ? d + i : NULL, x + i, y, &v, &s, lod, pick);
     }
-    if (FX__V_SCALED(key))
-        v.v = vp->v + (uint32_t)n * sp->v; /* unscaled */
-    *vp = v;
 }
 
 #if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
@@ -531,19 +527,28 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
             }
         }
 #endif
-        fx__run(S, tv, key, p, d, len, x, y, &v, &s, lod); /* steps v by len pixels */
+        fx__run(S, tv, key, p, d, len, x, y, &v, &s, lod);
         if (len == n)
             return;
-        /* chunked, k == len: the next chunk starts at this one's end sample */
+        /* chunked, k == len: the next chunk starts at this one's end sample, and the affine
+         * values len pixels on (computed here, not carried out of the run: most spans
+         * are one chunk) */
         if (key & FX_K_PCOL) {
             v.r = e.r, v.g = e.g, v.b = e.b;
             if (FX__USE_A(key))
                 v.a = e.a;
+        } else {
+            v.r += (uint32_t)len * g.r, v.g += (uint32_t)len * g.g, v.b += (uint32_t)len * g.b;
+            v.a += (uint32_t)len * g.a;
         }
         if (key & FX_K_PUV)
             v.u = e.u, v.v = e.v;
+        else
+            v.u += (uint32_t)len * g.u, v.v += (uint32_t)len * g.v;
         if (key & FX_K_WBUF)
             v.z = e.z;
+        else
+            v.z += (uint32_t)len * g.z;
         p += len * bpp;
         if (FX__USE_Z(key))
             d += len;
