@@ -445,16 +445,19 @@ static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, uint32_t key, uint32_t 
 /* One row's span [x, x + n) with the values v at its first pixel: straight to the pixel
  * loop, or in perspective chunks. */
 static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key, uint8_t *p,
-                              uint16_t *d, int n, int x, int y, fx_px v, uint32_t q, const fx_px g)
+                              uint16_t *d, int n, int x, int y, fx_px v, uint32_t q)
 {
     /* An affine span is one chunk of n pixels: one call site of the pixel loop. */
     const int chunked = (FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE) && (key & FX_K_CHUNK);
     const int shift = S->persp_shift, bpp = fx__bpp(key);
     const uint32_t gq = S->gx[FX_AQ];
-    fx_px P = v, s = g; /* the premultiplied values at the current pixel; the run's steps */
+    const uint32_t *const gx = S->gx; /* the per-pixel steps of the planes */
+    fx_px P = v, s; /* the premultiplied values at the current pixel; the run's steps */
     int32_t lod = S->lod;
     int sh = 0;
     uint32_t rn = 0;
+    s.z = gx[FX_AZ], s.r = gx[FX_AR], s.g = gx[FX_AG], s.b = gx[FX_AB];
+    s.a = gx[FX_AA], s.u = gx[FX_AU], s.v = gx[FX_AV];
     (void)gq, (void)P, (void)q, (void)shift, (void)chunked, (void)sh, (void)rn;
 #if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
     if (chunked) {
@@ -500,7 +503,7 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
                 q += (uint32_t)k * gq;
                 rn = FX__PRECIP(q ? q : 1u, &sh);
                 if (key & FX_K_PCOL) {
-                    P.r += (uint32_t)k * g.r, P.g += (uint32_t)k * g.g, P.b += (uint32_t)k * g.b;
+                    P.r += (uint32_t)k * gx[FX_AR], P.g += (uint32_t)k * gx[FX_AG], P.b += (uint32_t)k * gx[FX_AB];
                     e.r = fx__uncol(key, P.r, rn, sh);
                     e.g = fx__uncol(key, P.g, rn, sh);
                     e.b = fx__uncol(key, P.b, rn, sh);
@@ -508,13 +511,13 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
                     s.g = fx__chunk_step(v.g, e.g, k, shift);
                     s.b = fx__chunk_step(v.b, e.b, k, shift);
                     if (FX__USE_A(key)) {
-                        P.a += (uint32_t)k * g.a;
+                        P.a += (uint32_t)k * gx[FX_AA];
                         e.a = fx__uncol(key, P.a, rn, sh);
                         s.a = fx__chunk_step(v.a, e.a, k, shift);
                     }
                 }
                 if (key & FX_K_PUV) {
-                    P.u += (uint32_t)k * g.u, P.v += (uint32_t)k * g.v;
+                    P.u += (uint32_t)k * gx[FX_AU], P.v += (uint32_t)k * gx[FX_AV];
                     e.u = fx__unpersp_s(key, P.u, rn, sh, S->uv_shift[0]);
                     e.v = fx__unpersp_s(key, P.v, rn, sh, S->uv_shift[1]);
                     s.u = fx__chunk_step(v.u, e.u, k, shift);
@@ -538,17 +541,17 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
             if (FX__USE_A(key))
                 v.a = e.a;
         } else {
-            v.r += (uint32_t)len * g.r, v.g += (uint32_t)len * g.g, v.b += (uint32_t)len * g.b;
-            v.a += (uint32_t)len * g.a;
+            v.r += (uint32_t)len * gx[FX_AR], v.g += (uint32_t)len * gx[FX_AG], v.b += (uint32_t)len * gx[FX_AB];
+            v.a += (uint32_t)len * gx[FX_AA];
         }
         if (key & FX_K_PUV)
             v.u = e.u, v.v = e.v;
         else
-            v.u += (uint32_t)len * g.u, v.v += (uint32_t)len * g.v;
+            v.u += (uint32_t)len * gx[FX_AU], v.v += (uint32_t)len * gx[FX_AV];
         if (key & FX_K_WBUF)
             v.z = e.z;
         else
-            v.z += (uint32_t)len * g.z;
+            v.z += (uint32_t)len * gx[FX_AZ];
         p += len * bpp;
         if (FX__USE_Z(key))
             d += len;
@@ -564,11 +567,9 @@ static FX_INLINE void fx__span_row(const fx_span *S, const fx_tview *tv, uint32_
                                    uint16_t *drow, int y, int x0, int x1)
 {
     const uint32_t ux = (uint32_t)x0, uy = (uint32_t)y;
-    fx_px pv, g;
+    fx_px pv;
     if (x0 >= x1)
         return;
-    g.z = S->gx[FX_AZ], g.r = S->gx[FX_AR], g.g = S->gx[FX_AG], g.b = S->gx[FX_AB];
-    g.a = S->gx[FX_AA], g.u = S->gx[FX_AU], g.v = S->gx[FX_AV];
 #define FX__AT(i) (S->c[i] + S->gx[i] * ux + S->gy[i] * uy)
     pv.z = FX__USE_Z(key) ? FX__AT(FX_AZ) : S->c[FX_AZ];
     pv.r = FX__USE_RGB(key) ? FX__AT(FX_AR) : S->c[FX_AR];
@@ -578,7 +579,7 @@ static FX_INLINE void fx__span_row(const fx_span *S, const fx_tview *tv, uint32_
     pv.u = FX__USE_UV(key) ? FX__AT(FX_AU) : 0u;
     pv.v = FX__USE_UV(key) ? FX__AT(FX_AV) : 0u;
     fx__row(S, tv, key, row + (size_t)x0 * (size_t)fx__bpp(key), FX__USE_Z(key) ? drow + x0 : NULL, x1 - x0,
-            x0, y, pv, FX__USE_Q(key) ? FX__AT(FX_AQ) : 0u, g);
+            x0, y, pv, FX__USE_Q(key) ? FX__AT(FX_AQ) : 0u);
 #undef FX__AT
 }
 
