@@ -285,12 +285,15 @@ static FX_INLINE int fx__frag_tex(const fx_span *S, uint32_t key, uint8_t *p, in
 }
 #endif
 
-/* Two loop shapes, chosen per core by measured counts (docs/bench.md), the same pixels
- * either way: untextured runs index their pixels from the run's end except on ARMv6-M
- * (whose eight low registers prefer stepped pointers), textured runs step pointers (their
- * registers are taken); untextured trapezoids walk their edges ahead of the spans on
- * ARMv7-M, perspective ones everywhere (fx__walk). */
-#define FX__BY_INDEX(key) (!FX_ARCH_ARMV6M && !((key) & FX_K_TEX))
+/* The loop shapes, chosen per core by measured counts (docs/bench.md), the same pixels
+ * every way. An untextured run with a depth test and 16-bit pixels steps one pointer on
+ * the Cortex-M cores (the colour pixel at a constant distance from the depth pixel), and
+ * elsewhere indexes both buffers from the run's end with one counter; other runs step both
+ * pointers (textured ones need the registers). Untextured trapezoids walk their edges
+ * ahead of the spans on ARMv7-M, perspective ones everywhere (fx__walk). */
+#define FX__ARM_M (FX_ARCH_ARMV6M || FX_ARCH_ARMV7M)
+#define FX__BY_OFFSET(key) (FX__ARM_M && !((key) & FX_K_TEX) && ((key) & FX_K_DEPTH) && fx__bpp(key) == 2)
+#define FX__BY_INDEX(key) (!FX__ARM_M && !((key) & FX_K_TEX))
 #define FX__WALK_AHEAD(key) (FX__USE_Q(key) || (FX_ARCH_ARMV7M && !((key) & FX_K_TEX)))
 
 /* One pixel at (x, y): p, d its colour and depth addresses, *v its values (then stepped by
@@ -362,6 +365,13 @@ static FX_INLINE void fx__run(const fx_span *S, const fx_tview *tv, uint32_t key
         for (k = -n; k < 0; k++)
             fx__pixel(S, tv, key, pe + k * bpp, (key & FX_K_DEPTH) ? de + k : NULL, x + n + (int)k, y, &v, &s,
                       lod, pick);
+    } else if (FX__BY_OFFSET(key)) {
+        /* the colour pixel at a constant distance from the depth pixel: one pointer */
+        const uintptr_t off = (uintptr_t)p - (uintptr_t)d;
+        uint16_t *const de = d + n;
+        do /* n >= 1 */
+            fx__pixel(S, tv, key, (uint8_t *)(void *)((uintptr_t)d + off), d, x++, y, &v, &s, lod, pick);
+        while (++d < de);
     } else {
         for (i = 0; i < n; i++, p += bpp)
             fx__pixel(S, tv, key, p, (key & FX_K_DEPTH) ? d + i : NULL, x + i, y, &v, &s, lod, pick);
