@@ -31,3 +31,22 @@ TEST(ArithNative, ChunkDivide)
                     << P << " " << m << " " << sh;
             }
 }
+
+// The span loops' RGB565 packing from doubled g and b (shld on x86-64) against the
+// definition, over random channels below 2^31 and the ends of every channel.
+#include "format/fx_pixel_pack.h"
+
+TEST(ArithNative, Pack565FromTopBits)
+{
+    std::mt19937_64 rng(31);
+    auto want = [](uint32_t r, uint32_t g, uint32_t b) { return ((r >> 26) << 11) | ((g >> 25) << 5) | (b >> 26); };
+    for (int i = 0; i < 2000000; i++) {
+        const uint64_t x = rng(), y = rng();
+        const uint32_t r = (uint32_t)x & 0x7FFFFFFFu, g = (uint32_t)(x >> 32) & 0x7FFFFFFFu, b = (uint32_t)y & 0x7FFFFFFFu;
+        ASSERT_EQ(fx__pack565_top(r, g << 1, b << 1), want(r, g, b)) << r << " " << g << " " << b;
+    }
+    for (uint32_t r : {0u, 1u << 26, (255u << 23) + (1u << 22), 0x7FFFFFFFu})
+        for (uint32_t g : {0u, 1u << 25, (255u << 23) + (1u << 22), 0x7FFFFFFFu})
+            for (uint32_t b : {0u, 1u << 26, (255u << 23) + (1u << 22), 0x7FFFFFFFu})
+                ASSERT_EQ(fx__pack565_top(r, g << 1, b << 1), want(r, g, b));
+}

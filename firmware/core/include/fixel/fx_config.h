@@ -33,6 +33,8 @@
  *   FX_HAVE_DIV64      a 64-by-32-bit divide instruction worth using (x86-64, AArch64)
  *   FX_HAVE_DIV32      a 32-bit divide instruction (x86, AArch64, ARMv7-M and later)
  *   FX_HAVE_INT128     the compiler has a 128-bit integer type
+ *   FX_HAVE_X86_ASM    x86-64 with GNU inline assembly (not with FX_NO_ASM): the span
+ *                      loops pack RGB565 with double-precision shifts
  * Every core gives the same bits: an arithmetic primitive is defined as an exact function
  * (for example floor(2^63 / d)) and only its implementation depends on the architecture.
  */
@@ -94,6 +96,14 @@
 #else
 #define FX_HAVE_DIV32 0
 #endif
+#endif
+
+/* GNU inline assembly for x86-64 (a few span-loop instructions, beside the C they
+ * replace); FX_NO_ASM selects the C everywhere. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(FX_NO_ASM)
+#define FX_HAVE_X86_ASM 1
+#else
+#define FX_HAVE_X86_ASM 0
 #endif
 
 #if defined(__SIZEOF_INT128__)

@@ -31,6 +31,21 @@ static inline unsigned fx__pack565(unsigned r, unsigned g, unsigned b, unsigned 
     return (fx__quant(r, 3, t) << 11) | (fx__quant(g, 2, t) << 5) | fx__quant(b, 3, t);
 }
 
+/* The RGB565 word of three Q8.23 channels below 2^31 from their top bits, g and b given
+ * doubled (modulo 2^32: then their 6 and 5 bits are the word's top), r as it is:
+ * (r >> 26) << 11 | (g >> 25) << 5 | b >> 26. On x86-64 two double-precision shifts
+ * (shld) instead of eight instructions; elsewhere (or with FX_NO_ASM) in C. */
+static inline unsigned fx__pack565_top(uint32_t r, uint32_t g2, uint32_t b2)
+{
+#if FX_HAVE_X86_ASM
+    uint32_t c = r >> 26;
+    __asm__("shldl $6, %1, %0\n\tshldl $5, %2, %0" : "+r"(c) : "r"(g2), "r"(b2) : "cc");
+    return c;
+#else
+    return ((r >> 26) << 11) | ((g2 >> 26) << 5) | (b2 >> 27);
+#endif
+}
+
 static inline unsigned fx__pack332(unsigned r, unsigned g, unsigned b, unsigned t)
 {
     return (fx__quant(r, 5, t) << 5) | (fx__quant(g, 5, t) << 2) | fx__quant(b, 6, t);

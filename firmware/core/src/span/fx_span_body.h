@@ -154,14 +154,21 @@ static FX_INLINE void fx__blend(const fx_context *ctx, uint32_t key, const uint8
     }
 }
 
+/* An untextured RGB565 run without blending or dither on x86-64 keeps g and b doubled
+ * (modulo 2^32: they stay below 2^31), for fx__pack565_top. */
+#define FX__RGB2(key)                                                                              \
+    (FX_HAVE_X86_ASM && !((key) & FX_K_TEX) && !FX__BLEND(key) && !((key) & FX_K_DITHER) &&          \
+     (FX__FMT(key) == FX_FMT_RGB565_LE || FX__FMT(key) == FX_FMT_RGB565_BE))
+
 /* One untextured fragment that passed the depth test. */
 static FX_INLINE void fx__frag_plain(const fx_context *ctx, uint32_t key, uint8_t *p, int x, int y,
                                      uint32_t r, uint32_t g, uint32_t b, uint32_t a)
 {
     const uint32_t fmt = FX__FMT(key);
     if (!FX__BLEND(key) && !(key & FX_K_DITHER) && (fmt == FX_FMT_RGB565_LE || fmt == FX_FMT_RGB565_BE)) {
-        /* the top 5/6/5 bits of the rounded channels, straight from Q8.23 */
-        const unsigned c = ((r >> 26) << 11) | ((g >> 25) << 5) | (b >> 26);
+        /* the top 5/6/5 bits of the rounded channels, straight from Q8.23 (g, b come
+         * doubled in the FX__RGB2 shape) */
+        const unsigned c = FX__RGB2(key) ? fx__pack565_top(r, g, b) : ((r >> 26) << 11) | ((g >> 25) << 5) | (b >> 26);
         *(uint16_t *)(void *)p = (uint16_t)(fmt == FX_FMT_RGB565_BE ? fx__bswap16(c) : c);
         return;
     }
@@ -345,6 +352,10 @@ static FX_INLINE void fx__run(const fx_span *S, const fx_tview *tv, uint32_t key
     fx_px v = *vp;
     const void *pick = NULL;
     int i;
+    if (FX__RGB2(key)) {
+        v.g <<= 1, v.b <<= 1;
+        s.g <<= 1, s.b <<= 1;
+    }
 #if FX_CONFIG_TEXTURE
     if (FX__V_SCALED(key)) {
         /* the texel row by mask (fx__texel): v and its step scaled by 2^lw, modulo 2^32 */
