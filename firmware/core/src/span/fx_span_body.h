@@ -49,6 +49,7 @@ typedef struct fx_tview {
     const uint8_t *texels;   /* level 0 */
     int lw, lh;              /* log2 of its size */
     int wrap_u, wrap_v;
+    uint32_t umask, vmask;   /* FX_K_REPEAT: 2^lw - 1 and (2^lh - 1) 2^lw (fx__texel) */
 } fx_tview;
 
 #define FX__FMT(key) ((key) & FX_K_FMT_MASK)
@@ -153,14 +154,21 @@ static FX_INLINE void fx__blend(const fx_context *ctx, uint32_t key, const uint8
     }
 }
 
+/* An untextured RGB565 run without blending or dither on x86-64 keeps g and b doubled
+ * (modulo 2^32: they stay below 2^31), for fx__pack565_top. */
+#define FX__RGB2(key)                                                                              \
+    (FX_HAVE_X86_ASM && !((key) & FX_K_TEX) && !FX__BLEND(key) && !((key) & FX_K_DITHER) &&          \
+     (FX__FMT(key) == FX_FMT_RGB565_LE || FX__FMT(key) == FX_FMT_RGB565_BE))
+
 /* One untextured fragment that passed the depth test. */
 static FX_INLINE void fx__frag_plain(const fx_context *ctx, uint32_t key, uint8_t *p, int x, int y,
                                      uint32_t r, uint32_t g, uint32_t b, uint32_t a)
 {
     const uint32_t fmt = FX__FMT(key);
     if (!FX__BLEND(key) && !(key & FX_K_DITHER) && (fmt == FX_FMT_RGB565_LE || fmt == FX_FMT_RGB565_BE)) {
-        /* the top 5/6/5 bits of the rounded channels, straight from Q8.23 */
-        const unsigned c = ((r >> 26) << 11) | ((g >> 25) << 5) | (b >> 26);
+        /* the top 5/6/5 bits of the rounded channels, straight from Q8.23 (g, b come
+         * doubled in the FX__RGB2 shape) */
+        const unsigned c = FX__RGB2(key) ? fx__pack565_top(r, g, b) : ((r >> 26) << 11) | ((g >> 25) << 5) | (b >> 26);
         *(uint16_t *)(void *)p = (uint16_t)(fmt == FX_FMT_RGB565_BE ? fx__bswap16(c) : c);
         return;
     }
@@ -180,6 +188,10 @@ static FX_INLINE void fx__frag_plain(const fx_context *ctx, uint32_t key, uint8_
     (!((key) & (FX_K_REF | FX_K_INDEXED | FX_K_MAG)) && FX__TFMT(key) == FX_TEX_RGB565 &&          \
      FX__MIN(key) == FX_MIN_NEAREST)
 
+/* RGB565 nearest with both axes REPEAT, where registers allow (not ARMv6-M): v scaled by
+ * 2^lw for the run, so that the texel's offset is two masks (fx__texel, fx__run). */
+#define FX__V_SCALED(key) (!FX_ARCH_ARMV6M && FX__TEX565N(key) && ((key) & FX_K_REPEAT))
+
 /* The texel at (u, v) for the shading pass: the raw RGB565 word on the specialised path,
  * else the sampler's RGBA as r | g << 8 | b << 16 | a << 24: through the run's pick (the
  * filters resolved for its lambda), or the reference sampler per pixel (FX_K_REF). */
@@ -189,6 +201,11 @@ static FX_INLINE uint32_t fx__texel(const fx_span *S, const fx_tview *tv, uint32
     if (FX__TEX565N(key)) {
         const int lw = tv->lw, lh = tv->lh;
         int tx = (int32_t)u >> 16, ty = (int32_t)v >> 16;
+        if (FX__V_SCALED(key)) {
+            /* v comes scaled by 2^lw (fx__run): bits 16.. of it are ty 2^lw modulo the
+             * texture (lw + lh <= 16), so the offset is two masks, no shift by lw */
+            return fx__tex_u16(tv->texels + 2 * (size_t)(((v >> 16) & tv->vmask) | ((u >> 16) & tv->umask)));
+        }
         if (key & FX_K_REPEAT) {
             tx &= (1 << lw) - 1;
             ty &= (1 << lh) - 1;
@@ -275,56 +292,101 @@ static FX_INLINE int fx__frag_tex(const fx_span *S, uint32_t key, uint8_t *p, in
 }
 #endif
 
-/* n pixels from (x, y) rightwards: p, d their colour and depth addresses, v the values at
- * the first, s the per-pixel steps. */
-/* n pixels from (x, y) rightwards: p, d their colour and depth addresses, *vp the values
- * at the first (stepped to the pixel after the last), *sp the per-pixel steps. The texel is
- * fetched only for a fragment that passed the depth test. */
+/* The loop shapes, chosen per core by measured counts (docs/bench.md), the same pixels
+ * every way. An untextured run with a depth test and 16-bit pixels steps one pointer on
+ * the Cortex-M cores (the colour pixel at a constant distance from the depth pixel), and
+ * elsewhere indexes both buffers from the run's end with one counter; other runs step both
+ * pointers (textured ones need the registers). Untextured trapezoids walk their edges
+ * ahead of the spans on ARMv7-M, perspective ones everywhere (fx__walk). */
+#define FX__ARM_M (FX_ARCH_ARMV6M || FX_ARCH_ARMV7M)
+#define FX__BY_OFFSET(key) (FX__ARM_M && !((key) & FX_K_TEX) && ((key) & FX_K_DEPTH) && fx__bpp(key) == 2)
+#define FX__BY_INDEX(key) (!FX__ARM_M && !((key) & FX_K_TEX))
+#define FX__WALK_AHEAD(key) (FX__USE_Q(key) || (FX_ARCH_ARMV7M && !((key) & FX_K_TEX)))
+
+/* One pixel at (x, y): p, d its colour and depth addresses, *v its values (then stepped by
+ * *s to the next pixel's). The texel is fetched only for a fragment that passed the depth
+ * test. */
+static FX_INLINE void fx__pixel(const fx_span *S, const fx_tview *tv, uint32_t key, uint8_t *p,
+                                uint16_t *d, int x, int y, fx_px *v, const fx_px *s, int32_t lod,
+                                const void *pick)
+{
+    const unsigned zz = v->z >> 15;
+    (void)lod, (void)S, (void)tv, (void)pick;
+    /* one fragment site (the generic loops stay compact): depth test, then colour */
+    if (!(key & FX_K_DEPTH) || fx__depth_pass(key, zz, *d)) {
+        int kept = 1;
+#if FX_CONFIG_TEXTURE
+        if (key & FX_K_TEX)
+            kept = fx__frag_tex(S, key, p, x, y, v,
+                                (key & FX_K_INDEXED) ? 0u
+                                                     : fx__texel(S, tv, key, v->u, v->v, lod, (const fx__tex_pick *)pick),
+                                lod);
+        else
+#endif
+            fx__frag_plain(S->ctx, key, p, x, y, v->r, v->g, v->b, v->a);
+        if ((key & FX_K_DEPTH) && (key & FX_K_DWRITE) && kept)
+            *d = (uint16_t)zz;
+    }
+    if (FX__USE_Z(key))
+        v->z += s->z;
+    if (FX__USE_RGB(key)) {
+        v->r += s->r;
+        v->g += s->g;
+        v->b += s->b;
+    }
+    if (FX__USE_A(key))
+        v->a += s->a;
+    if (FX__USE_UV(key)) {
+        v->u += s->u;
+        v->v += s->v;
+    }
+}
+
+/* n pixels from (x, y) rightwards: p, d their colour and depth addresses (d NULL without a
+ * depth test), *vp the values at the first, *sp the per-pixel steps. */
 static FX_INLINE void fx__run(const fx_span *S, const fx_tview *tv, uint32_t key, uint8_t *p,
-                              uint16_t *d, int n, int x, int y, fx_px *vp, const fx_px *sp, int32_t lod)
+                              uint16_t *d, int n, int x, int y, const fx_px *vp, const fx_px *sp, int32_t lod)
 {
     const int bpp = fx__bpp(key);
-    const fx_px s = *sp;
+    fx_px s = *sp;
     fx_px v = *vp;
+    const void *pick = NULL;
     int i;
+    if (FX__RGB2(key)) {
+        v.g <<= 1, v.b <<= 1;
+        s.g <<= 1, s.b <<= 1;
+    }
 #if FX_CONFIG_TEXTURE
+    if (FX__V_SCALED(key)) {
+        /* the texel row by mask (fx__texel): v and its step scaled by 2^lw, modulo 2^32 */
+        v.v <<= tv->lw;
+        s.v <<= tv->lw;
+    }
     fx__tex_pick pk; /* the filters resolved once for the run (fx__texel) */
     pk.level = 0, pk.frac = 0, pk.linear = 0;
     if ((key & FX_K_TEX) && !FX__TEX565N(key) && !(key & (FX_K_INDEXED | FX_K_REF)))
         fx__tex_pick_for(S->ctx->tex, S->ctx->sampler, lod, &pk);
+    pick = &pk;
 #endif
-    (void)lod, (void)S, (void)tv;
-    for (i = 0; i < n; i++) {
-        const unsigned zz = v.z >> 15;
-        /* one fragment site (the generic loops stay compact): depth test, then colour */
-        if (!(key & FX_K_DEPTH) || fx__depth_pass(key, zz, d[i])) {
-            int kept = 1;
-#if FX_CONFIG_TEXTURE
-            if (key & FX_K_TEX)
-                kept = fx__frag_tex(S, key, p, x + i, y, &v,
-                                    (key & FX_K_INDEXED) ? 0u : fx__texel(S, tv, key, v.u, v.v, lod, &pk), lod);
-            else
-#endif
-                fx__frag_plain(S->ctx, key, p, x + i, y, v.r, v.g, v.b, v.a);
-            if ((key & FX_K_DEPTH) && (key & FX_K_DWRITE) && kept)
-                d[i] = (uint16_t)zz;
-        }
-        p += bpp;
-        if (FX__USE_Z(key))
-            v.z += s.z;
-        if (FX__USE_RGB(key)) {
-            v.r += s.r;
-            v.g += s.g;
-            v.b += s.b;
-        }
-        if (FX__USE_A(key))
-            v.a += s.a;
-        if (FX__USE_UV(key)) {
-            v.u += s.u;
-            v.v += s.v;
-        }
+    if (FX__BY_INDEX(key)) {
+        /* indexed from the run's end, i = -n .. -1: one counter steps both buffers */
+        uint8_t *const pe = p + n * bpp;
+        uint16_t *const de = (key & FX_K_DEPTH) ? d + n : NULL;
+        ptrdiff_t k;
+        for (k = -n; k < 0; k++)
+            fx__pixel(S, tv, key, pe + k * bpp, (key & FX_K_DEPTH) ? de + k : NULL, x + n + (int)k, y, &v, &s,
+                      lod, pick);
+    } else if (FX__BY_OFFSET(key)) {
+        /* the colour pixel at a constant distance from the depth pixel: one pointer */
+        const uintptr_t off = (uintptr_t)p - (uintptr_t)d;
+        uint16_t *const de = d + n;
+        do /* n >= 1 */
+            fx__pixel(S, tv, key, (uint8_t *)(void *)((uintptr_t)d + off), d, x++, y, &v, &s, lod, pick);
+        while (++d < de);
+    } else {
+        for (i = 0; i < n; i++, p += bpp)
+            fx__pixel(S, tv, key, p, (key & FX_K_DEPTH) ? d + i : NULL, x + i, y, &v, &s, lod, pick);
     }
-    *vp = v;
 }
 
 #if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
@@ -404,16 +466,19 @@ static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, uint32_t key, uint32_t 
 /* One row's span [x, x + n) with the values v at its first pixel: straight to the pixel
  * loop, or in perspective chunks. */
 static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key, uint8_t *p,
-                              uint16_t *d, int n, int x, int y, fx_px v, uint32_t q, const fx_px g)
+                              uint16_t *d, int n, int x, int y, fx_px v, uint32_t q)
 {
     /* An affine span is one chunk of n pixels: one call site of the pixel loop. */
     const int chunked = (FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE) && (key & FX_K_CHUNK);
     const int shift = S->persp_shift, bpp = fx__bpp(key);
     const uint32_t gq = S->gx[FX_AQ];
-    fx_px P = v, s = g; /* the premultiplied values at the current pixel; the run's steps */
+    const uint32_t *const gx = S->gx; /* the per-pixel steps of the planes */
+    fx_px P = v, s; /* the premultiplied values at the current pixel; the run's steps */
     int32_t lod = S->lod;
     int sh = 0;
     uint32_t rn = 0;
+    s.z = gx[FX_AZ], s.r = gx[FX_AR], s.g = gx[FX_AG], s.b = gx[FX_AB];
+    s.a = gx[FX_AA], s.u = gx[FX_AU], s.v = gx[FX_AV];
     (void)gq, (void)P, (void)q, (void)shift, (void)chunked, (void)sh, (void)rn;
 #if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
     if (chunked) {
@@ -459,7 +524,7 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
                 q += (uint32_t)k * gq;
                 rn = FX__PRECIP(q ? q : 1u, &sh);
                 if (key & FX_K_PCOL) {
-                    P.r += (uint32_t)k * g.r, P.g += (uint32_t)k * g.g, P.b += (uint32_t)k * g.b;
+                    P.r += (uint32_t)k * gx[FX_AR], P.g += (uint32_t)k * gx[FX_AG], P.b += (uint32_t)k * gx[FX_AB];
                     e.r = fx__uncol(key, P.r, rn, sh);
                     e.g = fx__uncol(key, P.g, rn, sh);
                     e.b = fx__uncol(key, P.b, rn, sh);
@@ -467,13 +532,13 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
                     s.g = fx__chunk_step(v.g, e.g, k, shift);
                     s.b = fx__chunk_step(v.b, e.b, k, shift);
                     if (FX__USE_A(key)) {
-                        P.a += (uint32_t)k * g.a;
+                        P.a += (uint32_t)k * gx[FX_AA];
                         e.a = fx__uncol(key, P.a, rn, sh);
                         s.a = fx__chunk_step(v.a, e.a, k, shift);
                     }
                 }
                 if (key & FX_K_PUV) {
-                    P.u += (uint32_t)k * g.u, P.v += (uint32_t)k * g.v;
+                    P.u += (uint32_t)k * gx[FX_AU], P.v += (uint32_t)k * gx[FX_AV];
                     e.u = fx__unpersp_s(key, P.u, rn, sh, S->uv_shift[0]);
                     e.v = fx__unpersp_s(key, P.v, rn, sh, S->uv_shift[1]);
                     s.u = fx__chunk_step(v.u, e.u, k, shift);
@@ -486,19 +551,28 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
             }
         }
 #endif
-        fx__run(S, tv, key, p, d, len, x, y, &v, &s, lod); /* steps v by len pixels */
+        fx__run(S, tv, key, p, d, len, x, y, &v, &s, lod);
         if (len == n)
             return;
-        /* chunked, k == len: the next chunk starts at this one's end sample */
+        /* chunked, k == len: the next chunk starts at this one's end sample, and the affine
+         * values len pixels on (computed here, not carried out of the run: most spans
+         * are one chunk) */
         if (key & FX_K_PCOL) {
             v.r = e.r, v.g = e.g, v.b = e.b;
             if (FX__USE_A(key))
                 v.a = e.a;
+        } else {
+            v.r += (uint32_t)len * gx[FX_AR], v.g += (uint32_t)len * gx[FX_AG], v.b += (uint32_t)len * gx[FX_AB];
+            v.a += (uint32_t)len * gx[FX_AA];
         }
         if (key & FX_K_PUV)
             v.u = e.u, v.v = e.v;
+        else
+            v.u += (uint32_t)len * gx[FX_AU], v.v += (uint32_t)len * gx[FX_AV];
         if (key & FX_K_WBUF)
             v.z = e.z;
+        else
+            v.z += (uint32_t)len * gx[FX_AZ];
         p += len * bpp;
         if (FX__USE_Z(key))
             d += len;
@@ -514,11 +588,9 @@ static FX_INLINE void fx__span_row(const fx_span *S, const fx_tview *tv, uint32_
                                    uint16_t *drow, int y, int x0, int x1)
 {
     const uint32_t ux = (uint32_t)x0, uy = (uint32_t)y;
-    fx_px pv, g;
+    fx_px pv;
     if (x0 >= x1)
         return;
-    g.z = S->gx[FX_AZ], g.r = S->gx[FX_AR], g.g = S->gx[FX_AG], g.b = S->gx[FX_AB];
-    g.a = S->gx[FX_AA], g.u = S->gx[FX_AU], g.v = S->gx[FX_AV];
 #define FX__AT(i) (S->c[i] + S->gx[i] * ux + S->gy[i] * uy)
     pv.z = FX__USE_Z(key) ? FX__AT(FX_AZ) : S->c[FX_AZ];
     pv.r = FX__USE_RGB(key) ? FX__AT(FX_AR) : S->c[FX_AR];
@@ -528,7 +600,7 @@ static FX_INLINE void fx__span_row(const fx_span *S, const fx_tview *tv, uint32_
     pv.u = FX__USE_UV(key) ? FX__AT(FX_AU) : 0u;
     pv.v = FX__USE_UV(key) ? FX__AT(FX_AV) : 0u;
     fx__row(S, tv, key, row + (size_t)x0 * (size_t)fx__bpp(key), FX__USE_Z(key) ? drow + x0 : NULL, x1 - x0,
-            x0, y, pv, FX__USE_Q(key) ? FX__AT(FX_AQ) : 0u, g);
+            x0, y, pv, FX__USE_Q(key) ? FX__AT(FX_AQ) : 0u);
 #undef FX__AT
 }
 
@@ -556,6 +628,8 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
         tv.texels = (const uint8_t *)tex->level[0];
         tv.lw = tex->log2_w, tv.lh = tex->log2_h;
         tv.wrap_u = S->ctx->sampler->wrap_u, tv.wrap_v = S->ctx->sampler->wrap_v;
+        tv.umask = (1u << tv.lw) - 1u;
+        tv.vmask = ((1u << tv.lh) - 1u) << tv.lw;
         /* an affine triangle's lambda: the set-up computes it for the MIP min filters; the
          * mag / min choice of the others needs it too (the same value from the planes) */
         if (!(key & FX_K_PUV) && FX__NEED_LOD(key) && FX__MIN(key) < FX_MIN_NEAREST_MIPMAP_NEAREST)
@@ -566,6 +640,7 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
     {
         tv.texels = NULL;
         tv.lw = tv.lh = tv.wrap_u = tv.wrap_v = 0;
+        tv.umask = tv.vmask = 0;
     }
 #define FX__ROW_DOWN()                                                                              \
     do {                                                                                            \
