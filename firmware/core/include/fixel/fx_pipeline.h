@@ -93,7 +93,8 @@ typedef struct fx_pipeline_vertex {
 #if FX_ARCH_ARMV6M
     fx_raster_vertex out;    /* projected vertex, valid when no clip bit is set */
     fx32 cx, cy, cz;         /* clip x, y, z (clip w is out.w) */
-    uint32_t tag;            /* draw-call generation << 17 | source index + 1; 0 = empty */
+    uint32_t tag;            /* draw-call generation << 17 | source index + 1 (an indexed
+                              * list whose mesh fits: the generation alone); 0 = empty */
 #else
     /* (cz first: GCC addresses the field at offset 0 of a slot from the cache's base,
      * which in the draw loop (fx_pipeline.c) costs stack spills on ARMv7-M and x86-64;

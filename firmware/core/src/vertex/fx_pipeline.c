@@ -628,17 +628,32 @@ static FX_INLINE void draw_indexed(fetcher *f, const uint16_t *ix, uint32_t coun
     fx_pipeline_vertex *const cache = p->cache;
     fx_context *const ctx = p->ctx;
     const uint32_t base = p->tag_base;
+    /* With the whole mesh in the cache (no eviction: slot i holds vertex i) the loop tags a
+     * slot it fills with the draw call's generation only, base - 1 (over transform's
+     * FXP_TAG): no index to add per look-up. It equals no FXP_TAG (index + 1 >= 1) and no
+     * other draw call's tag. */
+#define TAG_OF(i) (may_evict ? base + (i) : base - 1u)
+#define FILL(i, e)                          \
+    do {                                    \
+        transform(p, va, i, e);             \
+        if (!may_evict)                     \
+            (e)->tag = base - 1u;           \
+    } while (0)
     const uint16_t *const first = ix, *const last = count >= 3 ? ix + count - 2 : ix; /* triangles start below */
     for (; ix < last; ix += 3) {
         const uint32_t ia = ix[0], ib = ix[1], ic = ix[2];
         fx_pipeline_vertex *a = &cache[ia & mask], *b = &cache[ib & mask], *c = &cache[ic & mask];
         int moved = 0; /* a later vertex was transformed: it may have taken an earlier one's slot */
-        if (a->tag != base + ia)
-            transform(p, va, ia, a);
-        if (b->tag != base + ib)
-            transform(p, va, ib, b), moved = 1;
-        if (c->tag != base + ic)
-            transform(p, va, ic, c), moved = 1;
+        if (a->tag != TAG_OF(ia))
+            FILL(ia, a);
+        if (b->tag != TAG_OF(ib)) {
+            FILL(ib, b);
+            moved = 1;
+        }
+        if (c->tag != TAG_OF(ic)) {
+            FILL(ic, c);
+            moved = 1;
+        }
         /* a slot is written only by the transform of a vertex that maps to it: a later
          * vertex can have evicted an earlier one only if their slots are the same (equal
          * indices too, then: the general path gives the same) */
@@ -658,6 +673,8 @@ static FX_INLINE void draw_indexed(fetcher *f, const uint16_t *ix, uint32_t coun
             fx__pipe_triangle(p, a, b, c);
         }
     }
+#undef FILL
+#undef TAG_OF
 }
 
 fx_status fx_draw_triangles(fx_pipeline *p, const fx_vertex_arrays *va,

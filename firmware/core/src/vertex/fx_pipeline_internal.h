@@ -28,7 +28,8 @@
 #define FX_POINT_REJECT (FX_CLIP_MASK | FX_VIEW_L | FX_VIEW_R | FX_VIEW_B | FX_VIEW_T)
 
 /* A cache slot's tag: the draw call's generation (15 bits) and the source index + 1 (17):
- * tag_base = tag_gen << 17 | 1, plus the index. */
+ * tag_base = tag_gen << 17 | 1, plus the index. (An indexed list whose mesh fits the cache
+ * tags its slots tag_base - 1, the generation alone: fx_pipeline.c, draw_indexed.) */
 #define FXP_TAG(p, i) ((p)->tag_base + (uint32_t)(i))
 
 /* fx_indices.c: 1 when each of the count indices at ix is below n (always for n > 0xFFFF,
