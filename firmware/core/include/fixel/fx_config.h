@@ -43,7 +43,7 @@
  *                      (Cortex-M4/M7, arm_acle.h): the index check (vertex/fx_indices.c).
  *                      FX_NO_ASM leaves these out too
  *   FX_HAVE_X86_ASM    x86-64 with GNU inline assembly (not with FX_NO_ASM): the span
- *                      loops pack RGB565 with double-precision shifts
+ *                      loops pack RGB565 with two funnel shifts (shld)
  * Every core gives the same bits: an arithmetic primitive is defined as an exact function
  * (for example floor(2^63 / d)) and only its implementation depends on the architecture.
  */

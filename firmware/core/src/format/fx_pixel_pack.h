@@ -33,7 +33,7 @@ static inline unsigned fx__pack565(unsigned r, unsigned g, unsigned b, unsigned 
 
 /* The RGB565 word of three Q8.23 channels below 2^31 from their top bits, g and b given
  * doubled (modulo 2^32: then their 6 and 5 bits are the word's top), r as it is:
- * (r >> 26) << 11 | (g >> 25) << 5 | b >> 26. On x86-64 two double-precision shifts
+ * (r >> 26) << 11 | (g >> 25) << 5 | b >> 26. On x86-64 two funnel shifts
  * (shld) instead of eight instructions; elsewhere (or with FX_NO_ASM) in C. */
 static inline unsigned fx__pack565_top(uint32_t r, uint32_t g2, uint32_t b2)
 {
