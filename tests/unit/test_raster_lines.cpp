@@ -142,3 +142,40 @@ TEST(RasterPoints, SquaresCentredOnTheVertex) {
         EXPECT_TRUE(t.guards_ok());
     }
 }
+
+// The RGB565 targets (both byte orders) store a line's, a point's and a triangle's colour
+// exactly: the span loops' packing shortcuts (fx__pack565_top on x86-64) must not reach
+// lines, which pack their own values.
+TEST(RasterLines, Rgb565LinesPointsAndTrianglesStoreTheSameWord) {
+    for (fx_format fmt : {FX_FMT_RGB565_LE, FX_FMT_RGB565_BE})
+        for (int c = 0; c < 3; c++) {
+            const uint8_t r = (uint8_t)(37 + 80 * c), g = (uint8_t)(201 - 50 * c), b = (uint8_t)(90 + 70 * c);
+            const unsigned want = ((r >> 3) << 11) | ((g >> 2) << 5) | (b >> 3);
+            Target t(W, H, H, fmt, false, 0, c == 1);
+            t.run([&](fx_context *ctx) {
+                fx_state st = line_state(c == 1);
+                fx_set_state(ctx, &st);
+                fx_raster_vertex a = V(16 * 2, 16 * 3, r, g, b), e = V(16 * 37, 16 * 9, r, g, b);
+                fx_raster_line(ctx, &a, &e);  // x-major
+                fx_raster_vertex f = V(16 * 30, 16 * 12, r, g, b), h = V(16 * 33, 16 * 28, r, g, b);
+                fx_raster_line(ctx, &f, &h);  // y-major
+                fx_raster_vertex p = V(16 * 4 + 8, 16 * 20 + 8, r, g, b);
+                fx_raster_point(ctx, &p, 3);
+                fx_raster_vertex q = V(16 * 10, 16 * 14, r, g, b), s = V(16 * 24, 16 * 14, r, g, b),
+                                 u = V(16 * 10, 16 * 27, r, g, b);
+                fx_raster_triangle(ctx, &q, &s, &u);
+            });
+            int drawn = 0;
+            for (int y = 0; y < H; y++)
+                for (int x = 0; x < W; x++) {
+                    unsigned v = t.px16(x, y);
+                    if (fmt == FX_FMT_RGB565_BE)
+                        v = ((v & 0xFFu) << 8) | (v >> 8);
+                    if (v == 0)
+                        continue;
+                    drawn++;
+                    ASSERT_EQ(v, want) << "format " << fmt << " colour " << c << " at " << x << "," << y;
+                }
+            EXPECT_GT(drawn, 140);  // lines 35 + 16, point 9, triangle 91
+        }
+}

@@ -160,15 +160,16 @@ static FX_INLINE void fx__blend(const fx_context *ctx, uint32_t key, const uint8
     (FX_HAVE_X86_ASM && !((key) & FX_K_TEX) && !FX__BLEND(key) && !((key) & FX_K_DITHER) &&          \
      (FX__FMT(key) == FX_FMT_RGB565_LE || FX__FMT(key) == FX_FMT_RGB565_BE))
 
-/* One untextured fragment that passed the depth test. */
+/* One untextured fragment that passed the depth test; rgb2: g and b come doubled (the
+ * FX__RGB2 runs; lines pass their own values, 0). */
 static FX_INLINE void fx__frag_plain(const fx_context *ctx, uint32_t key, uint8_t *p, int x, int y,
-                                     uint32_t r, uint32_t g, uint32_t b, uint32_t a)
+                                     uint32_t r, uint32_t g, uint32_t b, uint32_t a, const int rgb2)
 {
     const uint32_t fmt = FX__FMT(key);
     if (!FX__BLEND(key) && !(key & FX_K_DITHER) && (fmt == FX_FMT_RGB565_LE || fmt == FX_FMT_RGB565_BE)) {
         /* the top 5/6/5 bits of the rounded channels, straight from Q8.23 (g, b come
          * doubled in the FX__RGB2 shape) */
-        const unsigned c = FX__RGB2(key) ? fx__pack565_top(r, g, b) : ((r >> 26) << 11) | ((g >> 25) << 5) | (b >> 26);
+        const unsigned c = rgb2 ? fx__pack565_top(r, g, b) : ((r >> 26) << 11) | ((g >> 25) << 5) | (b >> 26);
         *(uint16_t *)(void *)p = (uint16_t)(fmt == FX_FMT_RGB565_BE ? fx__bswap16(c) : c);
         return;
     }
@@ -323,7 +324,7 @@ static FX_INLINE void fx__pixel(const fx_span *S, const fx_tview *tv, uint32_t k
                                 lod);
         else
 #endif
-            fx__frag_plain(S->ctx, key, p, x, y, v->r, v->g, v->b, v->a);
+            fx__frag_plain(S->ctx, key, p, x, y, v->r, v->g, v->b, v->a, FX__RGB2(key));
         if ((key & FX_K_DEPTH) && (key & FX_K_DWRITE) && kept)
             *d = (uint16_t)zz;
     }

@@ -15,11 +15,11 @@ void fx__line_pixel(const fx_context *ctx, uint32_t key, uint8_t *p, uint16_t *d
         const unsigned zz = z >> 15;
         if (!fx__depth_pass(key, zz, *d))
             return;
-        fx__frag_plain(ctx, key, p, x, y, r, g, b, a);
+        fx__frag_plain(ctx, key, p, x, y, r, g, b, a, 0);
         if (key & FX_K_DWRITE)
             *d = (uint16_t)zz;
         return;
     }
-    fx__frag_plain(ctx, key, p, x, y, r, g, b, a);
+    fx__frag_plain(ctx, key, p, x, y, r, g, b, a, 0);
 }
 #endif
