@@ -82,4 +82,55 @@ static inline int fx__grad_scaled(const fx_area_recip *r, int32_t m, int scale, 
     return fx__grad_finish(r, m < 0 ? 0u - (uint32_t)m : (uint32_t)m, 59 + r->ea - scale, m < 0, g);
 }
 
+/* fx__grad_scaled's gradient for a shift sh known to lie in [2, 31], from the cross product
+ * with the area's sign folded in (n = m, or -m when r->negative; |n| < 2^31) and half =
+ * 2^(sh - 1): the exact product n ra rounded half away from zero, which is the magnitude
+ * rounded half up with the sign applied: (n ra + half - [n < 0]) >> sh. Returns the high
+ * word (arithmetic) and leaves the low word in *lo; no sliver test (the caller's). One
+ * multiply-accumulate on 32-bit cores, no branch. */
+static FX_INLINE int32_t fx__grad_rnd(int32_t n, uint32_t ra, uint32_t half, int sh, uint32_t *lo)
+{
+#if UINTPTR_MAX > 0xFFFFFFFFu && !FX_MUL_HALVES
+    const int64_t g = ((int64_t)n * (int64_t)ra + (int64_t)half + (n >> 31)) >> sh;
+    *lo = (uint32_t)g;
+    return (int32_t)(g >> 32);
+#else
+    /* n ra = (n mod 2^32) ra - [n < 0] ra 2^32, accumulated onto half - [n < 0] */
+    const uint32_t mask = (uint32_t)(n >> 31);
+    uint64_t acc = ((uint64_t)(0u - (ra & mask)) << 32) | (uint32_t)(half + mask);
+    uint32_t hi;
+    acc += fx__umul((uint32_t)n, ra);
+    hi = (uint32_t)(acc >> 32);
+    *lo = ((uint32_t)acc >> sh) | (hi << (32 - sh));
+    return (int32_t)hi >> sh;
+#endif
+}
+
+/* fx__grad, the same bits, with a short path for the common case: the magnitude's top 32
+ * bits (all of it below 2^32) times ra and a shift of 33 .. 63, so the gradient is below
+ * 2^32 and only the high word of the product is needed. Otherwise fx__grad itself. */
+static FX_INLINE int fx__grad_fast(const fx_area_recip *r, int64_t n, int64_t *g)
+{
+    const uint64_t m = n < 0 ? 0u - (uint64_t)n : (uint64_t)n;
+    const uint32_t hi = (uint32_t)(m >> 32), lo = (uint32_t)m;
+    uint32_t mant, ph, mag;
+    int s;
+    if (!hi) {
+        mant = lo;
+        s = 27 + r->ea; /* the product's shift 59 + ea, less 32 */
+    } else {
+        const int k = 32 - fx__clz32(hi); /* bit length less 32 */
+        if (k >= 32)
+            return fx__grad(r, n, g);
+        mant = (lo >> k) | (hi << (32 - k));
+        s = 27 + r->ea - k;
+    }
+    if ((unsigned)(s - 1) >= 31u)
+        return fx__grad(r, n, g);
+    ph = fx__umulhi(mant, r->ra);
+    mag = (ph >> s) + ((ph >> (s - 1)) & 1u);
+    *g = (n < 0) != r->negative ? -(int64_t)mag : (int64_t)mag;
+    return 1;
+}
+
 #endif

@@ -42,27 +42,34 @@
 typedef struct fx_tri {
     int32_t dx1, dy1, dx2, dy2;   /* v1 - v0, v2 - v0 (sorted), 1/16 px */
     fx_area_recip rc;             /* the doubled area's reciprocal */
-    int32_t px0, py0, ex, ey;     /* the top vertex's pixel and its centre's offset */
-    uint32_t c[FX_NATTR];         /* plane constants: value = c + gx x + gy y */
+    int32_t X, Y;                 /* 8 - x0, 8 - y0: the origin's centre from the top vertex */
 } fx_tri;
 
 static void constant(fx_span *S, fx_tri *T, int i, uint32_t value)
 {
+    (void)T;
     S->gx[i] = S->gy[i] = 0;
-    T->c[i] = value;
+    S->c[i] = value;
 }
 
-/* Slot i's gradients and its constant from the value base at the top vertex (whose pixel
- * centre is (ex, ey) / 16 px from it). */
-static FX_INLINE void plane_store(fx_span *S, fx_tri *T, int i, int64_t gx, int64_t gy, uint32_t base)
+/* Slot i's gradients (low words gxl, gyl and high words gxh, gyh) and its constant from
+ * the value base at the top vertex (x0, y0): the value at the centre of pixel (0, 0),
+ * base + floor((gx (8 - x0) + gy (8 - y0) + 8) / 16) modulo 2^32 — which is the definition
+ * of the header, a0 + bias + gx (x - x0p) + gy (y - y0p) + floor((gx ex + gy ey + 8) / 16)
+ * at (x, y) = (0, 0), since 16 x0p = x0 + ex - 8 — computed as (gx >> 4) X + (gy >> 4) Y +
+ * floor(((gx & 15) X + (gy & 15) Y + 8) / 16) with gx = 16 (gx >> 4) + (gx & 15). */
+static FX_INLINE void plane_put(fx_span *S, const fx_tri *T, int i, uint32_t gxl, int32_t gxh, uint32_t gyl,
+                                int32_t gyh, uint32_t base)
 {
-    const uint32_t gxu = (uint32_t)gx, gyu = (uint32_t)gy;
-    /* floor((gx ex + gy ey + 8) / 16) modulo 2^32, with gx = 16 (gx >> 4) + (gx & 15) */
-    const uint32_t t = (uint32_t)(gx >> 4) * (uint32_t)T->ex + (uint32_t)(gy >> 4) * (uint32_t)T->ey +
-                       (uint32_t)(((int32_t)(gxu & 15u) * T->ex + (int32_t)(gyu & 15u) * T->ey + 8) >> 4);
-    S->gx[i] = gxu;
-    S->gy[i] = gyu;
-    T->c[i] = base + t - gxu * (uint32_t)T->px0 - gyu * (uint32_t)T->py0;
+    const uint32_t ax = (gxl >> 4) | ((uint32_t)gxh << 28), ay = (gyl >> 4) | ((uint32_t)gyh << 28);
+    const int32_t f = ((int32_t)(gxl & 15u) * T->X + (int32_t)(gyl & 15u) * T->Y + 8) >> 4;
+    S->gx[i] = gxl;
+    S->gy[i] = gyl;
+    S->c[i] = base + ax * (uint32_t)T->X + ay * (uint32_t)T->Y + (uint32_t)f;
+}
+static FX_INLINE void plane_store(fx_span *S, const fx_tri *T, int i, int64_t gx, int64_t gy, uint32_t base)
+{
+    plane_put(S, T, i, (uint32_t)gx, (int32_t)(gx >> 32), (uint32_t)gy, (int32_t)(gy >> 32), base);
 }
 
 /* fx__grad_scaled for a shift sh = 59 + ea - scale known to lie in [2, 31] (the 8-bit
@@ -107,8 +114,9 @@ static void plane(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t 
         const int64_t nx = fx__smul(d1, T->dy2) - fx__smul(d2, T->dy1);
         const int64_t ny = fx__smul(d2, T->dx1) - fx__smul(d1, T->dx2);
         /* (only unscaled values have differences this large: no 64-bit shift by scale) */
-        ok = fx__grad(&T->rc, scale ? nx * ((int64_t)1 << scale) : nx, &gx) &&
-             fx__grad(&T->rc, scale ? ny * ((int64_t)1 << scale) : ny, &gy);
+        ok = scale ? fx__grad(&T->rc, nx * ((int64_t)1 << scale), &gx) &&
+                         fx__grad(&T->rc, ny * ((int64_t)1 << scale), &gy)
+                   : fx__grad_fast(&T->rc, nx, &gx) && fx__grad_fast(&T->rc, ny, &gy);
     }
     if (!ok) {
         constant(S, T, i, ((uint32_t)prov << scale) + bias);
@@ -163,15 +171,28 @@ static void channel_planes(fx_span *S, fx_tri *T, uint32_t key, const fx_raster_
     const int sh = 59 + T->rc.ea - 23;
     int ch, k;
     if (!(key & FX_K_PCOL) && sh >= 2 && sh <= 31) {
-        /* the common case, straight: 8-bit differences, one shift for every gradient */
+        /* the common case, straight: 8-bit differences, one shift for every gradient, the
+         * area's sign folded into the cross products (fx__grad_rnd); a gradient within
+         * 2^32 of 2^40 or beyond (a sliver) goes the first way, grad_sh31 */
+        const uint32_t ra = T->rc.ra, half = 1u << (sh - 1);
+        const int32_t sg = T->rc.negative ? -1 : 1;
+        const int32_t sdx1 = sg * T->dx1, sdy1 = sg * T->dy1, sdx2 = sg * T->dx2, sdy2 = sg * T->dy2;
         for (ch = 0; ch < nch; ch++) {
             const int32_t c0 = (&v[0]->r)[ch], d1 = (&v[1]->r)[ch] - c0, d2 = (&v[2]->r)[ch] - c0;
-            int64_t gx, gy;
-            if (grad_sh31(&T->rc, d1 * T->dy2 - d2 * T->dy1, sh, &gx) &&
-                grad_sh31(&T->rc, d2 * T->dx1 - d1 * T->dx2, sh, &gy))
-                plane_store(S, T, FX_AR + ch, gx, gy, ((uint32_t)c0 << 23) + (1u << 22));
-            else
-                constant(S, T, FX_AR + ch, ((uint32_t)(&prov->r)[ch] << 23) + (1u << 22));
+            const uint32_t base = ((uint32_t)c0 << 23) + (1u << 22);
+            uint32_t gxl, gyl;
+            const int32_t gxh = fx__grad_rnd(d1 * sdy2 - d2 * sdy1, ra, half, sh, &gxl);
+            const int32_t gyh = fx__grad_rnd(d2 * sdx1 - d1 * sdx2, ra, half, sh, &gyl);
+            if ((uint32_t)(gxh + 255) < 510u && (uint32_t)(gyh + 255) < 510u) {
+                plane_put(S, T, FX_AR + ch, gxl, gxh, gyl, gyh, base);
+            } else {
+                int64_t gx, gy;
+                if (grad_sh31(&T->rc, d1 * T->dy2 - d2 * T->dy1, sh, &gx) &&
+                    grad_sh31(&T->rc, d2 * T->dx1 - d1 * T->dx2, sh, &gy))
+                    plane_store(S, T, FX_AR + ch, gx, gy, base);
+                else
+                    constant(S, T, FX_AR + ch, ((uint32_t)(&prov->r)[ch] << 23) + (1u << 22));
+            }
         }
         if (nch == 3)
             constant(S, T, FX_AA, ((uint32_t)prov->a << 23) + (1u << 22));
@@ -291,10 +312,8 @@ int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_ve
     T.dy1 = v[1]->y - v[0]->y;
     T.dx2 = v[2]->x - v[0]->x;
     T.dy2 = v[2]->y - v[0]->y;
-    T.px0 = v[0]->x >> 4;
-    T.py0 = v[0]->y >> 4;
-    T.ex = 8 - (v[0]->x & 15);
-    T.ey = 8 - (v[0]->y & 15);
+    T.X = 8 - v[0]->x;
+    T.Y = 8 - v[0]->y;
 
     S->key = key;
     S->ctx = ctx;
@@ -383,11 +402,6 @@ int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_ve
     S->width = ctx->width;
     S->stride = ctx->stride;
     S->y = ya;
-    {
-        int i;
-        for (i = 0; i < FX_NATTR; i++)
-            S->c[i] = T.c[i];
-    }
     W->long_left = area > 0;
     W->lower = 0;
     W->ymid = ymid;

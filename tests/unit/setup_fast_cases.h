@@ -1,0 +1,139 @@
+// setup_fast_cases.h — the triangle set-up's short gradient paths (raster/fx_plane.h:
+// fx__grad_rnd, fx__grad_fast) against the definitions they shortcut (fx__grad_scaled,
+// fx__grad), random and edge-case inputs. Included by test_raster_setup_fast.cpp (the
+// host's 64-bit forms) and test_raster_setup_halves.cpp (the 32-bit forms of ARMv6-M and
+// ARMv7-M, 64-bit products from halves), so both forms are checked.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "raster/fx_plane.h"
+
+namespace setup_fast {
+
+// Doubled areas of every bit length (1 .. 2^37, the guard band's largest), both signs.
+inline int64_t random_area(std::mt19937_64 &rng)
+{
+    const int bl = 1 + (int)(rng() % 38);
+    int64_t a = (int64_t)(((uint64_t)1 << (bl - 1)) | (rng() & (((uint64_t)1 << (bl - 1)) - 1)));
+    if (rng() % 8 == 0)   // powers of two and their neighbours: the normalisation's edges
+        a = ((int64_t)1 << (bl - 1)) + (int64_t)(rng() % 3) - 1;
+    if (a < 1)
+        a = 1;
+    return (rng() & 1) ? -a : a;
+}
+
+// fx__grad_rnd from the area-signed cross product, wherever it claims a result (high word
+// in [-255, 254]), equals fx__grad_scaled's on the unsigned one; and a gradient
+// fx__grad_scaled keeps below 2^40 - 2^33 is always claimed.
+inline void check_grad_rnd(uint64_t seed, long iters)
+{
+    std::mt19937_64 rng(seed);
+    long claimed = 0, refused = 0, negatives = 0;
+    for (long i = 0; i < iters; i++) {
+        fx_area_recip r;
+        fx__area_recip_init(&r, random_area(rng));
+        int scale = (int)(rng() % 32);
+        int sh = 59 + r.ea - scale;
+        if (sh < 2 || sh > 31) {   // the callers use it only for these shifts
+            scale = 59 + r.ea - (2 + (int)(rng() % 30));
+            if (scale < 0 || scale > 31)
+                continue;
+            sh = 59 + r.ea - scale;
+        }
+        const int mb = (int)(rng() % 31);   // |m| < 2^30
+        int32_t m = (int32_t)(rng() & ((1u << mb) - 1u));
+        switch (rng() % 8) {
+        case 0: m = 0; break;
+        case 1: m = (int32_t)((1u << mb) - 1u); break;
+        case 2: m = 1 << mb; break;
+        default: break;
+        }
+        if (rng() & 1)
+            m = -m;
+        const int32_t n = r.negative ? -m : m;
+        uint32_t lo = 0;
+        const int32_t hi = fx__grad_rnd(n, r.ra, 1u << (sh - 1), sh, &lo);
+        int64_t want = 0;
+        const int ok = fx__grad_scaled(&r, m, scale, &want);
+        if ((uint32_t)(hi + 255) < 510u) {
+            ASSERT_TRUE(ok) << m << " " << scale << " " << r.ea;
+            ASSERT_EQ((int64_t)(((uint64_t)(uint32_t)hi << 32) | lo), want) << m << " " << scale << " " << r.ea;
+            claimed++;
+            negatives += want < 0;
+        } else {
+            if (ok) {
+                ASSERT_GE(want < 0 ? -want : want, ((int64_t)1 << 40) - ((int64_t)1 << 33));
+            }
+            refused++;
+        }
+    }
+    EXPECT_GT(claimed, iters / 4);
+    EXPECT_GT(negatives, claimed / 4);
+    EXPECT_GT(refused, 100);   // the test reaches the sliver end
+}
+
+// Against the magnitude form directly, for any ra and shift: sign(n) ((|n| ra + 2^(sh-1))
+// >> sh), ties (|n| ra an odd multiple of 2^(sh-1)) included, which round away from zero.
+inline void check_grad_rnd_ties(uint64_t seed)
+{
+    std::mt19937_64 rng(seed);
+    long ties = 0;
+    for (long i = 0; i < 300000; i++) {
+        const int sh = 2 + (int)(rng() % 30);
+        uint32_t ra = (uint32_t)rng() | 0x80000000u;
+        int32_t n = (int32_t)(rng() & ((1u << (rng() % 31)) - 1u));
+        if (i & 1) {   // a tie: n odd, ra an odd multiple of 2^(sh-1)
+            n = (int32_t)(rng() % 1000) * 2 + 1;
+            ra = (uint32_t)((((uint64_t)0x80000000u + (rng() & 0x7FFFFFFFu)) >> (sh - 1)) | 1u) << (sh - 1);
+            if (ra < 0x80000000u)
+                continue;
+        }
+        if (rng() & 1)
+            n = -n;
+        const uint64_t p = (uint64_t)(n < 0 ? -(int64_t)n : n) * ra;
+        const int64_t mag = (int64_t)((p + ((uint64_t)1 << (sh - 1))) >> sh);
+        const int64_t want = n < 0 ? -mag : mag;
+        ties += (p & (((uint64_t)1 << sh) - 1)) == ((uint64_t)1 << (sh - 1));
+        uint32_t lo;
+        const int32_t hi = fx__grad_rnd(n, ra, 1u << (sh - 1), sh, &lo);
+        ASSERT_EQ((int64_t)(((uint64_t)(uint32_t)hi << 32) | lo), want) << n << " " << ra << " " << sh;
+    }
+    EXPECT_GT(ties, 100000);
+}
+
+// fx__grad_fast gives fx__grad's result and return value for numerators of every bit
+// length and sign (the full int64 range included) and every area.
+inline void check_grad_fast(uint64_t seed, long iters)
+{
+    std::mt19937_64 rng(seed);
+    long fast_range = 0;
+    std::vector<int64_t> edge = {0, 1, -1, 0xFFFFFFFFll, -0xFFFFFFFFll, 0x100000000ll, -0x100000000ll,
+                                 0x7FFFFFFFFFFFFFFFll, INT64_MIN, INT64_MIN + 1, (int64_t)1 << 62,
+                                 -((int64_t)1 << 62), ((int64_t)1 << 63 >> 1) - 1};
+    for (long i = 0; i < iters; i++) {
+        fx_area_recip r;
+        fx__area_recip_init(&r, random_area(rng));
+        int64_t n;
+        if (i < (long)edge.size() * 64) {
+            n = edge[(size_t)i % edge.size()];
+        } else {
+            const int nb = (int)(rng() % 65);
+            const uint64_t u = nb == 0 ? 0 : nb == 64 ? rng() : (rng() & (((uint64_t)1 << nb) - 1)) | ((uint64_t)1 << (nb - 1));
+            n = (int64_t)u;
+            if (rng() & 1)
+                n = (int64_t)(0u - (uint64_t)n);
+        }
+        int64_t want = 777, got = 777;
+        const int okw = fx__grad(&r, n, &want);
+        const int okg = fx__grad_fast(&r, n, &got);
+        ASSERT_EQ(okg, okw) << n << " ea " << r.ea;
+        ASSERT_EQ(got, want) << n << " ea " << r.ea;
+        const uint64_t m = n < 0 ? 0u - (uint64_t)n : (uint64_t)n;
+        fast_range += m < ((uint64_t)1 << 40);
+    }
+    EXPECT_GT(fast_range, iters / 4);
+}
+
+}  // namespace setup_fast

@@ -1,0 +1,8 @@
+// The triangle set-up's short gradient paths in the host's forms (64-bit products):
+// setup_fast_cases.h against the exact definitions. test_raster_setup_halves.cpp runs
+// the same cases in the 32-bit forms.
+#include "setup_fast_cases.h"
+
+TEST(RasterSetupFast, GradRndIsGradScaled) { setup_fast::check_grad_rnd(31, 400000); }
+TEST(RasterSetupFast, GradRndTies) { setup_fast::check_grad_rnd_ties(33); }
+TEST(RasterSetupFast, GradFastIsGrad) { setup_fast::check_grad_fast(32, 400000); }
