@@ -5,6 +5,8 @@
 // ARMv7-M, 64-bit products from halves), so both forms are checked.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -134,6 +136,53 @@ inline void check_grad_fast(uint64_t seed, long iters)
         fast_range += m < ((uint64_t)1 << 40);
     }
     EXPECT_GT(fast_range, iters / 4);
+}
+
+// The definition of fx__texel_coords: the int64 values, periods off, clamped.
+inline void texel_coords_ref(const int32_t c[3], int log2n, int period, int32_t out[3])
+{
+    int64_t t[3];
+    for (int i = 0; i < 3; i++)
+        t[i] = (int64_t)c[i] * ((int64_t)1 << log2n);
+    if (period >= 0) {
+        const int pshift = 16 + log2n + period;
+        int64_t mn = std::min(t[0], std::min(t[1], t[2]));
+        mn = (int64_t)std::floor((long double)mn / (long double)((int64_t)1 << pshift)) * ((int64_t)1 << pshift);
+        for (int i = 0; i < 3; i++)
+            t[i] -= mn;
+    }
+    for (int i = 0; i < 3; i++)
+        out[i] = (int32_t)std::max(-((int64_t)1 << 30), std::min(((int64_t)1 << 30), t[i]));
+}
+
+// fx__texel_coords (32-bit short path and int64 path) against the definition: coordinates
+// of every magnitude, at and around the short path's bound 2^(29 - log2n), every wrap.
+inline void check_texel_coords(uint64_t seed, long iters)
+{
+    std::mt19937_64 rng(seed);
+    long clamped = 0;
+    for (long i = 0; i < iters; i++) {
+        const int log2n = (int)(rng() % 16), period = (int)(rng() % 3) - 1;
+        int32_t c[3], got[3], want[3];
+        for (int k = 0; k < 3; k++) {
+            const int b = (int)(rng() % 32);
+            c[k] = (int32_t)(rng() & (b == 31 ? 0xFFFFFFFFu : (1u << b) - 1u));
+            if (rng() % 3 == 0 && log2n <= 14) {   // at the bound, 2^(30 - log2n)
+                c[k] = (int32_t)(1u << (30 - log2n)) - 2 + (int32_t)(rng() % 5);
+            } else if (rng() % 4 == 0) {   // just inside it, in [2^(29 - log2n), 2^(30 - log2n))
+                c[k] = (int32_t)((1u << (29 - std::min(log2n, 13))) + (rng() & ((1u << (29 - std::min(log2n, 13))) - 1u)));
+            }
+            if (rng() & 1)
+                c[k] = (int32_t)(0u - (uint32_t)c[k]);
+        }
+        fx__texel_coords(c, log2n, period, got);
+        texel_coords_ref(c, log2n, period, want);
+        for (int k = 0; k < 3; k++) {
+            ASSERT_EQ(got[k], want[k]) << c[0] << " " << c[1] << " " << c[2] << " log2n " << log2n << " period " << period;
+            clamped += want[k] == (1 << 30);
+        }
+    }
+    EXPECT_GT(clamped, 1000);
 }
 
 }  // namespace setup_fast

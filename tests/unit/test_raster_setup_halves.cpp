@@ -9,3 +9,4 @@ static_assert(FX_MUL_HALVES, "the 32-bit forms");
 TEST(RasterSetupHalves, GradRndIsGradScaled) { setup_fast::check_grad_rnd(41, 400000); }
 TEST(RasterSetupHalves, GradRndTies) { setup_fast::check_grad_rnd_ties(43); }
 TEST(RasterSetupHalves, GradFastIsGrad) { setup_fast::check_grad_fast(42, 400000); }
+TEST(RasterSetupHalves, TexelCoords) { setup_fast::check_texel_coords(44, 1000000); }

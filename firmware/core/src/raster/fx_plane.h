@@ -133,4 +133,59 @@ static FX_INLINE int fx__grad_fast(const fx_area_recip *r, int64_t n, int64_t *g
     return 1;
 }
 
+/* Level-0 texel coordinates of the three vertices on one axis (Q16.16: c 2^log2n, 0 <=
+ * log2n <= 15), brought into the int32 range: for repeat (period = 0) and mirror (period
+ * = 1) a whole number of periods, 2^(16 + log2n + period), is subtracted (the texels are
+ * the same), then each is clamped to +-2^30 (16384 texels), which only a triangle spanning
+ * more than that many texels meets (clamp-to-edge, period < 0, beyond the texture is
+ * unchanged by it unless the triangle also reaches back inside). The exact values are
+ * int64; where |c| 2^log2n <= 2^30 (the common case) they are computed in 32 bits, the
+ * same values: no product, floor or difference can leave int32 there. */
+static inline void fx__texel_coords(const int32_t c[3], int log2n, int period, int32_t out[3])
+{
+    int i;
+    if (log2n <= 13) {
+        const uint32_t lim = 1u << (30 - log2n);
+        if ((((uint32_t)c[0] + lim) | ((uint32_t)c[1] + lim) | ((uint32_t)c[2] + lim)) < 2u * lim) {
+            /* t in [-2^30, 2^30) (no clamp); the period 2^pshift <= 2^30 divides 2^30, so
+             * the floor of the least is in [-2^30, 2^30) and each difference from it in
+             * [0, 2^31) */
+            int32_t t[3], mn;
+            for (i = 0; i < 3; i++)
+                t[i] = (int32_t)((uint32_t)c[i] << log2n);
+            if (period < 0) {
+                for (i = 0; i < 3; i++)
+                    out[i] = t[i];
+                return;
+            }
+            {
+                const int pshift = 16 + log2n + period; /* <= 30 */
+                mn = t[0] < t[1] ? t[0] : t[1];
+                mn = t[2] < mn ? t[2] : mn;
+                mn = (mn >> pshift) * (1 << pshift); /* floor to a whole period */
+                for (i = 0; i < 3; i++) {
+                    const int32_t d = t[i] - mn;
+                    out[i] = d > (1 << 30) ? (1 << 30) : d;
+                }
+            }
+            return;
+        }
+    }
+    {
+        int64_t t[3], mn;
+        for (i = 0; i < 3; i++)
+            t[i] = (int64_t)c[i] * ((int64_t)1 << log2n);
+        if (period >= 0) {
+            const int pshift = 16 + log2n + period;
+            mn = t[0] < t[1] ? t[0] : t[1];
+            mn = t[2] < mn ? t[2] : mn;
+            mn = (mn >> pshift) * ((int64_t)1 << pshift); /* floor to a whole period */
+            for (i = 0; i < 3; i++)
+                t[i] -= mn;
+        }
+        for (i = 0; i < 3; i++)
+            out[i] = t[i] > ((int64_t)1 << 30) ? (1 << 30) : t[i] < -((int64_t)1 << 30) ? -(1 << 30) : (int32_t)t[i];
+    }
+}
+
 #endif

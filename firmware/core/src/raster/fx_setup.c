@@ -245,27 +245,11 @@ static int headroom(const int32_t a[3])
     return k < 0 ? 0 : k > 28 ? 28 : k;
 }
 
-/* Level-0 texel coordinates of the three vertices on one axis (Q16.16, int64), brought
- * into the int32 range: for repeat and mirror a whole number of periods is subtracted
- * (the texels are the same), then each is clamped to +-2^30 (16384 texels), which only a
- * triangle spanning more than that many texels meets (clamp-to-edge beyond the texture is
- * unchanged by it unless the triangle also reaches back inside). */
+/* Level-0 texel coordinates of the three vertices on one axis: fx__texel_coords
+ * (fx_plane.h). */
 static void texel_coords(const fx32 c[3], int log2n, int wrap, int32_t out[3])
 {
-    int64_t t[3], mn;
-    int i;
-    for (i = 0; i < 3; i++)
-        t[i] = (int64_t)c[i] * ((int64_t)1 << log2n);
-    if (wrap != FX_WRAP_CLAMP) {
-        const int pshift = 16 + log2n + (wrap == FX_WRAP_MIRROR);
-        mn = t[0] < t[1] ? t[0] : t[1];
-        mn = t[2] < mn ? t[2] : mn;
-        mn = (mn >> pshift) * ((int64_t)1 << pshift); /* floor to a whole period */
-        for (i = 0; i < 3; i++)
-            t[i] -= mn;
-    }
-    for (i = 0; i < 3; i++)
-        out[i] = t[i] > ((int64_t)1 << 30) ? (1 << 30) : t[i] < -((int64_t)1 << 30) ? -(1 << 30) : (int32_t)t[i];
+    fx__texel_coords(c, log2n, wrap == FX_WRAP_CLAMP ? -1 : wrap == FX_WRAP_MIRROR, out);
 }
 
 
