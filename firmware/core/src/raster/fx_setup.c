@@ -162,6 +162,34 @@ static void edge_init(fx_edge *E, int32_t ax, int32_t ay, int32_t bx, int32_t by
     E->r = step - q * d;
 }
 
+/* Channel ch's plane from the area-signed deltas sd = (dx1, dy1, dx2, dy2) (fx__grad_rnd,
+ * shift sh in [2, 31]); 0, storing nothing, when a gradient is within 2^32 of 2^40 or
+ * beyond (a sliver, or nearly): channel_sliver decides exactly. */
+static FX_INLINE int channel_fast(fx_span *S, const fx_tri *T, int ch, const fx_raster_vertex *const v[3],
+                                  const int32_t sd[4], uint32_t ra, uint32_t half, int sh)
+{
+    const int32_t c0 = (&v[0]->r)[ch], d1 = (&v[1]->r)[ch] - c0, d2 = (&v[2]->r)[ch] - c0;
+    uint32_t gxl, gyl;
+    const int32_t gxh = fx__grad_rnd(d1 * sd[3] - d2 * sd[1], ra, half, sh, &gxl);
+    const int32_t gyh = fx__grad_rnd(d2 * sd[0] - d1 * sd[2], ra, half, sh, &gyl);
+    if ((uint32_t)(gxh + 255) >= 510u || (uint32_t)(gyh + 255) >= 510u)
+        return 0;
+    plane_put(S, T, FX_AR + ch, gxl, gxh, gyl, gyh, ((uint32_t)c0 << 23) + (1u << 22));
+    return 1;
+}
+
+/* The same channel the exact way (grad_sh31), a constant when it is a sliver. */
+static void channel_sliver(fx_span *S, fx_tri *T, int ch, const fx_raster_vertex *const v[3],
+                           const fx_raster_vertex *prov, int sh)
+{
+    const int32_t c0 = (&v[0]->r)[ch], d1 = (&v[1]->r)[ch] - c0, d2 = (&v[2]->r)[ch] - c0;
+    int64_t gx, gy;
+    if (grad_sh31(&T->rc, d1 * T->dy2 - d2 * T->dy1, sh, &gx) && grad_sh31(&T->rc, d2 * T->dx1 - d1 * T->dx2, sh, &gy))
+        plane_store(S, T, FX_AR + ch, gx, gy, ((uint32_t)c0 << 23) + (1u << 22));
+    else
+        constant(S, T, FX_AR + ch, ((uint32_t)(&prov->r)[ch] << 23) + (1u << 22));
+}
+
 /* The planes of r, g, b and (when interpolated) a: Q8.23 from the 8-bit vertex values, or
  * with FX_K_PCOL premultiplied by q / 2^30. */
 static void channel_planes(fx_span *S, fx_tri *T, uint32_t key, const fx_raster_vertex *const v[3],
@@ -173,27 +201,18 @@ static void channel_planes(fx_span *S, fx_tri *T, uint32_t key, const fx_raster_
     if (!(key & FX_K_PCOL) && sh >= 2 && sh <= 31) {
         /* the common case, straight: 8-bit differences, one shift for every gradient, the
          * area's sign folded into the cross products (fx__grad_rnd); a gradient within
-         * 2^32 of 2^40 or beyond (a sliver) goes the first way, grad_sh31 */
+         * 2^32 of 2^40 or beyond (a sliver, or nearly) goes the exact way, channel_sliver */
         const uint32_t ra = T->rc.ra, half = 1u << (sh - 1);
         const int32_t sg = T->rc.negative ? -1 : 1;
-        const int32_t sdx1 = sg * T->dx1, sdy1 = sg * T->dy1, sdx2 = sg * T->dx2, sdy2 = sg * T->dy2;
-        for (ch = 0; ch < nch; ch++) {
-            const int32_t c0 = (&v[0]->r)[ch], d1 = (&v[1]->r)[ch] - c0, d2 = (&v[2]->r)[ch] - c0;
-            const uint32_t base = ((uint32_t)c0 << 23) + (1u << 22);
-            uint32_t gxl, gyl;
-            const int32_t gxh = fx__grad_rnd(d1 * sdy2 - d2 * sdy1, ra, half, sh, &gxl);
-            const int32_t gyh = fx__grad_rnd(d2 * sdx1 - d1 * sdx2, ra, half, sh, &gyl);
-            if ((uint32_t)(gxh + 255) < 510u && (uint32_t)(gyh + 255) < 510u) {
-                plane_put(S, T, FX_AR + ch, gxl, gxh, gyl, gyh, base);
-            } else {
-                int64_t gx, gy;
-                if (grad_sh31(&T->rc, d1 * T->dy2 - d2 * T->dy1, sh, &gx) &&
-                    grad_sh31(&T->rc, d2 * T->dx1 - d1 * T->dx2, sh, &gy))
-                    plane_store(S, T, FX_AR + ch, gx, gy, base);
-                else
-                    constant(S, T, FX_AR + ch, ((uint32_t)(&prov->r)[ch] << 23) + (1u << 22));
-            }
-        }
+        const int32_t sd[4] = {sg * T->dx1, sg * T->dy1, sg * T->dx2, sg * T->dy2};
+        if (!channel_fast(S, T, 0, v, sd, ra, half, sh))
+            channel_sliver(S, T, 0, v, prov, sh);
+        if (!channel_fast(S, T, 1, v, sd, ra, half, sh))
+            channel_sliver(S, T, 1, v, prov, sh);
+        if (!channel_fast(S, T, 2, v, sd, ra, half, sh))
+            channel_sliver(S, T, 2, v, prov, sh);
+        if (nch == 4 && !channel_fast(S, T, 3, v, sd, ra, half, sh))
+            channel_sliver(S, T, 3, v, prov, sh);
         if (nch == 3)
             constant(S, T, FX_AA, ((uint32_t)prov->a << 23) + (1u << 22));
         return;
