@@ -110,7 +110,7 @@ inline void check_grad_rnd_ties(uint64_t seed)
 inline void check_grad_fast(uint64_t seed, long iters)
 {
     std::mt19937_64 rng(seed);
-    long fast_range = 0;
+    long fast_range = 0, small = 0;
     std::vector<int64_t> edge = {0, 1, -1, 0xFFFFFFFFll, -0xFFFFFFFFll, 0x100000000ll, -0x100000000ll,
                                  0x7FFFFFFFFFFFFFFFll, INT64_MIN, INT64_MIN + 1, (int64_t)1 << 62,
                                  -((int64_t)1 << 62), ((int64_t)1 << 63 >> 1) - 1};
@@ -134,8 +134,15 @@ inline void check_grad_fast(uint64_t seed, long iters)
         ASSERT_EQ(got, want) << n << " ea " << r.ea;
         const uint64_t m = n < 0 ? 0u - (uint64_t)n : (uint64_t)n;
         fast_range += m < ((uint64_t)1 << 40);
+        if (n > INT32_MIN && n <= INT32_MAX) {   // plane0 takes these either way: the same
+            int64_t sc = 777;
+            ASSERT_EQ(fx__grad_scaled(&r, (int32_t)n, 0, &sc), okw) << n << " ea " << r.ea;
+            ASSERT_EQ(sc, want) << n << " ea " << r.ea;
+            small++;
+        }
     }
     EXPECT_GT(fast_range, iters / 4);
+    EXPECT_GT(small, iters / 4);
 }
 
 // The definition of fx__texel_coords: the int64 values, periods off, clamped.

@@ -97,6 +97,36 @@ static FX_INLINE int grad_sh31(const fx_area_recip *r, int32_t m, int sh, int64_
     return 1;
 }
 
+/* The plane of slot i through the unscaled vertex values a_k + bias (sorted order), |a_k|
+ * < 2^31; prov: the provoking vertex's a, for slivers. fx__grad_fast on the 64-bit cross
+ * products, which for |n| < 2^32 is fx__grad_scaled's n 2^0 (both round |n| ra / 2^(59 +
+ * ea)); where 64-bit products cost four multiplies, small differences take the 32-bit
+ * products of fx__grad_scaled first. */
+static FX_INLINE void plane0(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t a2, uint32_t bias,
+                             int32_t prov)
+{
+    const int32_t d1 = (int32_t)((uint32_t)a1 - (uint32_t)a0), d2 = (int32_t)((uint32_t)a2 - (uint32_t)a0);
+    int64_t gx, gy;
+    int ok;
+#if FX_MUL_HALVES
+    if ((uint32_t)(d1 + 4096) < 8192u && (uint32_t)(d2 + 4096) < 8192u) {
+        /* |d| < 2^12, |dx|, |dy| < 2^19: the cross products fit int32 */
+        ok = fx__grad_scaled(&T->rc, d1 * T->dy2 - d2 * T->dy1, 0, &gx) &&
+             fx__grad_scaled(&T->rc, d2 * T->dx1 - d1 * T->dx2, 0, &gy);
+    } else
+#endif
+    {
+        const int64_t nx = fx__smul(d1, T->dy2) - fx__smul(d2, T->dy1);
+        const int64_t ny = fx__smul(d2, T->dx1) - fx__smul(d1, T->dx2);
+        ok = fx__grad_fast(&T->rc, nx, &gx) && fx__grad_fast(&T->rc, ny, &gy);
+    }
+    if (!ok) {
+        constant(S, T, i, (uint32_t)prov + bias);
+        return;
+    }
+    plane_store(S, T, i, gx, gy, (uint32_t)a0 + bias);
+}
+
 /* The plane of slot i through the vertex values (sorted order) a_k 2^scale + bias; |a_k
  * 2^scale| < 2^31, so the differences fit int32. prov: the provoking vertex's a, for
  * slivers. Small differences (the 8-bit channels) take the one-product path. */
@@ -106,6 +136,10 @@ static void plane(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t 
     const int32_t d1 = (int32_t)((uint32_t)a1 - (uint32_t)a0), d2 = (int32_t)((uint32_t)a2 - (uint32_t)a0);
     int64_t gx, gy;
     int ok;
+    if (!scale) {
+        plane0(S, T, i, a0, a1, a2, bias, prov);
+        return;
+    }
     if ((uint32_t)(d1 + 4096) < 8192u && (uint32_t)(d2 + 4096) < 8192u) {
         /* |d| < 2^12, |dx|, |dy| < 2^19: the cross products fit int32 */
         ok = fx__grad_scaled(&T->rc, d1 * T->dy2 - d2 * T->dy1, scale, &gx) &&
@@ -113,10 +147,7 @@ static void plane(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t 
     } else {
         const int64_t nx = fx__smul(d1, T->dy2) - fx__smul(d2, T->dy1);
         const int64_t ny = fx__smul(d2, T->dx1) - fx__smul(d1, T->dx2);
-        /* (only unscaled values have differences this large: no 64-bit shift by scale) */
-        ok = scale ? fx__grad(&T->rc, nx * ((int64_t)1 << scale), &gx) &&
-                         fx__grad(&T->rc, ny * ((int64_t)1 << scale), &gy)
-                   : fx__grad_fast(&T->rc, nx, &gx) && fx__grad_fast(&T->rc, ny, &gy);
+        ok = fx__grad(&T->rc, nx * ((int64_t)1 << scale), &gx) && fx__grad(&T->rc, ny * ((int64_t)1 << scale), &gy);
     }
     if (!ok) {
         constant(S, T, i, ((uint32_t)prov << scale) + bias);
@@ -350,8 +381,8 @@ int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_ve
             int i;
             for (i = 0; i < 3; i++)
                 z[i] = (int32_t)((v[i]->z > 0xFFFF0000u ? 0xFFFF0000u : v[i]->z) >> 1);
-            plane(S, &T, FX_AZ, z[0], z[1], z[2], 0, 1u << 14,
-                  (int32_t)((prov->z > 0xFFFF0000u ? 0xFFFF0000u : prov->z) >> 1));
+            plane0(S, &T, FX_AZ, z[0], z[1], z[2], 1u << 14,
+                   (int32_t)((prov->z > 0xFFFF0000u ? 0xFFFF0000u : prov->z) >> 1));
         } else {
             constant(S, &T, FX_AZ, 1u << 14);
         }
