@@ -157,40 +157,57 @@ static void plane(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t 
 }
 
 
-/* The edge from (ax, ay) to (bx, by), ay < by, on row `row`. */
+/* The edge from (ax, ay) to (bx, by), ay < by, on row `row`: x = ceil(m / d) for m = (ax -
+ * 8) dy + (16 row + 8 - ay) dx, and e = x d - m; q = floor(16 dx / d) and r its remainder.
+ * Each from one truncating divide and its remainder (the same divide instruction, or the
+ * quotient and a multiply-subtract), the floor taken by stepping both once: x d - m is d -
+ * 1 less the remainder of m + d - 1. */
 static void edge_init(fx_edge *E, int32_t ax, int32_t ay, int32_t bx, int32_t by, int row)
 {
     const int32_t dy = by - ay, dx = bx - ax;
     const int32_t d = 16 * dy, step = 16 * dx; /* |16 dx|, 16 dy <= 2^22 */
     const int32_t fx = ax - 8, fy = 16 * row + 8 - ay;
-    const int32_t q = fx__floor_div32(step, d);
+    int32_t q = step / d, r = step % d;
     int64_t m;
-    int32_t x;
+    if (r < 0)
+        q--, r += d;
+    E->d = d;
+    E->q = q;
+    E->r = r;
 #if FX_MUL_HALVES
     if ((((uint32_t)fx + 16384u) | ((uint32_t)fy + 16384u) | ((uint32_t)dx + 32768u) | (uint32_t)dy) < 32768u) {
-        /* everything within 1024 px: |m| < 2^30 and x d - m in [0, d), all in 32 bits
-         * (where 64-bit products cost four multiplies) */
-        const int32_t m32 = fx * dy + fy * dx;
-        x = fx__floor_div32(m32 + d - 1, d);
+        /* everything within 1024 px: |m| < 2^30, all in 32 bits (where 64-bit products
+         * cost four multiplies) */
+        const int32_t n = fx * dy + fy * dx + d - 1;
+        int32_t x = n / d, rem = n % d;
+        if (rem < 0)
+            x--, rem += d;
         E->x = x;
-        E->e = x * d - m32;
-        E->d = d;
-        E->q = q;
-        E->r = step - q * d;
+        E->e = d - 1 - rem;
         return;
     }
 #endif
     m = fx__smul(fx, dy) + fx__smul(fy, dx);
+#if !FX_HAVE_DIV64
     /* a 32-bit divide where the numerator allows (cheaper where there is no 64-bit one) */
-    if (m > -((int64_t)1 << 30) && m < ((int64_t)1 << 30))
-        x = fx__floor_div32((int32_t)m + d - 1, d);
-    else
-        x = (int32_t)fx__floor_div64(m + d - 1, d);
-    E->x = x;
-    E->e = (int32_t)((int64_t)x * d - m);
-    E->d = d;
-    E->q = q;
-    E->r = step - q * d;
+    if (m > -((int64_t)1 << 30) && m < ((int64_t)1 << 30)) {
+        const int32_t n = (int32_t)m + d - 1;
+        int32_t x = n / d, rem = n % d;
+        if (rem < 0)
+            x--, rem += d;
+        E->x = x;
+        E->e = d - 1 - rem;
+        return;
+    }
+#endif
+    {
+        const int64_t n = m + d - 1;
+        int64_t x = n / d, rem = n % d;
+        if (rem < 0)
+            x--, rem += d;
+        E->x = (int32_t)x;
+        E->e = (int32_t)(d - 1 - rem);
+    }
 }
 
 /* Channel ch's plane from the area-signed deltas sd = (dx1, dy1, dx2, dy2) (fx__grad_rnd,
