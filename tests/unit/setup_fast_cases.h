@@ -10,7 +10,11 @@
 #include <random>
 #include <vector>
 
+extern "C" {
 #include "raster/fx_plane.h"
+#include "raster/fx_raster_internal.h"
+}
+#include "raster_util.h"
 
 namespace setup_fast {
 
@@ -190,6 +194,133 @@ inline void check_texel_coords(uint64_t seed, long iters)
         }
     }
     EXPECT_GT(clamped, 1000);
+}
+
+inline int64_t floor_div(int64_t n, int64_t d)   // d > 0
+{
+    const int64_t q = n / d;
+    return (n % d != 0 && n < 0) ? q - 1 : q;
+}
+
+// The DDA of the header of fx_setup.c for the edge a -> b at row j.
+inline void edge_ref(const fx_raster_vertex *a, const fx_raster_vertex *b, int j, fx_edge *E)
+{
+    const int64_t dy = b->y - a->y, dx = b->x - a->x, d = 16 * dy;
+    const int64_t m = (int64_t)(a->x - 8) * dy + (int64_t)(16 * j + 8 - a->y) * dx;
+    const int64_t x = floor_div(m + d - 1, d), q = floor_div(16 * dx, d);
+    E->x = (int32_t)x;
+    E->e = (int32_t)(x * d - m);
+    E->q = (int32_t)q;
+    E->r = (int32_t)(16 * dx - q * d);
+    E->d = (int32_t)d;
+}
+
+// Slot i's plane by the definition: gradients from fx__grad (or fx__grad_scaled for the
+// 8-bit channels), the constant base + floor((gx (8 - x0) + gy (8 - y0) + 8) / 16)
+// modulo 2^32; a sliver gives the provoking vertex's constant.
+struct PlaneRef {
+    uint32_t c, gx, gy;
+};
+inline PlaneRef plane_ref(const fx_area_recip &rc, const fx_raster_vertex *const v[3], int64_t a0, int64_t a1,
+                          int64_t a2, int scale, uint32_t bias, int64_t prov)
+{
+    const int64_t d1 = a1 - a0, d2 = a2 - a0;
+    const int64_t dx1 = v[1]->x - v[0]->x, dy1 = v[1]->y - v[0]->y, dx2 = v[2]->x - v[0]->x, dy2 = v[2]->y - v[0]->y;
+    const int64_t nx = d1 * dy2 - d2 * dy1, ny = d2 * dx1 - d1 * dx2;
+    int64_t gx, gy;
+    int ok;
+    if (scale)
+        ok = fx__grad_scaled(&rc, (int32_t)nx, scale, &gx) && fx__grad_scaled(&rc, (int32_t)ny, scale, &gy);
+    else
+        ok = fx__grad(&rc, nx, &gx) && fx__grad(&rc, ny, &gy);
+    if (!ok)
+        return {(uint32_t)((uint64_t)prov << scale) + bias, 0, 0};
+    const int64_t N = gx * (8 - (int64_t)v[0]->x) + gy * (8 - (int64_t)v[0]->y) + 8;
+    return {(uint32_t)((uint64_t)a0 << scale) + bias + (uint32_t)(uint64_t)floor_div(N, 16), (uint32_t)gx, (uint32_t)gy};
+}
+
+// fx__tri_setup's edges and planes (Gouraud, depth-tested: the colour channels' short
+// path and the depth plane's) equal the definitions above, for random triangles of every
+// size inside the guard band, slivers and both windings included.
+inline void check_tri_setup(uint64_t seed, long iters)
+{
+    const int Wd = 64, Ht = 48;
+    rt::Target t(Wd, Ht, Ht, FX_FMT_RGB565_LE);
+    ASSERT_EQ(t.init_status, FX_OK);
+    fx_state st;
+    fx_state_default(&st);
+    st.depth_test = 1;
+    st.shade = FX_SHADE_GOURAUD;
+    st.cull = FX_CULL_NONE;
+    fx_set_state(&t.ctx, &st);
+    std::mt19937_64 rng(seed);
+    long drawn = 0, slivers = 0, bigz = 0;
+    for (long i = 0; i < iters; i++) {
+        fx_raster_vertex p[3];
+        const int kind = (int)(rng() % 4);
+        for (int k = 0; k < 3; k++) {
+            const int span = kind == 0 ? 1 << 17 : kind == 1 ? 16 * 80 : kind == 2 ? 64 : 16 * 20;
+            p[k] = rt::V((int32_t)(rng() % (2 * span)) - span + 16 * Wd / 2, (int32_t)(rng() % (2 * span)) - span + 16 * Ht / 2,
+                         (uint8_t)rng(), (uint8_t)rng(), (uint8_t)rng(), 255, (uint32_t)rng());
+            if (kind == 3 && k == 2) {   // a sliver: the third vertex near the line of the first two
+                p[2].x = p[0].x + (p[1].x - p[0].x) * 7 + (int32_t)(rng() % 3) - 1;
+                p[2].y = p[0].y + (p[1].y - p[0].y) * 7 + (int32_t)(rng() % 3) - 1;
+                if (!fx__in_guard(&p[2]))
+                    p[2] = p[1];
+            }
+        }
+        const int64_t area = fx__area2(&p[0], &p[1], &p[2]);
+        if (area == 0)
+            continue;
+        t.ctx.band_y0 = (int)(rng() % 3) * 16;
+        t.ctx.band_y1 = t.ctx.band_y0 + 16;
+        fx_tri_walk W;
+        if (!fx__tri_setup(&t.ctx, &p[0], &p[1], &p[2], area, &W))
+            continue;
+        drawn++;
+        // the sort of fx__tri_setup (each swap reverses the winding)
+        const fx_raster_vertex *v[3] = {&p[0], &p[1], &p[2]}, *tmp;
+        int64_t sa = area;
+        if (v[1]->y < v[0]->y)
+            tmp = v[0], v[0] = v[1], v[1] = tmp, sa = -sa;
+        if (v[2]->y < v[1]->y)
+            tmp = v[1], v[1] = v[2], v[2] = tmp, sa = -sa;
+        if (v[1]->y < v[0]->y)
+            tmp = v[0], v[0] = v[1], v[1] = tmp, sa = -sa;
+        const int top = (v[0]->y - 8 + 15) >> 4, ymid = (v[1]->y - 8 + 15) >> 4;
+        const int ya = top > t.ctx.band_y0 ? top : t.ctx.band_y0;
+        ASSERT_EQ(W.S.y, ya);
+        fx_edge E;
+        const fx_edge &L = sa > 0 ? W.S.l : W.S.r, &R = sa > 0 ? W.S.r : W.S.l;
+        edge_ref(v[0], v[2], ya, &E);
+        ASSERT_EQ(std::vector<int32_t>({L.x, L.e, L.q, L.r, L.d}), std::vector<int32_t>({E.x, E.e, E.q, E.r, E.d})) << i;
+        if (ya < ymid) {
+            edge_ref(v[0], v[1], ya, &E);
+            ASSERT_EQ(std::vector<int32_t>({R.x, R.e, R.q, R.r, R.d}), std::vector<int32_t>({E.x, E.e, E.q, E.r, E.d})) << i;
+        }
+        fx_area_recip rc;
+        fx__area_recip_init(&rc, sa);
+        for (int ch = 0; ch < 3; ch++) {
+            const int64_t c0 = (&v[0]->r)[ch], c1 = (&v[1]->r)[ch], c2 = (&v[2]->r)[ch], pc = (&p[2].r)[ch];
+            const PlaneRef want = plane_ref(rc, v, c0, c1, c2, 23, 1u << 22, pc);
+            ASSERT_EQ(W.S.gx[FX_AR + ch], want.gx) << i << " ch " << ch;
+            ASSERT_EQ(W.S.gy[FX_AR + ch], want.gy) << i << " ch " << ch;
+            ASSERT_EQ(W.S.c[FX_AR + ch], want.c) << i << " ch " << ch;
+            slivers += ch == 0 && want.gx == 0 && want.gy == 0 && c1 != c0 && kind == 3;
+        }
+        {
+            auto zof = [](uint32_t z) { return (int64_t)((z > 0xFFFF0000u ? 0xFFFF0000u : z) >> 1); };
+            const PlaneRef want = plane_ref(rc, v, zof(v[0]->z), zof(v[1]->z), zof(v[2]->z), 0, 1u << 14, zof(p[2].z));
+            ASSERT_EQ(W.S.gx[FX_AZ], want.gx) << i;
+            ASSERT_EQ(W.S.gy[FX_AZ], want.gy) << i;
+            ASSERT_EQ(W.S.c[FX_AZ], want.c) << i;
+            const uint32_t g = want.gx < 0x80000000u ? want.gx : 0u - want.gx;
+            bigz += g > (1u << 24);
+        }
+    }
+    EXPECT_GT(drawn, iters / 8);
+    EXPECT_GT(slivers, 10);
+    EXPECT_GT(bigz, 10);
 }
 
 }  // namespace setup_fast

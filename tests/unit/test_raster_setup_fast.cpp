@@ -7,3 +7,4 @@ TEST(RasterSetupFast, GradRndIsGradScaled) { setup_fast::check_grad_rnd(31, 4000
 TEST(RasterSetupFast, GradRndTies) { setup_fast::check_grad_rnd_ties(33); }
 TEST(RasterSetupFast, GradFastIsGrad) { setup_fast::check_grad_fast(32, 400000); }
 TEST(RasterSetupFast, TexelCoords) { setup_fast::check_texel_coords(34, 1000000); }
+TEST(RasterSetupFast, TriSetupIsDefinition) { setup_fast::check_tri_setup(35, 300000); }
