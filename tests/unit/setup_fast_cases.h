@@ -323,4 +323,27 @@ inline void check_tri_setup(uint64_t seed, long iters)
     EXPECT_GT(bigz, 10);
 }
 
+// fx__recip32_div32 = floor(2^63 / d) = fx__recip32 for every d in (2^31, 2^32) tried: the
+// ends, the neighbours of the divisor's digit boundaries (where the digit estimates are
+// furthest off) and random ones.
+inline void check_recip32_div32(uint64_t seed, long iters)
+{
+    std::mt19937_64 rng(seed);
+    std::vector<uint32_t> ds = {0x80000001u, 0x80000002u, 0xFFFFFFFFu, 0xFFFFFFFEu, 0xFFFF0000u, 0xFFFEFFFFu, 0x8000FFFFu,
+                                0x80010000u, 0xC0000000u, 0xAAAAAAAAu, 0xB504F333u};
+    for (uint32_t hi = 0x8000u; hi <= 0xFFFFu; hi += 1 + (hi & 7) * 13)
+        for (uint32_t lo : {0x0000u, 0x0001u, 0x7FFFu, 0x8000u, 0xFFFEu, 0xFFFFu})
+            if (((hi << 16) | lo) > 0x80000000u)
+                ds.push_back((hi << 16) | lo);
+    for (long i = 0; i < iters; i++)
+        ds.push_back((uint32_t)rng() | 0x80000000u);
+    for (uint32_t d : ds) {
+        if (d == 0x80000000u)
+            continue;
+        const uint32_t want = (uint32_t)(((uint64_t)1 << 63) / d);
+        ASSERT_EQ(fx__recip32_div32(d), want) << d;
+        ASSERT_EQ(fx__recip32(d), want) << d;
+    }
+}
+
 }  // namespace setup_fast

@@ -143,6 +143,33 @@ static FX_INLINE uint32_t fx__recip32(uint32_t d)
 uint32_t fx__recip32(uint32_t d);
 #endif
 
+/* fx__recip32(d) for 2^31 < d < 2^32, floor(2^63 / d), from two 32-bit divides: long
+ * division of 2^63 in base 2^16 by d's two digits (Knuth's algorithm D, as Hacker's
+ * Delight's divlu: each quotient digit estimated from d's top digit and corrected at most
+ * twice). Exact; for cores with a 32-bit divide but no 64-bit one, where it is shorter
+ * than fx__recip32's table and Newton steps. */
+static FX_INLINE uint32_t fx__recip32_div32(uint32_t d)
+{
+    const uint32_t v1 = d >> 16, v0 = d & 0xFFFFu; /* v1 >= 2^15 */
+    uint32_t q1 = 0x80000000u / v1, rhat = 0x80000000u - q1 * v1, u21, q0;
+    while (q1 >= 65536u || q1 * v0 > (rhat << 16)) { /* 2^63's digits below 2^31 2^32 are 0 */
+        q1--;
+        rhat += v1;
+        if (rhat >= 65536u)
+            break;
+    }
+    u21 = 0u - q1 * d; /* 2^47 - q1 d, below d (2^47 = 0 modulo 2^32) */
+    q0 = u21 / v1;
+    rhat = u21 - q0 * v1;
+    while (q0 >= 65536u || q0 * v0 > (rhat << 16)) {
+        q0--;
+        rhat += v1;
+        if (rhat >= 65536u)
+            break;
+    }
+    return (q1 << 16) + q0;
+}
+
 /* A reciprocal for 1 <= v < 2^32 in floating form: 1 / v = r * 2^(s - 63), with r =
  * fx__recip32(v << s) and s = fx__clz32(v) (0..31). */
 static FX_INLINE uint32_t fx__recip_norm(uint32_t v, int *s)

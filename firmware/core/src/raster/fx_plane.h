@@ -38,7 +38,11 @@ static inline void fx__area_recip_init(fx_area_recip *r, int64_t area2)
     r->negative = area2 < 0;
     /* 2^63 / 2^31 = 2^32 does not fit: 2^31 with the exponent one less (still exact) */
     r->ea = an == 0x80000000u ? bl - 33 : bl - 32;
+#if FX_HAVE_DIV32 && !FX_HAVE_DIV64
+    r->ra = an == 0x80000000u ? 0x80000000u : fx__recip32_div32(an);
+#else
     r->ra = an == 0x80000000u ? 0x80000000u : fx__recip32(an);
+#endif
 }
 
 /* mant ra 2^-sh with the sign of neg into *g, rounded to nearest (so exact where the
