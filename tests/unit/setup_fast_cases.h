@@ -59,13 +59,13 @@ inline void check_grad_rnd(uint64_t seed, long iters)
         if (rng() & 1)
             m = -m;
         const int32_t n = r.negative ? -m : m;
-        uint32_t lo = 0;
-        const int32_t hi = fx__grad_rnd(n, r.ra, 1u << (sh - 1), sh, &lo);
+        const int64_t g = fx__grad_rnd(n, r.ra, 1u << (sh - 1), sh);
+        const int32_t hi = (int32_t)(g >> 32);
         int64_t want = 0;
         const int ok = fx__grad_scaled(&r, m, scale, &want);
         if ((uint32_t)(hi + 255) < 510u) {
             ASSERT_TRUE(ok) << m << " " << scale << " " << r.ea;
-            ASSERT_EQ((int64_t)(((uint64_t)(uint32_t)hi << 32) | lo), want) << m << " " << scale << " " << r.ea;
+            ASSERT_EQ(g, want) << m << " " << scale << " " << r.ea;
             claimed++;
             negatives += want < 0;
         } else {
@@ -102,9 +102,7 @@ inline void check_grad_rnd_ties(uint64_t seed)
         const int64_t mag = (int64_t)((p + ((uint64_t)1 << (sh - 1))) >> sh);
         const int64_t want = n < 0 ? -mag : mag;
         ties += (p & (((uint64_t)1 << sh) - 1)) == ((uint64_t)1 << (sh - 1));
-        uint32_t lo;
-        const int32_t hi = fx__grad_rnd(n, ra, 1u << (sh - 1), sh, &lo);
-        ASSERT_EQ((int64_t)(((uint64_t)(uint32_t)hi << 32) | lo), want) << n << " " << ra << " " << sh;
+        ASSERT_EQ(fx__grad_rnd(n, ra, 1u << (sh - 1), sh), want) << n << " " << ra << " " << sh;
     }
     EXPECT_GT(ties, 100000);
 }

@@ -89,15 +89,12 @@ static inline int fx__grad_scaled(const fx_area_recip *r, int32_t m, int scale, 
 /* fx__grad_scaled's gradient for a shift sh known to lie in [2, 31], from the cross product
  * with the area's sign folded in (n = m, or -m when r->negative; |n| < 2^31) and half =
  * 2^(sh - 1): the exact product n ra rounded half away from zero, which is the magnitude
- * rounded half up with the sign applied: (n ra + half - [n < 0]) >> sh. Returns the high
- * word (arithmetic) and leaves the low word in *lo; no sliver test (the caller's). One
- * multiply-accumulate on 32-bit cores, no branch. */
-static FX_INLINE int32_t fx__grad_rnd(int32_t n, uint32_t ra, uint32_t half, int sh, uint32_t *lo)
+ * rounded half up with the sign applied: (n ra + half - [n < 0]) >> sh. No sliver test
+ * (the caller's). One multiply-accumulate on 32-bit cores, no branch. */
+static FX_INLINE int64_t fx__grad_rnd(int32_t n, uint32_t ra, uint32_t half, int sh)
 {
 #if UINTPTR_MAX > 0xFFFFFFFFu && !FX_MUL_HALVES
-    const int64_t g = ((int64_t)n * (int64_t)ra + (int64_t)half + (n >> 31)) >> sh;
-    *lo = (uint32_t)g;
-    return (int32_t)(g >> 32);
+    return ((int64_t)n * (int64_t)ra + (int64_t)half + (n >> 31)) >> sh;
 #else
     /* n ra = (n mod 2^32) ra - [n < 0] ra 2^32, accumulated onto half - [n < 0] */
     const uint32_t mask = (uint32_t)(n >> 31);
@@ -105,8 +102,7 @@ static FX_INLINE int32_t fx__grad_rnd(int32_t n, uint32_t ra, uint32_t half, int
     uint32_t hi;
     acc += fx__umul((uint32_t)n, ra);
     hi = (uint32_t)(acc >> 32);
-    *lo = ((uint32_t)acc >> sh) | (hi << (32 - sh));
-    return (int32_t)hi >> sh;
+    return (int64_t)(((uint64_t)(uint32_t)((int32_t)hi >> sh) << 32) | (((uint32_t)acc >> sh) | (hi << (32 - sh))));
 #endif
 }
 

@@ -52,24 +52,24 @@ static void constant(fx_span *S, fx_tri *T, int i, uint32_t value)
     S->c[i] = value;
 }
 
-/* Slot i's gradients (low words gxl, gyl and high words gxh, gyh) and its constant from
- * the value base at the top vertex (x0, y0): the value at the centre of pixel (0, 0),
- * base + floor((gx (8 - x0) + gy (8 - y0) + 8) / 16) modulo 2^32 — which is the definition
- * of the header, a0 + bias + gx (x - x0p) + gy (y - y0p) + floor((gx ex + gy ey + 8) / 16)
- * at (x, y) = (0, 0), since 16 x0p = x0 + ex - 8 — computed as (gx >> 4) X + (gy >> 4) Y +
- * floor(((gx & 15) X + (gy & 15) Y + 8) / 16) with gx = 16 (gx >> 4) + (gx & 15). */
-static FX_INLINE void plane_put(fx_span *S, const fx_tri *T, int i, uint32_t gxl, int32_t gxh, uint32_t gyl,
-                                int32_t gyh, uint32_t base)
+/* Slot i's gradients gx, gy and its constant from the value base at the top vertex (x0,
+ * y0): the value at the centre of pixel (0, 0), base + floor((gx (8 - x0) + gy (8 - y0) +
+ * 8) / 16) modulo 2^32 — which is the definition of the header, a0 + bias + gx (x - x0p) +
+ * gy (y - y0p) + floor((gx ex + gy ey + 8) / 16) at (x, y) = (0, 0), since 16 x0p = x0 + ex
+ * - 8 — computed as (gx >> 4) X + (gy >> 4) Y + floor(((gx & 15) X + (gy & 15) Y + 8) / 16)
+ * with gx = 16 (gx >> 4) + (gx & 15). */
+static FX_INLINE void plane_store(fx_span *S, const fx_tri *T, int i, int64_t gx, int64_t gy, uint32_t base)
 {
-    const uint32_t ax = (gxl >> 4) | ((uint32_t)gxh << 28), ay = (gyl >> 4) | ((uint32_t)gyh << 28);
+    const uint32_t gxl = (uint32_t)gx, gyl = (uint32_t)gy;
+#if FX_MUL_HALVES
+    const uint32_t ax = (gxl >> 4) | ((uint32_t)(gx >> 32) << 28), ay = (gyl >> 4) | ((uint32_t)(gy >> 32) << 28);
+#else
+    const uint32_t ax = (uint32_t)(gx >> 4), ay = (uint32_t)(gy >> 4);
+#endif
     const int32_t f = ((int32_t)(gxl & 15u) * T->X + (int32_t)(gyl & 15u) * T->Y + 8) >> 4;
     S->gx[i] = gxl;
     S->gy[i] = gyl;
     S->c[i] = base + ax * (uint32_t)T->X + ay * (uint32_t)T->Y + (uint32_t)f;
-}
-static FX_INLINE void plane_store(fx_span *S, const fx_tri *T, int i, int64_t gx, int64_t gy, uint32_t base)
-{
-    plane_put(S, T, i, (uint32_t)gx, (int32_t)(gx >> 32), (uint32_t)gy, (int32_t)(gy >> 32), base);
 }
 
 /* fx__grad_scaled for a shift sh = 59 + ea - scale known to lie in [2, 31] (the 8-bit
@@ -217,12 +217,11 @@ static FX_INLINE int channel_fast(fx_span *S, const fx_tri *T, int ch, const fx_
                                   const int32_t sd[4], uint32_t ra, uint32_t half, int sh)
 {
     const int32_t c0 = (&v[0]->r)[ch], d1 = (&v[1]->r)[ch] - c0, d2 = (&v[2]->r)[ch] - c0;
-    uint32_t gxl, gyl;
-    const int32_t gxh = fx__grad_rnd(d1 * sd[3] - d2 * sd[1], ra, half, sh, &gxl);
-    const int32_t gyh = fx__grad_rnd(d2 * sd[0] - d1 * sd[2], ra, half, sh, &gyl);
-    if ((uint32_t)(gxh + 255) >= 510u || (uint32_t)(gyh + 255) >= 510u)
+    const int64_t gx = fx__grad_rnd(d1 * sd[3] - d2 * sd[1], ra, half, sh);
+    const int64_t gy = fx__grad_rnd(d2 * sd[0] - d1 * sd[2], ra, half, sh);
+    if ((uint32_t)((int32_t)(gx >> 32) + 255) >= 510u || (uint32_t)((int32_t)(gy >> 32) + 255) >= 510u)
         return 0;
-    plane_put(S, T, FX_AR + ch, gxl, gxh, gyl, gyh, ((uint32_t)c0 << 23) + (1u << 22));
+    plane_store(S, T, FX_AR + ch, gx, gy, ((uint32_t)c0 << 23) + (1u << 22));
     return 1;
 }
 
