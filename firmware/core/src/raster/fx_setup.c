@@ -393,12 +393,9 @@ int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_ve
 
         /* depth: Q16.15 */
         if (FX__USE_Z(key) && !(key & FX_K_WBUF)) {
-            int32_t z[3];
-            int i;
-            for (i = 0; i < 3; i++)
-                z[i] = (int32_t)((v[i]->z > 0xFFFF0000u ? 0xFFFF0000u : v[i]->z) >> 1);
-            plane0(S, &T, FX_AZ, z[0], z[1], z[2], 1u << 14,
-                   (int32_t)((prov->z > 0xFFFF0000u ? 0xFFFF0000u : prov->z) >> 1));
+            const uint32_t zc = 0xFFFF0000u, z0 = v[0]->z, z1 = v[1]->z, z2 = v[2]->z;
+            plane0(S, &T, FX_AZ, (int32_t)((z0 > zc ? zc : z0) >> 1), (int32_t)((z1 > zc ? zc : z1) >> 1),
+                   (int32_t)((z2 > zc ? zc : z2) >> 1), 1u << 14, (int32_t)((prov->z > zc ? zc : prov->z) >> 1));
         } else {
             constant(S, &T, FX_AZ, 1u << 14);
         }
