@@ -162,7 +162,7 @@ static void plane(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t 
  * Each from one truncating divide and its remainder (the same divide instruction, or the
  * quotient and a multiply-subtract), the floor taken by stepping both once: x d - m is d -
  * 1 less the remainder of m + d - 1. */
-static void edge_init(fx_edge *E, int32_t ax, int32_t ay, int32_t bx, int32_t by, int row)
+static FX_INLINE void edge_init(fx_edge *E, int32_t ax, int32_t ay, int32_t bx, int32_t by, int row)
 {
     const int32_t dy = by - ay, dx = bx - ax;
     const int32_t d = 16 * dy, step = 16 * dx; /* |16 dx|, 16 dy <= 2^22 */
