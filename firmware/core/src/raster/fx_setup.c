@@ -56,10 +56,16 @@ static void constant(fx_span *S, fx_tri *T, int i, uint32_t value)
  * y0): the value at the centre of pixel (0, 0), base + floor((gx (8 - x0) + gy (8 - y0) +
  * 8) / 16) modulo 2^32 — which is the definition of the header, a0 + bias + gx (x - x0p) +
  * gy (y - y0p) + floor((gx ex + gy ey + 8) / 16) at (x, y) = (0, 0), since 16 x0p = x0 + ex
- * - 8 — computed as (gx >> 4) X + (gy >> 4) Y + floor(((gx & 15) X + (gy & 15) Y + 8) / 16)
- * with gx = 16 (gx >> 4) + (gx & 15). */
+ * - 8 — in int64 where the core is 64-bit, else as (gx >> 4) X + (gy >> 4) Y + floor(((gx &
+ * 15) X + (gy & 15) Y + 8) / 16) with gx = 16 (gx >> 4) + (gx & 15), in 32-bit products. */
 static FX_INLINE void plane_store(fx_span *S, const fx_tri *T, int i, int64_t gx, int64_t gy, uint32_t base)
 {
+#if UINTPTR_MAX > 0xFFFFFFFFu && !FX_MUL_HALVES
+    /* |gx|, |gy| < 2^40 and |X|, |Y| <= 2^17 + 8: the numerator fits int64 */
+    S->gx[i] = (uint32_t)gx;
+    S->gy[i] = (uint32_t)gy;
+    S->c[i] = base + (uint32_t)((gx * T->X + gy * T->Y + 8) >> 4);
+#else
     const uint32_t gxl = (uint32_t)gx, gyl = (uint32_t)gy;
 #if FX_MUL_HALVES
     const uint32_t ax = (gxl >> 4) | ((uint32_t)(gx >> 32) << 28), ay = (gyl >> 4) | ((uint32_t)(gy >> 32) << 28);
@@ -70,6 +76,7 @@ static FX_INLINE void plane_store(fx_span *S, const fx_tri *T, int i, int64_t gx
     S->gx[i] = gxl;
     S->gy[i] = gyl;
     S->c[i] = base + ax * (uint32_t)T->X + ay * (uint32_t)T->Y + (uint32_t)f;
+#endif
 }
 
 /* fx__grad_scaled for a shift sh = 59 + ea - scale known to lie in [2, 31] (the 8-bit
