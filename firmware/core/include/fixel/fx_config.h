@@ -25,11 +25,16 @@
  *   FX_ARCH_ARMV6M     ARMv6-M (Cortex-M0/M0+/M1): no 32x32->64 multiply, no divide, so
  *                      the core's 64-bit products are composed of 16-bit pieces inline and
  *                      reciprocals come from a table and Newton steps
+ *   FX_ARCH_ARMV7M     ARMv7-M / ARMv8-M Mainline (Cortex-M3/M4/M7/M33): Thumb-2 with 13
+ *                      usable registers; the untextured span loops walk their edges ahead
+ *                      of the spans there (span/fx_span_body.h)
  *   FX_MUL_HALVES      64-bit products composed of 16-bit halves (ARMv6-M; a host test
  *                      defines FX_MUL64_HALVES to run that code)
  *   FX_HAVE_DIV64      a 64-by-32-bit divide instruction worth using (x86-64, AArch64)
  *   FX_HAVE_DIV32      a 32-bit divide instruction (x86, AArch64, ARMv7-M and later)
  *   FX_HAVE_INT128     the compiler has a 128-bit integer type
+ *   FX_HAVE_X86_ASM    x86-64 with GNU inline assembly (not with FX_NO_ASM): the span
+ *                      loops pack RGB565 with double-precision shifts
  * Every core gives the same bits: an arithmetic primitive is defined as an exact function
  * (for example floor(2^63 / d)) and only its implementation depends on the architecture.
  */
@@ -64,6 +69,12 @@
 #define FX_ARCH_ARMV6M 0
 #endif
 
+#if defined(__ARM_ARCH_7M__) || defined(__ARM_ARCH_7EM__) || defined(__ARM_ARCH_8M_MAIN__)
+#define FX_ARCH_ARMV7M 1
+#else
+#define FX_ARCH_ARMV7M 0
+#endif
+
 /* 64-bit products from 16-bit halves: on ARMv6-M, or on a host to test that code. */
 #if FX_ARCH_ARMV6M || defined(FX_MUL64_HALVES)
 #define FX_MUL_HALVES 1
@@ -85,6 +96,14 @@
 #else
 #define FX_HAVE_DIV32 0
 #endif
+#endif
+
+/* GNU inline assembly for x86-64 (a few span-loop instructions, beside the C they
+ * replace); FX_NO_ASM selects the C everywhere. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(FX_NO_ASM)
+#define FX_HAVE_X86_ASM 1
+#else
+#define FX_HAVE_X86_ASM 0
 #endif
 
 #if defined(__SIZEOF_INT128__)
