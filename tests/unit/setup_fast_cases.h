@@ -344,4 +344,26 @@ inline void check_recip32_div32(uint64_t seed, long iters)
     }
 }
 
+// fx__round_shift64_lo = the low word of fx__round_shift64 (floor((v + 2^(s-1)) / 2^s)) for
+// 1 <= s <= 31 and products of two int32 (the perspective set-up's), both signs, carries
+// into the high word included.
+inline void check_round_shift64_lo(uint64_t seed, long iters)
+{
+    std::mt19937_64 rng(seed);
+    for (long i = 0; i < iters; i++) {
+        const int s = 1 + (int)(rng() % 31);
+        int64_t v;
+        switch (i % 4) {
+        case 0: v = (int64_t)(int32_t)rng() * (int64_t)(int32_t)(rng() >> 32); break;
+        case 1: v = (int64_t)(rng() >> (2 + rng() % 62)) * ((rng() & 1) ? -1 : 1); break;
+        case 2: v = (int64_t)(int32_t)rng() * ((int64_t)1 << 32) + (int64_t)(0xFFFFFFFFu - (uint32_t)(rng() % ((uint64_t)1 << s))); break;
+        default: v = -((int64_t)1 << (s - 1)) + (int64_t)(rng() % 5) - 2; break;
+        }
+        const long double q = std::floor(((long double)v + std::ldexp(1.0L, s - 1)) / std::ldexp(1.0L, s));
+        const uint32_t want = (uint32_t)(uint64_t)(int64_t)q;
+        ASSERT_EQ(fx__round_shift64_lo(v, s), want) << v << " " << s;
+        ASSERT_EQ(fx__round_shift64_lo(v, s), (uint32_t)fx__round_shift64(v, s)) << v << " " << s;
+    }
+}
+
 }  // namespace setup_fast

@@ -9,3 +9,4 @@ TEST(RasterSetupFast, GradFastIsGrad) { setup_fast::check_grad_fast(32, 400000);
 TEST(RasterSetupFast, TexelCoords) { setup_fast::check_texel_coords(34, 1000000); }
 TEST(RasterSetupFast, TriSetupIsDefinition) { setup_fast::check_tri_setup(35, 300000); }
 TEST(RasterSetupFast, Recip32Div32) { setup_fast::check_recip32_div32(36, 3000000); }
+TEST(RasterSetupFast, RoundShift64Lo) { setup_fast::check_round_shift64_lo(37, 2000000); }

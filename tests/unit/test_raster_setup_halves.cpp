@@ -19,3 +19,4 @@ TEST(RasterSetupHalves, GradFastIsGrad) { setup_fast::check_grad_fast(42, 400000
 TEST(RasterSetupHalves, TexelCoords) { setup_fast::check_texel_coords(44, 1000000); }
 TEST(RasterSetupHalves, TriSetupIsDefinition) { setup_fast::check_tri_setup(45, 300000); }
 TEST(RasterSetupHalves, Recip32Div32) { setup_fast::check_recip32_div32(46, 3000000); }
+TEST(RasterSetupHalves, RoundShift64Lo) { setup_fast::check_round_shift64_lo(47, 2000000); }

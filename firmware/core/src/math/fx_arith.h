@@ -131,6 +131,18 @@ static FX_INLINE int64_t fx__round_shift64(int64_t v, int s)
     return fx__sar64(v + ((int64_t)1 << (s - 1)), s);
 }
 
+/* The low 32 bits of fx__round_shift64(v, s) for 1 <= s <= 31 (a narrowing rounding shift):
+ * only the low word of the sum and s bits of its high word are needed, so no 64-bit shift. */
+static FX_INLINE uint32_t fx__round_shift64_lo(int64_t v, int s)
+{
+#if UINTPTR_MAX > 0xFFFFFFFFu && !FX_MUL_HALVES
+    return (uint32_t)((v + ((int64_t)1 << (s - 1))) >> s);
+#else
+    const uint64_t u = (uint64_t)v + (uint32_t)(1u << (s - 1));
+    return ((uint32_t)u >> s) | ((uint32_t)(u >> 32) << (32 - s));
+#endif
+}
+
 /* The reciprocal of a normalised d in [2^31, 2^32): min(floor(2^63 / d), 2^32 - 1), which
  * lies in (2^31, 2^32). Exact on every core. */
 #if FX_HAVE_DIV64

@@ -443,8 +443,13 @@ int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_ve
                 S->uv_shift[0] = headroom(tu);
                 S->uv_shift[1] = headroom(tv);
                 for (i = 0; i < 3; i++) {
+#if FX_MUL_HALVES /* (the narrowing form would cost the M0+'s untextured set-up registers) */
                     tu[i] = (int32_t)fx__round_shift64(fx__smul(tu[i], q[i]), 30 - S->uv_shift[0]);
                     tv[i] = (int32_t)fx__round_shift64(fx__smul(tv[i], q[i]), 30 - S->uv_shift[1]);
+#else
+                    tu[i] = (int32_t)fx__round_shift64_lo(fx__smul(tu[i], q[i]), 30 - S->uv_shift[0]);
+                    tv[i] = (int32_t)fx__round_shift64_lo(fx__smul(tv[i], q[i]), 30 - S->uv_shift[1]);
+#endif
                 }
             }
             plane(S, &T, FX_AU, tu[0], tu[1], tu[2], 0, 0, tu[2]);
