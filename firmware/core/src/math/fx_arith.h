@@ -131,6 +131,18 @@ static FX_INLINE int64_t fx__round_shift64(int64_t v, int s)
     return fx__sar64(v + ((int64_t)1 << (s - 1)), s);
 }
 
+/* The low 32 bits of fx__round_shift64(v, s) for 1 <= s <= 31 (a narrowing rounding shift):
+ * only the low word of the sum and s bits of its high word are needed, so no 64-bit shift. */
+static FX_INLINE uint32_t fx__round_shift64_lo(int64_t v, int s)
+{
+#if UINTPTR_MAX > 0xFFFFFFFFu && !FX_MUL_HALVES
+    return (uint32_t)((v + ((int64_t)1 << (s - 1))) >> s);
+#else
+    const uint64_t u = (uint64_t)v + (uint32_t)(1u << (s - 1));
+    return ((uint32_t)u >> s) | ((uint32_t)(u >> 32) << (32 - s));
+#endif
+}
+
 /* The reciprocal of a normalised d in [2^31, 2^32): min(floor(2^63 / d), 2^32 - 1), which
  * lies in (2^31, 2^32). Exact on every core. */
 #if FX_HAVE_DIV64
@@ -142,6 +154,33 @@ static FX_INLINE uint32_t fx__recip32(uint32_t d)
 #else
 uint32_t fx__recip32(uint32_t d);
 #endif
+
+/* fx__recip32(d) for 2^31 < d < 2^32, floor(2^63 / d), from two 32-bit divides: long
+ * division of 2^63 in base 2^16 by d's two digits (Knuth's algorithm D, as Hacker's
+ * Delight's divlu: each quotient digit estimated from d's top digit and corrected at most
+ * twice). Exact; for cores with a 32-bit divide but no 64-bit one, where it is shorter
+ * than fx__recip32's table and Newton steps. */
+static FX_INLINE uint32_t fx__recip32_div32(uint32_t d)
+{
+    const uint32_t v1 = d >> 16, v0 = d & 0xFFFFu; /* v1 >= 2^15 */
+    uint32_t q1 = 0x80000000u / v1, rhat = 0x80000000u - q1 * v1, u21, q0;
+    while (q1 >= 65536u || q1 * v0 > (rhat << 16)) { /* 2^63's digits below 2^31 2^32 are 0 */
+        q1--;
+        rhat += v1;
+        if (rhat >= 65536u)
+            break;
+    }
+    u21 = 0u - q1 * d; /* 2^47 - q1 d, below d (2^47 = 0 modulo 2^32) */
+    q0 = u21 / v1;
+    rhat = u21 - q0 * v1;
+    while (q0 >= 65536u || q0 * v0 > (rhat << 16)) {
+        q0--;
+        rhat += v1;
+        if (rhat >= 65536u)
+            break;
+    }
+    return (q1 << 16) + q0;
+}
 
 /* A reciprocal for 1 <= v < 2^32 in floating form: 1 / v = r * 2^(s - 63), with r =
  * fx__recip32(v << s) and s = fx__clz32(v) (0..31). */
