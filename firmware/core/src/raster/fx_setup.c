@@ -39,30 +39,52 @@
 #include "texture/fx_texture_internal.h"
 #endif
 
+/* Inlined for speed at -O2; at -Os the compiler decides (the raster + span + texture code
+ * bound of issue 8 is measured there). */
+#if defined(__OPTIMIZE_SIZE__)
+#define FX_SETUP_INLINE inline
+#else
+#define FX_SETUP_INLINE FX_INLINE
+#endif
+
 typedef struct fx_tri {
     int32_t dx1, dy1, dx2, dy2;   /* v1 - v0, v2 - v0 (sorted), 1/16 px */
     fx_area_recip rc;             /* the doubled area's reciprocal */
-    int32_t px0, py0, ex, ey;     /* the top vertex's pixel and its centre's offset */
-    uint32_t c[FX_NATTR];         /* plane constants: value = c + gx x + gy y */
+    int32_t X, Y;                 /* 8 - x0, 8 - y0: the origin's centre from the top vertex */
 } fx_tri;
 
 static void constant(fx_span *S, fx_tri *T, int i, uint32_t value)
 {
+    (void)T;
     S->gx[i] = S->gy[i] = 0;
-    T->c[i] = value;
+    S->c[i] = value;
 }
 
-/* Slot i's gradients and its constant from the value base at the top vertex (whose pixel
- * centre is (ex, ey) / 16 px from it). */
-static FX_INLINE void plane_store(fx_span *S, fx_tri *T, int i, int64_t gx, int64_t gy, uint32_t base)
+/* Slot i's gradients gx, gy and its constant from the value base at the top vertex (x0,
+ * y0): the value at the centre of pixel (0, 0), base + floor((gx (8 - x0) + gy (8 - y0) +
+ * 8) / 16) modulo 2^32 — which is the definition of the header, a0 + bias + gx (x - x0p) +
+ * gy (y - y0p) + floor((gx ex + gy ey + 8) / 16) at (x, y) = (0, 0), since 16 x0p = x0 + ex
+ * - 8 — in int64 where the core is 64-bit, else as (gx >> 4) X + (gy >> 4) Y + floor(((gx &
+ * 15) X + (gy & 15) Y + 8) / 16) with gx = 16 (gx >> 4) + (gx & 15), in 32-bit products. */
+static FX_SETUP_INLINE void plane_store(fx_span *S, const fx_tri *T, int i, int64_t gx, int64_t gy, uint32_t base)
 {
-    const uint32_t gxu = (uint32_t)gx, gyu = (uint32_t)gy;
-    /* floor((gx ex + gy ey + 8) / 16) modulo 2^32, with gx = 16 (gx >> 4) + (gx & 15) */
-    const uint32_t t = (uint32_t)(gx >> 4) * (uint32_t)T->ex + (uint32_t)(gy >> 4) * (uint32_t)T->ey +
-                       (uint32_t)(((int32_t)(gxu & 15u) * T->ex + (int32_t)(gyu & 15u) * T->ey + 8) >> 4);
-    S->gx[i] = gxu;
-    S->gy[i] = gyu;
-    T->c[i] = base + t - gxu * (uint32_t)T->px0 - gyu * (uint32_t)T->py0;
+#if UINTPTR_MAX > 0xFFFFFFFFu && !FX_MUL_HALVES
+    /* |gx|, |gy| < 2^40 and |X|, |Y| <= 2^17 + 8: the numerator fits int64 */
+    S->gx[i] = (uint32_t)gx;
+    S->gy[i] = (uint32_t)gy;
+    S->c[i] = base + (uint32_t)((gx * T->X + gy * T->Y + 8) >> 4);
+#else
+    const uint32_t gxl = (uint32_t)gx, gyl = (uint32_t)gy;
+#if FX_MUL_HALVES
+    const uint32_t ax = (gxl >> 4) | ((uint32_t)(gx >> 32) << 28), ay = (gyl >> 4) | ((uint32_t)(gy >> 32) << 28);
+#else
+    const uint32_t ax = (uint32_t)(gx >> 4), ay = (uint32_t)(gy >> 4);
+#endif
+    const int32_t f = ((int32_t)(gxl & 15u) * T->X + (int32_t)(gyl & 15u) * T->Y + 8) >> 4;
+    S->gx[i] = gxl;
+    S->gy[i] = gyl;
+    S->c[i] = base + ax * (uint32_t)T->X + ay * (uint32_t)T->Y + (uint32_t)f;
+#endif
 }
 
 /* fx__grad_scaled for a shift sh = 59 + ea - scale known to lie in [2, 31] (the 8-bit
@@ -90,6 +112,36 @@ static FX_INLINE int grad_sh31(const fx_area_recip *r, int32_t m, int sh, int64_
     return 1;
 }
 
+/* The plane of slot i through the unscaled vertex values a_k + bias (sorted order), |a_k|
+ * < 2^31; prov: the provoking vertex's a, for slivers. fx__grad_fast on the 64-bit cross
+ * products, which for |n| < 2^32 is fx__grad_scaled's n 2^0 (both round |n| ra / 2^(59 +
+ * ea)); where 64-bit products cost four multiplies, small differences take the 32-bit
+ * products of fx__grad_scaled first. */
+static FX_SETUP_INLINE void plane0(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t a2, uint32_t bias,
+                             int32_t prov)
+{
+    const int32_t d1 = (int32_t)((uint32_t)a1 - (uint32_t)a0), d2 = (int32_t)((uint32_t)a2 - (uint32_t)a0);
+    int64_t gx, gy;
+    int ok;
+#if FX_MUL_HALVES
+    if ((uint32_t)(d1 + 4096) < 8192u && (uint32_t)(d2 + 4096) < 8192u) {
+        /* |d| < 2^12, |dx|, |dy| < 2^19: the cross products fit int32 */
+        ok = fx__grad_scaled(&T->rc, d1 * T->dy2 - d2 * T->dy1, 0, &gx) &&
+             fx__grad_scaled(&T->rc, d2 * T->dx1 - d1 * T->dx2, 0, &gy);
+    } else
+#endif
+    {
+        const int64_t nx = fx__smul(d1, T->dy2) - fx__smul(d2, T->dy1);
+        const int64_t ny = fx__smul(d2, T->dx1) - fx__smul(d1, T->dx2);
+        ok = fx__grad_fast(&T->rc, nx, &gx) && fx__grad_fast(&T->rc, ny, &gy);
+    }
+    if (!ok) {
+        constant(S, T, i, (uint32_t)prov + bias);
+        return;
+    }
+    plane_store(S, T, i, gx, gy, (uint32_t)a0 + bias);
+}
+
 /* The plane of slot i through the vertex values (sorted order) a_k 2^scale + bias; |a_k
  * 2^scale| < 2^31, so the differences fit int32. prov: the provoking vertex's a, for
  * slivers. Small differences (the 8-bit channels) take the one-product path. */
@@ -99,6 +151,10 @@ static void plane(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t 
     const int32_t d1 = (int32_t)((uint32_t)a1 - (uint32_t)a0), d2 = (int32_t)((uint32_t)a2 - (uint32_t)a0);
     int64_t gx, gy;
     int ok;
+    if (!scale) {
+        plane0(S, T, i, a0, a1, a2, bias, prov);
+        return;
+    }
     if ((uint32_t)(d1 + 4096) < 8192u && (uint32_t)(d2 + 4096) < 8192u) {
         /* |d| < 2^12, |dx|, |dy| < 2^19: the cross products fit int32 */
         ok = fx__grad_scaled(&T->rc, d1 * T->dy2 - d2 * T->dy1, scale, &gx) &&
@@ -106,9 +162,7 @@ static void plane(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t 
     } else {
         const int64_t nx = fx__smul(d1, T->dy2) - fx__smul(d2, T->dy1);
         const int64_t ny = fx__smul(d2, T->dx1) - fx__smul(d1, T->dx2);
-        /* (only unscaled values have differences this large: no 64-bit shift by scale) */
-        ok = fx__grad(&T->rc, scale ? nx * ((int64_t)1 << scale) : nx, &gx) &&
-             fx__grad(&T->rc, scale ? ny * ((int64_t)1 << scale) : ny, &gy);
+        ok = fx__grad(&T->rc, nx * ((int64_t)1 << scale), &gx) && fx__grad(&T->rc, ny * ((int64_t)1 << scale), &gy);
     }
     if (!ok) {
         constant(S, T, i, ((uint32_t)prov << scale) + bias);
@@ -118,40 +172,84 @@ static void plane(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t 
 }
 
 
-/* The edge from (ax, ay) to (bx, by), ay < by, on row `row`. */
-static void edge_init(fx_edge *E, int32_t ax, int32_t ay, int32_t bx, int32_t by, int row)
+/* The edge from (ax, ay) to (bx, by), ay < by, on row `row`: x = ceil(m / d) for m = (ax -
+ * 8) dy + (16 row + 8 - ay) dx, and e = x d - m; q = floor(16 dx / d) and r its remainder.
+ * Each from one truncating divide and its remainder (the same divide instruction, or the
+ * quotient and a multiply-subtract), the floor taken by stepping both once: x d - m is d -
+ * 1 less the remainder of m + d - 1. */
+static FX_SETUP_INLINE void edge_init(fx_edge *E, int32_t ax, int32_t ay, int32_t bx, int32_t by, int row)
 {
     const int32_t dy = by - ay, dx = bx - ax;
     const int32_t d = 16 * dy, step = 16 * dx; /* |16 dx|, 16 dy <= 2^22 */
     const int32_t fx = ax - 8, fy = 16 * row + 8 - ay;
-    const int32_t q = fx__floor_div32(step, d);
+    int32_t q = step / d, r = step % d;
     int64_t m;
-    int32_t x;
+    if (r < 0)
+        q--, r += d;
+    E->d = d;
+    E->q = q;
+    E->r = r;
 #if FX_MUL_HALVES
     if ((((uint32_t)fx + 16384u) | ((uint32_t)fy + 16384u) | ((uint32_t)dx + 32768u) | (uint32_t)dy) < 32768u) {
-        /* everything within 1024 px: |m| < 2^30 and x d - m in [0, d), all in 32 bits
-         * (where 64-bit products cost four multiplies) */
-        const int32_t m32 = fx * dy + fy * dx;
-        x = fx__floor_div32(m32 + d - 1, d);
+        /* everything within 1024 px: |m| < 2^30, all in 32 bits (where 64-bit products
+         * cost four multiplies) */
+        const int32_t n = fx * dy + fy * dx + d - 1;
+        int32_t x = n / d, rem = n % d;
+        if (rem < 0)
+            x--, rem += d;
         E->x = x;
-        E->e = x * d - m32;
-        E->d = d;
-        E->q = q;
-        E->r = step - q * d;
+        E->e = d - 1 - rem;
         return;
     }
 #endif
     m = fx__smul(fx, dy) + fx__smul(fy, dx);
+#if !FX_HAVE_DIV64
     /* a 32-bit divide where the numerator allows (cheaper where there is no 64-bit one) */
-    if (m > -((int64_t)1 << 30) && m < ((int64_t)1 << 30))
-        x = fx__floor_div32((int32_t)m + d - 1, d);
+    if (m > -((int64_t)1 << 30) && m < ((int64_t)1 << 30)) {
+        const int32_t n = (int32_t)m + d - 1;
+        int32_t x = n / d, rem = n % d;
+        if (rem < 0)
+            x--, rem += d;
+        E->x = x;
+        E->e = d - 1 - rem;
+        return;
+    }
+#endif
+    {
+        const int64_t n = m + d - 1;
+        int64_t x = n / d, rem = n % d;
+        if (rem < 0)
+            x--, rem += d;
+        E->x = (int32_t)x;
+        E->e = (int32_t)(d - 1 - rem);
+    }
+}
+
+/* Channel ch's plane from the area-signed deltas sd = (dx1, dy1, dx2, dy2) (fx__grad_rnd,
+ * shift sh in [2, 31]); 0, storing nothing, when a gradient is within 2^32 of 2^40 or
+ * beyond (a sliver, or nearly): channel_sliver decides exactly. */
+static FX_SETUP_INLINE int channel_fast(fx_span *S, const fx_tri *T, int ch, const fx_raster_vertex *const v[3],
+                                  const int32_t sd[4], uint32_t ra, uint32_t half, int sh)
+{
+    const int32_t c0 = (&v[0]->r)[ch], d1 = (&v[1]->r)[ch] - c0, d2 = (&v[2]->r)[ch] - c0;
+    const int64_t gx = fx__grad_rnd(d1 * sd[3] - d2 * sd[1], ra, half, sh);
+    const int64_t gy = fx__grad_rnd(d2 * sd[0] - d1 * sd[2], ra, half, sh);
+    if ((uint32_t)((int32_t)(gx >> 32) + 255) >= 510u || (uint32_t)((int32_t)(gy >> 32) + 255) >= 510u)
+        return 0;
+    plane_store(S, T, FX_AR + ch, gx, gy, ((uint32_t)c0 << 23) + (1u << 22));
+    return 1;
+}
+
+/* The same channel the exact way (grad_sh31), a constant when it is a sliver. */
+static void channel_sliver(fx_span *S, fx_tri *T, int ch, const fx_raster_vertex *const v[3],
+                           const fx_raster_vertex *prov, int sh)
+{
+    const int32_t c0 = (&v[0]->r)[ch], d1 = (&v[1]->r)[ch] - c0, d2 = (&v[2]->r)[ch] - c0;
+    int64_t gx, gy;
+    if (grad_sh31(&T->rc, d1 * T->dy2 - d2 * T->dy1, sh, &gx) && grad_sh31(&T->rc, d2 * T->dx1 - d1 * T->dx2, sh, &gy))
+        plane_store(S, T, FX_AR + ch, gx, gy, ((uint32_t)c0 << 23) + (1u << 22));
     else
-        x = (int32_t)fx__floor_div64(m + d - 1, d);
-    E->x = x;
-    E->e = (int32_t)((int64_t)x * d - m);
-    E->d = d;
-    E->q = q;
-    E->r = step - q * d;
+        constant(S, T, FX_AR + ch, ((uint32_t)(&prov->r)[ch] << 23) + (1u << 22));
 }
 
 /* The planes of r, g, b and (when interpolated) a: Q8.23 from the 8-bit vertex values, or
@@ -163,16 +261,20 @@ static void channel_planes(fx_span *S, fx_tri *T, uint32_t key, const fx_raster_
     const int sh = 59 + T->rc.ea - 23;
     int ch, k;
     if (!(key & FX_K_PCOL) && sh >= 2 && sh <= 31) {
-        /* the common case, straight: 8-bit differences, one shift for every gradient */
-        for (ch = 0; ch < nch; ch++) {
-            const int32_t c0 = (&v[0]->r)[ch], d1 = (&v[1]->r)[ch] - c0, d2 = (&v[2]->r)[ch] - c0;
-            int64_t gx, gy;
-            if (grad_sh31(&T->rc, d1 * T->dy2 - d2 * T->dy1, sh, &gx) &&
-                grad_sh31(&T->rc, d2 * T->dx1 - d1 * T->dx2, sh, &gy))
-                plane_store(S, T, FX_AR + ch, gx, gy, ((uint32_t)c0 << 23) + (1u << 22));
-            else
-                constant(S, T, FX_AR + ch, ((uint32_t)(&prov->r)[ch] << 23) + (1u << 22));
-        }
+        /* the common case, straight: 8-bit differences, one shift for every gradient, the
+         * area's sign folded into the cross products (fx__grad_rnd); a gradient within
+         * 2^32 of 2^40 or beyond (a sliver, or nearly) goes the exact way, channel_sliver */
+        const uint32_t ra = T->rc.ra, half = 1u << (sh - 1);
+        const int32_t sg = T->rc.negative ? -1 : 1;
+        const int32_t sd[4] = {sg * T->dx1, sg * T->dy1, sg * T->dx2, sg * T->dy2};
+        if (!channel_fast(S, T, 0, v, sd, ra, half, sh))
+            channel_sliver(S, T, 0, v, prov, sh);
+        if (!channel_fast(S, T, 1, v, sd, ra, half, sh))
+            channel_sliver(S, T, 1, v, prov, sh);
+        if (!channel_fast(S, T, 2, v, sd, ra, half, sh))
+            channel_sliver(S, T, 2, v, prov, sh);
+        if (nch == 4 && !channel_fast(S, T, 3, v, sd, ra, half, sh))
+            channel_sliver(S, T, 3, v, prov, sh);
         if (nch == 3)
             constant(S, T, FX_AA, ((uint32_t)prov->a << 23) + (1u << 22));
         return;
@@ -224,27 +326,11 @@ static int headroom(const int32_t a[3])
     return k < 0 ? 0 : k > 28 ? 28 : k;
 }
 
-/* Level-0 texel coordinates of the three vertices on one axis (Q16.16, int64), brought
- * into the int32 range: for repeat and mirror a whole number of periods is subtracted
- * (the texels are the same), then each is clamped to +-2^30 (16384 texels), which only a
- * triangle spanning more than that many texels meets (clamp-to-edge beyond the texture is
- * unchanged by it unless the triangle also reaches back inside). */
+/* Level-0 texel coordinates of the three vertices on one axis: fx__texel_coords
+ * (fx_plane.h). */
 static void texel_coords(const fx32 c[3], int log2n, int wrap, int32_t out[3])
 {
-    int64_t t[3], mn;
-    int i;
-    for (i = 0; i < 3; i++)
-        t[i] = (int64_t)c[i] * ((int64_t)1 << log2n);
-    if (wrap != FX_WRAP_CLAMP) {
-        const int pshift = 16 + log2n + (wrap == FX_WRAP_MIRROR);
-        mn = t[0] < t[1] ? t[0] : t[1];
-        mn = t[2] < mn ? t[2] : mn;
-        mn = (mn >> pshift) * ((int64_t)1 << pshift); /* floor to a whole period */
-        for (i = 0; i < 3; i++)
-            t[i] -= mn;
-    }
-    for (i = 0; i < 3; i++)
-        out[i] = t[i] > ((int64_t)1 << 30) ? (1 << 30) : t[i] < -((int64_t)1 << 30) ? -(1 << 30) : (int32_t)t[i];
+    fx__texel_coords(c, log2n, wrap == FX_WRAP_CLAMP ? -1 : wrap == FX_WRAP_MIRROR, out);
 }
 
 
@@ -291,10 +377,8 @@ int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_ve
     T.dy1 = v[1]->y - v[0]->y;
     T.dx2 = v[2]->x - v[0]->x;
     T.dy2 = v[2]->y - v[0]->y;
-    T.px0 = v[0]->x >> 4;
-    T.py0 = v[0]->y >> 4;
-    T.ex = 8 - (v[0]->x & 15);
-    T.ey = 8 - (v[0]->y & 15);
+    T.X = 8 - v[0]->x;
+    T.Y = 8 - v[0]->y;
 
     S->key = key;
     S->ctx = ctx;
@@ -324,12 +408,9 @@ int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_ve
 
         /* depth: Q16.15 */
         if (FX__USE_Z(key) && !(key & FX_K_WBUF)) {
-            int32_t z[3];
-            int i;
-            for (i = 0; i < 3; i++)
-                z[i] = (int32_t)((v[i]->z > 0xFFFF0000u ? 0xFFFF0000u : v[i]->z) >> 1);
-            plane(S, &T, FX_AZ, z[0], z[1], z[2], 0, 1u << 14,
-                  (int32_t)((prov->z > 0xFFFF0000u ? 0xFFFF0000u : prov->z) >> 1));
+            const uint32_t zc = 0xFFFF0000u, z0 = v[0]->z, z1 = v[1]->z, z2 = v[2]->z;
+            plane0(S, &T, FX_AZ, (int32_t)((z0 > zc ? zc : z0) >> 1), (int32_t)((z1 > zc ? zc : z1) >> 1),
+                   (int32_t)((z2 > zc ? zc : z2) >> 1), 1u << 14, (int32_t)((prov->z > zc ? zc : prov->z) >> 1));
         } else {
             constant(S, &T, FX_AZ, 1u << 14);
         }
@@ -362,8 +443,13 @@ int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_ve
                 S->uv_shift[0] = headroom(tu);
                 S->uv_shift[1] = headroom(tv);
                 for (i = 0; i < 3; i++) {
+#if FX_MUL_HALVES /* (the narrowing form would cost the M0+'s untextured set-up registers) */
                     tu[i] = (int32_t)fx__round_shift64(fx__smul(tu[i], q[i]), 30 - S->uv_shift[0]);
                     tv[i] = (int32_t)fx__round_shift64(fx__smul(tv[i], q[i]), 30 - S->uv_shift[1]);
+#else
+                    tu[i] = (int32_t)fx__round_shift64_lo(fx__smul(tu[i], q[i]), 30 - S->uv_shift[0]);
+                    tv[i] = (int32_t)fx__round_shift64_lo(fx__smul(tv[i], q[i]), 30 - S->uv_shift[1]);
+#endif
                 }
             }
             plane(S, &T, FX_AU, tu[0], tu[1], tu[2], 0, 0, tu[2]);
@@ -383,11 +469,6 @@ int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_ve
     S->width = ctx->width;
     S->stride = ctx->stride;
     S->y = ya;
-    {
-        int i;
-        for (i = 0; i < FX_NATTR; i++)
-            S->c[i] = T.c[i];
-    }
     W->long_left = area > 0;
     W->lower = 0;
     W->ymid = ymid;
