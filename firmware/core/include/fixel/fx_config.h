@@ -123,6 +123,14 @@
 
 /* Compiler features: forced inlining (the span template relies on it), count leading
  * zeros, and a type attribute for word-wide stores into buffers of narrower types. */
+/* Built for size (-Os): hot helpers are then left to the compiler's inlining, since the
+ * code-size bound is measured at -Os (FX_OPT_SIZE). */
+#if defined(__OPTIMIZE_SIZE__)
+#define FX_OPT_SIZE 1
+#else
+#define FX_OPT_SIZE 0
+#endif
+
 #if defined(__GNUC__)
 #define FX_INLINE __attribute__((__always_inline__)) inline
 #define FX_NOINLINE __attribute__((__noinline__))

@@ -6,8 +6,9 @@
 #include "frame/fx_frame_internal.h"
 #include "raster/fx_raster_internal.h"
 
-#if FX_CONFIG_BIN
-/* The arena is full: this frame falls back to the picture loop (fx_render.h). */
+#if FX_CONFIG_BIN && FX_CONFIG_LINES
+/* The arena is full: this frame falls back to the picture loop (fx_render.h). Lines and
+ * points only: triangles have fx__bin_triangle mark it. */
 static void arena_full(fx_context *ctx)
 {
     ctx->arena_full = 1;

@@ -13,7 +13,7 @@
 
 /* Inlined for speed at -O2; at -Os the compiler decides (issue 8's code bound is measured
  * there). */
-#if defined(__OPTIMIZE_SIZE__)
+#if FX_OPT_SIZE
 #define FX_PLANE_INLINE inline
 #else
 #define FX_PLANE_INLINE FX_INLINE

@@ -41,7 +41,7 @@
 
 /* Inlined for speed at -O2; at -Os the compiler decides (the raster + span + texture code
  * bound of issue 8 is measured there). */
-#if defined(__OPTIMIZE_SIZE__)
+#if FX_OPT_SIZE
 #define FX_SETUP_INLINE inline
 #else
 #define FX_SETUP_INLINE FX_INLINE
