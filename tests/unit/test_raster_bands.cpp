@@ -68,6 +68,44 @@ std::vector<uint8_t> render(const Scene &sc, int band_h, size_t arena, bool two,
     return t.frame;
 }
 
+// A grid mesh of (nx + 1) x (ny + 1) shared vertices (x0 + i dx, y0 + j dy pixels, colour
+// and depth from i, j), an 8 x 8 RGB565 texture, and the state that draws its 2 nx ny
+// triangles with culling off, plain or textured.
+struct GridScene {
+    int nx, ny;
+    std::vector<fx_raster_vertex> grid;
+    uint16_t tex565[8 * 8];
+    fx_texture tex{};
+    fx_sampler smp{};
+    GridScene(int nx_, int ny_, int x0, int dx, int y0, int dy, int cr, int cg, int zshift) : nx(nx_), ny(ny_) {
+        for (int j = 0; j <= ny; j++)
+            for (int i = 0; i <= nx; i++)
+                grid.push_back(V(16 * (x0 + i * dx) + 3, 16 * (y0 + j * dy) + 5, (uint8_t)(i * cr),
+                                 (uint8_t)(j * cg), (uint8_t)(i ^ j), 255, (uint32_t)(i + j) << zshift));
+        for (int i = 0; i < 64; i++)
+            tex565[i] = (uint16_t)(i * 1021);
+        EXPECT_EQ(fx_texture_init(&tex, FX_TEX_RGB565, 8, 8, tex565, nullptr), FX_OK);
+    }
+    fx_raster_vertex *at(int i, int j) { return &grid[(size_t)j * (nx + 1) + (size_t)i]; }
+    void begin(fx_context *ctx, bool textured) {
+        fx_state st;
+        fx_state_default(&st);
+        st.cull = FX_CULL_NONE;
+        fx_set_state(ctx, &st);
+        if (textured) {
+            EXPECT_EQ(fx_bind_texture(ctx, &tex, &smp), FX_OK);
+        }
+    }
+    void draw(fx_context *ctx, bool textured) {
+        begin(ctx, textured);
+        for (int j = 0; j < ny; j++)
+            for (int i = 0; i < nx; i++) {
+                fx_raster_triangle(ctx, at(i, j), at(i + 1, j), at(i + 1, j + 1));
+                fx_raster_triangle(ctx, at(i, j), at(i + 1, j + 1), at(i, j + 1));
+            }
+    }
+};
+
 }  // namespace
 
 TEST(RasterBands, AllBandHeightsAndModesGiveTheSameFrame) {
@@ -185,41 +223,23 @@ TEST(RasterBands, SetUpSlotsNeverChangeTheFrame) {
 // vertices need three per triangle.
 TEST(RasterBands, BinModeStoresASharedVertexOnce) {
     const int NX = 30, NY = 20;
-    std::vector<fx_raster_vertex> grid;
-    for (int j = 0; j <= NY; j++)
-        for (int i = 0; i <= NX; i++)
-            grid.push_back(V(16 * (4 + i * 5) + 3, 16 * (6 + j * 5) + 5, (uint8_t)(i * 8), (uint8_t)(j * 12),
-                             (uint8_t)(i ^ j), 255, (uint32_t)(i + j) << 20));
-    auto at = [&](int i, int j) { return &grid[(size_t)j * (NX + 1) + (size_t)i]; };
-    const size_t T = 2 * NX * NY, NV = grid.size();
-    uint16_t tex565[8 * 8];
-    for (int i = 0; i < 64; i++)
-        tex565[i] = (uint16_t)(i * 1021);
-    fx_texture tex{};
-    ASSERT_EQ(fx_texture_init(&tex, FX_TEX_RGB565, 8, 8, tex565, nullptr), FX_OK);
-    fx_sampler smp{};
+    GridScene g(NX, NY, 4, 5, 6, 5, 8, 12, 20);
+    const size_t T = 2 * NX * NY, NV = g.grid.size();
     auto draw = [&](fx_context *ctx, bool shared, bool textured) {
-        fx_state st;
-        fx_state_default(&st);
-        st.cull = FX_CULL_NONE;
-        fx_set_state(ctx, &st);
-        if (textured) {
-            ASSERT_EQ(fx_bind_texture(ctx, &tex, &smp), FX_OK);
+        if (shared) {
+            g.draw(ctx, textured);
+            return;
         }
+        g.begin(ctx, textured);
         for (int j = 0; j < NY; j++)
-            for (int i = 0; i < NX; i++) {
-                fx_raster_vertex q[4] = {*at(i, j), *at(i + 1, j), *at(i + 1, j + 1), *at(i, j + 1)};
-                if (shared) {
-                    fx_raster_triangle(ctx, at(i, j), at(i + 1, j), at(i + 1, j + 1));
-                    fx_raster_triangle(ctx, at(i, j), at(i + 1, j + 1), at(i, j + 1));
-                } else {  // each triangle its own copies, a little apart
-                    for (auto &v : q)
-                        v.z += (uint32_t)(i + j * NX) * 2u;
-                    fx_raster_triangle(ctx, &q[0], &q[1], &q[2]);
-                    for (auto &v : q)
-                        v.z += 1;
-                    fx_raster_triangle(ctx, &q[0], &q[2], &q[3]);
-                }
+            for (int i = 0; i < NX; i++) {  // each triangle its own copies, a little apart
+                fx_raster_vertex q[4] = {*g.at(i, j), *g.at(i + 1, j), *g.at(i + 1, j + 1), *g.at(i, j + 1)};
+                for (auto &v : q)
+                    v.z += (uint32_t)(i + j * NX) * 2u;
+                fx_raster_triangle(ctx, &q[0], &q[1], &q[2]);
+                for (auto &v : q)
+                    v.z += 1;
+                fx_raster_triangle(ctx, &q[0], &q[2], &q[3]);
             }
     };
     for (bool textured : {false, true}) {
@@ -247,33 +267,9 @@ TEST(RasterBands, BinModeStoresASharedVertexOnce) {
 // outside the arena; narrow (Gouraud) and wide (textured) vertices.
 TEST(RasterBands, EveryArenaSizeGivesTheSameFrame) {
     const int NX = 6, NY = 5;
-    std::vector<fx_raster_vertex> grid;
-    for (int j = 0; j <= NY; j++)
-        for (int i = 0; i <= NX; i++)
-            grid.push_back(V(16 * (7 + i * 23) + 3, 16 * (4 + j * 21) + 5, (uint8_t)(i * 40), (uint8_t)(j * 50),
-                             (uint8_t)(i ^ j), 255, (uint32_t)(i + j) << 21));
-    auto at = [&](int i, int j) { return &grid[(size_t)j * (NX + 1) + (size_t)i]; };
-    uint16_t tex565[8 * 8];
-    for (int i = 0; i < 64; i++)
-        tex565[i] = (uint16_t)(i * 1021);
-    fx_texture tex{};
-    ASSERT_EQ(fx_texture_init(&tex, FX_TEX_RGB565, 8, 8, tex565, nullptr), FX_OK);
-    fx_sampler smp{};
+    GridScene g(NX, NY, 7, 23, 4, 21, 40, 50, 21);
     for (bool textured : {false, true}) {
-        auto draw = [&](fx_context *ctx) {
-            fx_state st;
-            fx_state_default(&st);
-            st.cull = FX_CULL_NONE;
-            fx_set_state(ctx, &st);
-            if (textured) {
-                ASSERT_EQ(fx_bind_texture(ctx, &tex, &smp), FX_OK);
-            }
-            for (int j = 0; j < NY; j++)
-                for (int i = 0; i < NX; i++) {
-                    fx_raster_triangle(ctx, at(i, j), at(i + 1, j), at(i + 1, j + 1));
-                    fx_raster_triangle(ctx, at(i, j), at(i + 1, j + 1), at(i, j + 1));
-                }
-        };
+        auto draw = [&](fx_context *ctx) { g.draw(ctx, textured); };
         Target ref(W, H, H, FX_FMT_RGB565_LE, false);
         ref.run(draw);
         Target big(W, H, 8, FX_FMT_RGB565_LE, true, 1 << 16);

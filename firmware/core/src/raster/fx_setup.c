@@ -177,6 +177,17 @@ static void plane(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t 
  * Each from one truncating divide and its remainder (the same divide instruction, or the
  * quotient and a multiply-subtract), the floor taken by stepping both once: x d - m is d -
  * 1 less the remainder of m + d - 1. */
+/* The edge's first pixel and error from n = m + d - 1 (d > 0) in 32 bits: x = floor(n / d)
+ * and e = d - 1 - (n mod d), from one truncating divide and its remainder. */
+static FX_SETUP_INLINE void edge_start32(fx_edge *E, int32_t n, int32_t d)
+{
+    int32_t x = n / d, rem = n % d;
+    if (rem < 0)
+        x--, rem += d;
+    E->x = x;
+    E->e = d - 1 - rem;
+}
+
 static FX_SETUP_INLINE void edge_init(fx_edge *E, int32_t ax, int32_t ay, int32_t bx, int32_t by, int row)
 {
     const int32_t dy = by - ay, dx = bx - ax;
@@ -193,12 +204,7 @@ static FX_SETUP_INLINE void edge_init(fx_edge *E, int32_t ax, int32_t ay, int32_
     if ((((uint32_t)fx + 16384u) | ((uint32_t)fy + 16384u) | ((uint32_t)dx + 32768u) | (uint32_t)dy) < 32768u) {
         /* everything within 1024 px: |m| < 2^30, all in 32 bits (where 64-bit products
          * cost four multiplies) */
-        const int32_t n = fx * dy + fy * dx + d - 1;
-        int32_t x = n / d, rem = n % d;
-        if (rem < 0)
-            x--, rem += d;
-        E->x = x;
-        E->e = d - 1 - rem;
+        edge_start32(E, fx * dy + fy * dx + d - 1, d);
         return;
     }
 #endif
@@ -206,12 +212,7 @@ static FX_SETUP_INLINE void edge_init(fx_edge *E, int32_t ax, int32_t ay, int32_
 #if !FX_HAVE_DIV64
     /* a 32-bit divide where the numerator allows (cheaper where there is no 64-bit one) */
     if (m > -((int64_t)1 << 30) && m < ((int64_t)1 << 30)) {
-        const int32_t n = (int32_t)m + d - 1;
-        int32_t x = n / d, rem = n % d;
-        if (rem < 0)
-            x--, rem += d;
-        E->x = x;
-        E->e = d - 1 - rem;
+        edge_start32(E, (int32_t)m + d - 1, d);
         return;
     }
 #endif
