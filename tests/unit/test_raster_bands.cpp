@@ -260,6 +260,40 @@ TEST(RasterBands, BinModeStoresASharedVertexOnce) {
     }
 }
 
+// Row by row, the same shared vertices drawn wide (textured) and then narrow (plain): a
+// narrow vertex takes the pool copy of the wide one (its first 16 bytes are the narrow
+// vertex), so the plain rows add their records and a state record a row but no vertex;
+// the state changes restart the recorder's fast path, and the frame is the picture loop's.
+TEST(RasterBands, NarrowDrawsTakeTheWideCopiesOfTheirVertices) {
+    const int NX = 24, NY = 16;
+    GridScene g(NX, NY, 4, 6, 6, 6, 9, 13, 20);
+    auto draw = [&](fx_context *ctx, bool plain_too) {
+        g.begin(ctx, true);
+        for (int j = 0; j < NY; j++)
+            for (int pass = 0; pass < (plain_too ? 2 : 1); pass++) {
+                EXPECT_EQ(fx_bind_texture(ctx, pass ? nullptr : &g.tex, &g.smp), FX_OK);
+                for (int i = 0; i < NX; i++) {
+                    fx_raster_triangle(ctx, g.at(i, j), g.at(i + 1, j), g.at(i + 1, j + 1));
+                    fx_raster_triangle(ctx, g.at(i, j), g.at(i + 1, j + 1), g.at(i, j + 1));
+                }
+            }
+    };
+    Target ref(W, H, H, FX_FMT_RGB565_LE, false);
+    ref.run([&](fx_context *ctx) { draw(ctx, true); });
+    Target both(W, H, 8, FX_FMT_RGB565_LE, true, 1 << 16);
+    both.run([&](fx_context *ctx) { draw(ctx, true); });
+    ASSERT_EQ(fx_frame_status(&both.ctx), FX_OK);
+    EXPECT_EQ(both.frame, ref.frame);
+    Target wide(W, H, 8, FX_FMT_RGB565_LE, true, 1 << 16);
+    wide.run([&](fx_context *ctx) { draw(ctx, false); });
+    ASSERT_EQ(fx_frame_status(&wide.ctx), FX_OK);
+    const size_t grew = fx_context_arena_used(&both.ctx) - fx_context_arena_used(&wide.ctx);
+    const size_t records = 12u * 2 * NX * NY, row_vertices = 16u * 2 * (NX + 1) * NY;
+    EXPECT_GE(grew, records);
+    EXPECT_LT(grew, records + NY * 128u);  // state records only: new vertices would add row_vertices
+    EXPECT_GT(row_vertices, NY * 128u);
+}
+
 // Every arena size, from one too small for the tables to one with room to spare, for a
 // mesh of shared vertices (the recording's dedupe hits, misses and the room checks of each
 // vertex and record): the frame is the picture loop's, the frame fails with

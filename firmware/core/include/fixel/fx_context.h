@@ -76,6 +76,8 @@ struct fx_context {
     uint8_t pending[2];         /* buffer k was flushed and not yet waited for */
     uint8_t arena_full;
     uint8_t bin_state_dirty;    /* the state changed since the last bin state record */
+    uint8_t bin_fast;           /* recording, the state narrow and recorded, the arena not
+                                   full: a triangle goes straight to its record (fx_bin.c) */
     fx_status status;
     uint32_t rejected;          /* primitives rejected outside the guard band (cumulative) */
     /* texturing (fixel/fx_texture.h, fx_bind_texture / fx_bind_colormap) */

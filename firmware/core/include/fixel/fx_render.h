@@ -165,8 +165,10 @@ typedef struct fx_state {
 typedef struct fx_raster_vertex {
     int32_t x, y;            /* pixels * 16 (1/16-pixel grid), y down, origin top-left */
     uint32_t z;              /* depth in buffer units as Q16.16: 0 near .. 65535 << 16 far */
-    fx32 w;                  /* clip-space w (> 0), used for perspective and the w-buffer */
     uint8_t r, g, b, a;
+    /* what only perspective, the w-buffer and textures read comes last: bin mode keeps
+     * the first 16 bytes of a vertex for the other states, the whole vertex for these */
+    fx32 w;                  /* clip-space w (> 0), used for perspective and the w-buffer */
     fx32 u, v;               /* texture coordinates, 1.0 == FX_ONE */
 } fx_raster_vertex;
 

@@ -10,10 +10,14 @@
  *   16-bit references to its vertices in the pool, and the link to the next primitive of
  *   its bucket: the primitives whose first row is in band b, in record order.
  * - A pool vertex is 16 bytes (x, y, z, rgba) when the draw state reads nothing else, 28
- *   with w, u, v (perspective, w-buffer or texture). A vertex shared by several triangles
+ *   with w, u, v (perspective, w-buffer or texture): the first bytes of an fx_raster_vertex,
+ *   so the replay sets a triangle up from the pool, with no copy. A vertex shared by several triangles
  *   (the usual mesh) is stored once: the dedupe table remembers, by the address it was
  *   passed at, the last vertex stored in each of its slots, and a hit is only taken when
- *   the words are equal, so a miss costs space, never a wrong vertex.
+ *   the words are equal, so a miss costs space, never a wrong vertex. An empty slot
+ *   refers to a sentinel vertex at x = y = INT32_MIN, which no recorded vertex equals (they
+ *   are all inside the guard band): the test needs no empty or size check, and a narrow
+ *   vertex equal to the first 16 bytes of a wide one may take it (the same bytes).
  * - A state record (the draw state and the texture binding) precedes the first primitive
  *   after each state change; the state records are chained in order.
  * - The band arrays: each bucket's head and tail, and how many primitives each band holds
@@ -42,7 +46,9 @@ enum { REC_STATE = 1, REC_TRI, REC_LINE, REC_POINT };
 #define REC_WIDE 0x80u /* the primitive's vertices carry w, u, v */
 
 #define DEDUPE_SLOTS 128 /* a power of two */
-#define BANDS_AT (DEDUPE_SLOTS * 4)
+#define SENTINEL_AT (DEDUPE_SLOTS * 4)
+#define BANDS_AT (SENTINEL_AT + 28)
+#define POOL_SLACK 12u /* kept free above the pool: 28 bytes read at any vertex are the arena's */
 #define UNIT_MAX ((size_t)0xFFFF * 4) /* the farthest a 16-bit reference reaches */
 #define NO_SLOT 0xFFFFu
 #define ACTIVE_BYTES(n) ((size_t)(n) * 8u) /* the replay's two lists, 4 bytes an entry */
@@ -112,9 +118,19 @@ void fx__bin_begin(fx_context *ctx)
     ctx->bin_max_active = ctx->bin_first_state = ctx->bin_last_state = 0;
     if (top < start)
         return;
-    memset(ctx->arena, 0, start);
+    if (top < start + POOL_SLACK)
+        return;
+    memset(ctx->arena + SENTINEL_AT, 0, start - SENTINEL_AT);
+    {
+        uint32_t *d = dedupe(ctx), i;
+        int32_t sentinel[2];
+        sentinel[0] = sentinel[1] = INT32_MIN;
+        memcpy(ctx->arena + SENTINEL_AT, sentinel, sizeof sentinel);
+        for (i = 0; i < DEDUPE_SLOTS; i++)
+            d[i] = SENTINEL_AT / 4;
+    }
     ctx->arena_used = start;
-    ctx->arena_pool = top;
+    ctx->arena_pool = top - POOL_SLACK;
 }
 
 /* The band holding row r (0 <= r < 2^13): a divide, or where there is no divide
@@ -190,12 +206,10 @@ static FX_INLINE unsigned pool_vertex(fx_context *ctx, const fx_raster_vertex *v
     const unsigned n = wide ? 7u : 4u;
     unsigned ref;
     rgba = rgba_of(v);
-    if ((e >> 16) == (uint32_t)wide + 1u) {
-        p = (uint32_t *)(void *)at_ref(ctx, e & 0xFFFFu);
-        if (p[0] == (uint32_t)v->x && p[1] == (uint32_t)v->y && p[2] == v->z && p[3] == rgba &&
-            (!wide || (p[4] == (uint32_t)v->w && p[5] == (uint32_t)v->u && p[6] == (uint32_t)v->v)))
-            return e & 0xFFFFu;
-    }
+    p = (uint32_t *)(void *)at_ref(ctx, e);
+    if (p[0] == (uint32_t)v->x && p[1] == (uint32_t)v->y && p[2] == v->z && p[3] == rgba &&
+        (!wide || (p[4] == (uint32_t)v->w && p[5] == (uint32_t)v->u && p[6] == (uint32_t)v->v)))
+        return e;
     if (!room(ctx, n * 4u))
         return 0;
     ctx->arena_pool -= n * 4u;
@@ -210,8 +224,20 @@ static FX_INLINE unsigned pool_vertex(fx_context *ctx, const fx_raster_vertex *v
         p[6] = (uint32_t)v->v;
     }
     ref = (unsigned)(ctx->arena_pool / 4);
-    *slot = (uint32_t)ref | ((uint32_t)wide + 1u) << 16; /* 0: empty */
+    *slot = (uint32_t)ref;
     return ref;
+}
+
+/* A pool vertex is the first 16 (narrow) or all 28 bytes of an fx_raster_vertex, so a
+ * triangle's set-up reads it where it lies. Only what the state reads is there: narrow
+ * states read no w, u, v of a triangle (lines and points, which may, take a copy). */
+typedef char fx__pool_is_the_vertex_prefix[offsetof(fx_raster_vertex, y) == 4 && offsetof(fx_raster_vertex, z) == 8 &&
+                                           offsetof(fx_raster_vertex, r) == 12 && offsetof(fx_raster_vertex, w) == 16 &&
+                                           offsetof(fx_raster_vertex, u) == 20 && offsetof(fx_raster_vertex, v) == 24 &&
+                                           sizeof(fx_raster_vertex) == 28 ? 1 : -1];
+static FX_INLINE const fx_raster_vertex *pool_at(const fx_context *ctx, unsigned ref)
+{
+    return (const fx_raster_vertex *)(const void *)at_ref(ctx, ref);
 }
 
 static FX_INLINE void pool_load(const fx_context *ctx, unsigned ref, int wide, fx_raster_vertex *v)
@@ -316,21 +342,34 @@ static int wide_state(const fx_context *ctx)
 #if FX_HAVE_MAY_ALIAS && FX_LITTLE_ENDIAN
 typedef uint32_t FX_MAY_ALIAS fx_arena_word;
 
-/* pool_vertex for a narrow vertex, with the record end and pool start in *used, *pool:
- * the same slot, test and layout (the four words compared at once). */
+/* Whether the narrow pool vertex at p holds v: the first 16 bytes of both (x, y, z, rgba)
+ * compared at once as two 8-byte loads each where registers are 64 bits, else word by word
+ * (the recorder's most frequent test: most vertices are hits; on Thumb-2 LDRD pairs in
+ * inline assembly measured 8 K instructions a frame worse than the compiler's words). */
+#if UINTPTR_MAX > 0xFFFFFFFFu
+typedef uint64_t FX_MAY_ALIAS __attribute__((__aligned__(4))) fx_arena_dword;
+static FX_INLINE int same_narrow(const fx_arena_word *p, const fx_raster_vertex *v)
+{
+    const fx_arena_dword *a = (const fx_arena_dword *)(const void *)p, *b = (const fx_arena_dword *)(const void *)v;
+    return ((a[0] ^ b[0]) | (a[1] ^ b[1])) == 0;
+}
+#else
+static FX_INLINE int same_narrow(const fx_arena_word *p, const fx_raster_vertex *v)
+{
+    return p[0] == (uint32_t)v->x && p[1] == (uint32_t)v->y && p[2] == v->z && p[3] == rgba_of(v);
+}
+#endif
+
 /* ref = the pool reference of narrow vertex v (pool_vertex's slot, test and layout), the
  * pool start in the local pool; to full when there is no room. A hit goes on with no test. */
 #define POOL_NARROW(v, ref)                                                                     \
     do {                                                                                        \
         fx_arena_word *slot_ = (fx_arena_word *)(void *)arena + (((uintptr_t)(v) >> 4) & (DEDUPE_SLOTS - 1)), *p_; \
         const uint32_t e_ = *slot_;                                                             \
-        if ((e_ >> 16) == 1u) {                                                                 \
-            p_ = (fx_arena_word *)(void *)(arena + (size_t)(e_ & 0xFFFFu) * 4u);                \
-            if (p_[0] == (uint32_t)(v)->x && p_[1] == (uint32_t)(v)->y && p_[2] == (v)->z &&    \
-                p_[3] == rgba_of(v)) {                                                          \
-                (ref) = e_ & 0xFFFFu;                                                           \
-                break;                                                                          \
-            }                                                                                   \
+        p_ = (fx_arena_word *)(void *)(arena + (size_t)e_ * 4u);                                \
+        if (same_narrow(p_, (v))) {                                                             \
+            (ref) = e_;                                                                         \
+            break;                                                                              \
         }                                                                                       \
         if (pool - used < 16u)                                                                  \
             goto full;                                                                          \
@@ -338,12 +377,12 @@ typedef uint32_t FX_MAY_ALIAS fx_arena_word;
         p_ = (fx_arena_word *)(void *)(arena + pool);                                           \
         p_[0] = (uint32_t)(v)->x, p_[1] = (uint32_t)(v)->y, p_[2] = (v)->z, p_[3] = rgba_of(v); \
         (ref) = (unsigned)(pool / 4u);                                                          \
-        *slot_ = (uint32_t)(ref) | 1u << 16;                                                    \
+        *slot_ = (uint32_t)(ref);                                                               \
     } while (0)
 
-/* append_prim for a triangle of narrow vertices, row0 < row1 inside the frame: the same
- * records and pool, the record written as three words (little-endian: kind REC_TRI, size
- * and next 0; row1 and v[0]; v[1] and v[2]). */
+/* append_prim for a triangle of narrow vertices, row0 < row1 inside the frame, the state
+ * recorded (ctx->bin_fast): the same records and pool, the record written as three words
+ * (little-endian: kind REC_TRI, size and next 0; row1 and v[0]; v[1] and v[2]). */
 static FX_INLINE int append_tri_narrow(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
                                        const fx_raster_vertex *v2, int row0, int row1)
 {
@@ -352,8 +391,6 @@ static FX_INLINE int append_tri_narrow(fx_context *ctx, const fx_raster_vertex *
     uint16_t *bands, *tails;
     uint8_t *arena;
     fx_arena_word *r;
-    if (!ctx->arena_pool || (ctx->bin_state_dirty && !append_state(ctx)))
-        return 0;
     arena = ctx->arena;
     used = ctx->arena_used;
     pool = ctx->arena_pool;
@@ -403,25 +440,40 @@ static FX_NOINLINE int append_tri_wide(fx_context *ctx, const fx_raster_vertex *
     return append_prim(ctx, REC_TRI, 0, row0, row1, v, 3, 1);
 }
 
+#if FX_HAVE_MAY_ALIAS && FX_LITTLE_ENDIAN
+/* A triangle in a narrow state already recorded (ctx->bin_fast); 0 when the arena is full. */
+static FX_INLINE int narrow_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
+                                     const fx_raster_vertex *v2)
+{
+    int r0 = fx__ceil16(min3(v0->y, v1->y, v2->y) - 8), r1 = fx__ceil16(max3(v0->y, v1->y, v2->y) - 8);
+    r0 = r0 < 0 ? 0 : r0;
+    r1 = r1 > ctx->height ? ctx->height : r1;
+    if (r0 >= r1)
+        return 1; /* touches no row of the frame: nothing to keep */
+    return append_tri_narrow(ctx, v0, v1, v2, r0, r1);
+}
+#endif
+
 static FX_INLINE int bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
                                   const fx_raster_vertex *v2)
 {
-    const int row0 = fx__ceil16(min3(v0->y, v1->y, v2->y) - 8), row1 = fx__ceil16(max3(v0->y, v1->y, v2->y) - 8);
     /* one copy per vertex size: the narrow one (plain Gouraud) is the hot one */
     if (wide_state(ctx))
-        return append_tri_wide(ctx, v0, v1, v2, row0, row1);
+        return append_tri_wide(ctx, v0, v1, v2, fx__ceil16(min3(v0->y, v1->y, v2->y) - 8),
+                               fx__ceil16(max3(v0->y, v1->y, v2->y) - 8));
 #if FX_HAVE_MAY_ALIAS && FX_LITTLE_ENDIAN
-    {
-        const int r0 = row0 < 0 ? 0 : row0, r1 = row1 > ctx->height ? ctx->height : row1;
-        if (r0 >= r1)
-            return 1; /* touches no row of the frame: nothing to keep */
-        return append_tri_narrow(ctx, v0, v1, v2, r0, r1);
-    }
+    /* the first narrow triangle since the state changed: its state record, then the fast
+     * path for the triangles after it */
+    if (!ctx->arena_pool || (ctx->bin_state_dirty && !append_state(ctx)))
+        return 0;
+    ctx->bin_fast = 1;
+    return narrow_triangle(ctx, v0, v1, v2);
 #else
     {
         const fx_raster_vertex *v[3];
         v[0] = v0, v[1] = v1, v[2] = v2;
-        return append_prim(ctx, REC_TRI, 0, row0, row1, v, 3, 0);
+        return append_prim(ctx, REC_TRI, 0, fx__ceil16(min3(v0->y, v1->y, v2->y) - 8),
+                           fx__ceil16(max3(v0->y, v1->y, v2->y) - 8), v, 3, 0);
     }
 #endif
 }
@@ -429,8 +481,16 @@ static FX_INLINE int bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, c
 void fx__bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
                       const fx_raster_vertex *v2)
 {
-    if (!ctx->arena_full && !bin_triangle(ctx, v0, v1, v2)) {
+    int kept;
+#if FX_HAVE_MAY_ALIAS && FX_LITTLE_ENDIAN
+    if (ctx->bin_fast)
+        kept = narrow_triangle(ctx, v0, v1, v2);
+    else
+#endif
+        kept = ctx->arena_full || bin_triangle(ctx, v0, v1, v2);
+    if (!kept) {
         ctx->arena_full = 1; /* this frame falls back to the picture loop (fx_render.h) */
+        ctx->bin_fast = 0;
         ctx->status = FX_ERR_ARENA_FULL;
     }
 }
@@ -506,16 +566,14 @@ static FX_INLINE int draw(replay *R, active *e, const int track)
     r = (const rec_prim *)(const void *)at_ref(ctx, e->rec);
     keep = r->row1 > ctx->band_y1;
     wide = (r->kind & REC_WIDE) != 0;
-    pool_load(ctx, r->v[0], wide, &v[0]);
     switch (r->kind & ~REC_WIDE) {
     case REC_TRI: {
         const unsigned slot = keep ? R->free_slot : NO_SLOT;
+        const fx_raster_vertex *a = pool_at(ctx, r->v[0]), *b = pool_at(ctx, r->v[1]), *c = pool_at(ctx, r->v[2]);
         fx_tri_walk local, *W = slot == NO_SLOT ? &local : &R->slots[slot];
         if (slot != NO_SLOT)
             R->free_slot = (unsigned)W->S.yend; /* taken (set up over below) */
-        pool_load(ctx, r->v[1], wide, &v[1]);
-        pool_load(ctx, r->v[2], wide, &v[2]);
-        if (!fx__tri_setup(ctx, &v[0], &v[1], &v[2], fx__area2(&v[0], &v[1], &v[2]), W)) {
+        if (!fx__tri_setup(ctx, a, b, c, fx__area2(a, b, c), W)) {
             if (slot != NO_SLOT) {
                 W->S.yend = (int32_t)R->free_slot; /* back to the free list */
                 R->free_slot = slot;
@@ -529,12 +587,14 @@ static FX_INLINE int draw(replay *R, active *e, const int track)
         return keep;
     }
     case REC_LINE:
+        pool_load(ctx, r->v[0], wide, &v[0]);
         pool_load(ctx, r->v[1], wide, &v[1]);
         if (track)
             fx__touch_line(ctx, &v[0], &v[1]);
         fx__draw_line(ctx, &v[0], &v[1]);
         return keep;
     default:
+        pool_load(ctx, r->v[0], wide, &v[0]);
         if (track)
             fx__touch_point(ctx, &v[0], r->size);
         fx__draw_point(ctx, &v[0], r->size);

@@ -163,6 +163,7 @@ fx_status fx__state_changed(fx_context *ctx)
     ctx->loop = fx__span_select(ctx->key);
     ctx->point_loop = fx__span_select(ctx->key & ~(uint32_t)FX_K_POINT_DROPS);
     ctx->bin_state_dirty = 1;
+    ctx->bin_fast = 0;
     return ctx->loop ? FX_OK : FX_ERR_FORMAT;
 }
 

@@ -94,6 +94,7 @@ void fx_frame_begin(fx_context *ctx)
     ctx->arena_used = 0;
     ctx->arena_full = 0;
     ctx->bin_state_dirty = 1;
+    ctx->bin_fast = 0;
 #if FX_CONFIG_BIN
     if (ctx->arena) {
         fx__bin_begin(ctx);

@@ -85,8 +85,8 @@ typedef struct fx_bin_replay {
     unsigned state_at, state_next, state_applied; /* state chain position, next, applied */
     fx_state app_state;         /* the app's state and binding, restored at the end */
     fx_binding app_binding;
-    fx_raster_vertex v[3];      /* a primitive's vertices from the pool (w, u, v zero
-                                 * from the start: narrow states do not read them) */
+    fx_raster_vertex v[2];      /* a line's or point's vertices copied from the pool (w, u,
+                                 * v zero from the start: narrow states do not read them) */
 } fx_bin_replay;
 
 void fx__bin_replay_begin(fx_context *ctx, fx_bin_replay *R);

@@ -12,6 +12,7 @@
 static void arena_full(fx_context *ctx)
 {
     ctx->arena_full = 1;
+    ctx->bin_fast = 0;
     ctx->status = FX_ERR_ARENA_FULL;
 }
 #endif
