@@ -556,7 +556,7 @@ static FX_INLINE int draw(replay *R, active *e, const int track)
         keep = W->bottom > ctx->band_y1;
         if (track)
             fx__touch_rows(ctx, ctx->band_y0, W->bottom);
-        fx__tri_walk_at(ctx, W, 0);
+        fx__tri_walk(ctx, W);
         if (!keep) {
             W->S.yend = (int32_t)R->free_slot; /* done: the slot is free again */
             R->free_slot = e->slot;

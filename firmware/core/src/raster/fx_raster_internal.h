@@ -29,16 +29,22 @@ int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_v
 /* The lower half's short edge, at row W->S.y. */
 void fx__tri_lower_edge(fx_tri_walk *W);
 
-/* Draws W's rows in the current band from row W->S.y = band_y0 + ry on; W is left at the
- * band's end (a triangle walked on from the band above starts at ry 0). */
-static FX_INLINE void fx__tri_walk_at(fx_context *ctx, fx_tri_walk *W, const int ry)
+/* S's colour and depth rows: the current band's first (a span loop finds the row it
+ * starts at from S->y, so a triangle's second half needs nothing more). */
+static FX_INLINE void fx__span_rows(const fx_context *ctx, fx_span *S)
+{
+    S->band_y0 = ctx->band_y0;
+    S->row = (uint8_t *)ctx->color[ctx->cur_buf];
+    S->drow = ctx->depth;
+}
+
+/* Draws W's rows in the current band from row W->S.y on (a triangle set up in this band,
+ * or walked on from the band above); W is left at the band's end. */
+static FX_INLINE void fx__tri_walk(fx_context *ctx, fx_tri_walk *W)
 {
     fx_span *S = &W->S;
     const int yb = W->bottom < ctx->band_y1 ? W->bottom : ctx->band_y1;
-    S->band_y0 = ctx->band_y0;
-    S->row = (uint8_t *)ctx->color[ctx->cur_buf] +
-             (size_t)(ctx->format == FX_FMT_MONO1_PAGE ? ry >> 3 : ry) * (size_t)ctx->stride;
-    S->drow = ctx->depth ? ctx->depth + (size_t)ry * (size_t)ctx->width : NULL;
+    fx__span_rows(ctx, S);
     if (!W->lower) {
         if (S->y < W->ymid) {
             S->yend = W->ymid < yb ? W->ymid : yb;
@@ -51,12 +57,6 @@ static FX_INLINE void fx__tri_walk_at(fx_context *ctx, fx_tri_walk *W, const int
         S->yend = yb;
         ctx->loop(S);
     }
-}
-
-/* The same from wherever W->S.y is in the current band. */
-static FX_INLINE void fx__tri_walk(fx_context *ctx, fx_tri_walk *W)
-{
-    fx__tri_walk_at(ctx, W, W->S.y - ctx->band_y0);
 }
 
 /* Draw into the current band without culling or recording (either winding). Vertices

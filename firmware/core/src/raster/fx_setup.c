@@ -504,7 +504,7 @@ void fx__draw_point(fx_context *ctx, const fx_raster_vertex *v, int size)
 {
     const int half = size * 8;
     int x0 = fx__ceil16(v->x - half - 8), x1 = fx__ceil16(v->x + half - 8);
-    int y0 = fx__ceil16(v->y - half - 8), y1 = fx__ceil16(v->y + half - 8), ry, i;
+    int y0 = fx__ceil16(v->y - half - 8), y1 = fx__ceil16(v->y + half - 8), i;
     fx_span S;
     if (!ctx->point_loop)
         return;
@@ -534,13 +534,9 @@ void fx__draw_point(fx_context *ctx, const fx_raster_vertex *v, int size)
     S.c[FX_AQ] = 1u << 30;
     S.l.x = x0, S.l.e = 0, S.l.q = 0, S.l.r = 0, S.l.d = 1;
     S.r.x = x1, S.r.e = 0, S.r.q = 0, S.r.r = 0, S.r.d = 1;
-    ry = y0 - ctx->band_y0;
     S.width = ctx->width;
     S.stride = ctx->stride;
-    S.band_y0 = ctx->band_y0;
-    S.row = (uint8_t *)ctx->color[ctx->cur_buf] +
-            (size_t)(ctx->format == FX_FMT_MONO1_PAGE ? ry >> 3 : ry) * (size_t)ctx->stride;
-    S.drow = ctx->depth ? ctx->depth + (size_t)ry * (size_t)ctx->width : NULL;
+    fx__span_rows(ctx, &S);
     S.y = y0;
     S.yend = y1;
     ctx->point_loop(&S);

@@ -106,15 +106,15 @@ static inline void fx__edge_step(fx_edge *E)
 }
 
 /* The one span state: what a loop needs to draw a trapezoid. The set-up fills it; the
- * loop writes back the edges and the row pointers where it stopped, so a triangle's second
- * half continues from there. */
+ * loop writes back the edges and y where it stopped, so a triangle's second half (or its
+ * rows in the next band) continues from there. */
 typedef struct fx_span {
     fx_edge l, r;
     int32_t y, yend;                  /* rows [y, yend), frame coordinates */
     uint32_t c[FX_NATTR];             /* the planes: value at pixel (x, y) = c + gx x + gy y */
     uint32_t gx[FX_NATTR], gy[FX_NATTR]; /* per pixel and per row */
-    uint8_t *row;                     /* colour row of y (MONO1: its page row) */
-    uint16_t *drow;                   /* depth row of y (with FX_K_DEPTH) */
+    uint8_t *row;                     /* colour row of band_y0 (MONO1: its page row) */
+    uint16_t *drow;                   /* depth row of band_y0 (with FX_K_DEPTH) */
     int32_t width, stride, band_y0;
     uint32_t key;
     int persp_shift;                  /* log2 of the pixels between perspective divides */

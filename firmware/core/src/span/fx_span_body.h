@@ -625,9 +625,10 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
 {
     const int w = S->width, mono = FX__FMT(key) == FX_FMT_MONO1_PAGE;
     const size_t stride = (size_t)S->stride;
-    uint8_t *row = S->row;
-    uint16_t *drow = S->drow;
     int y = S->y;
+    /* S->row and S->drow are the band's first rows: this call's first rows from y */
+    uint8_t *row = S->row + (size_t)(mono ? (y - S->band_y0) >> 3 : y - S->band_y0) * stride;
+    uint16_t *drow = FX__USE_Z(key) ? S->drow + (size_t)(y - S->band_y0) * (size_t)w : S->drow;
     const int yend = S->yend;
     fx_tview tv;
 #if FX_CONFIG_TEXTURE
@@ -686,9 +687,7 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
         FX__RELOAD();
     }
 #undef FX__ROW_DOWN
-    S->y = y;
-    S->row = row;
-    S->drow = drow;
+    S->y = y; /* (the rows are the caller's to set: fx__span_rows) */
 }
 
 #endif
