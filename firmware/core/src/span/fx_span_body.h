@@ -626,9 +626,11 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
     const int w = S->width, mono = FX__FMT(key) == FX_FMT_MONO1_PAGE;
     const size_t stride = (size_t)S->stride;
     int y = S->y;
-    /* S->row and S->drow are the band's first rows: this call's first rows from y */
-    uint8_t *row = S->row + (size_t)(mono ? (y - S->band_y0) >> 3 : y - S->band_y0) * stride;
-    uint16_t *drow = FX__USE_Z(key) ? S->drow + (size_t)(y - S->band_y0) * (size_t)w : S->drow;
+    /* S->row and S->drow are the band's first rows: the rows of y from them */
+#define FX__ROW_OF(y) (S->row + (size_t)(mono ? ((y) - S->band_y0) >> 3 : (y) - S->band_y0) * stride)
+#define FX__DROW_OF(y) (FX__USE_Z(key) ? S->drow + (size_t)((y) - S->band_y0) * (size_t)w : S->drow)
+    uint8_t *row;
+    uint16_t *drow;
     const int yend = S->yend;
     fx_tview tv;
 #if FX_CONFIG_TEXTURE
@@ -659,6 +661,7 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
             drow += w;                                                                              \
     } while (0)
     if (!ahead) {
+        row = FX__ROW_OF(y), drow = FX__DROW_OF(y);
         for (; y < yend; y++) {
             fx__span_row(S, &tv, key, row, drow, y, S->l.x < 0 ? 0 : S->l.x, S->r.x > w ? w : S->r.x);
             fx__edge_step(&S->l);
@@ -680,6 +683,8 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
             S->l = l;
             S->r = r;
         }
+        /* (each group's rows from y: nothing to carry past the last group) */
+        row = FX__ROW_OF(y), drow = FX__DROW_OF(y);
         for (k = 0; k < n; k++, y++) {
             fx__span_row(S, &tv, key, row, drow, y, xs[2 * k], xs[2 * k + 1]);
             FX__ROW_DOWN();
@@ -687,6 +692,8 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
         FX__RELOAD();
     }
 #undef FX__ROW_DOWN
+#undef FX__ROW_OF
+#undef FX__DROW_OF
     S->y = y; /* (the rows are the caller's to set: fx__span_rows) */
 }
 
