@@ -323,6 +323,45 @@ TEST(RasterBands, EveryArenaSizeGivesTheSameFrame) {
     }
 }
 
+// The replay keeps its two lists (8 bytes per primitive of the fullest band) and its scratch
+// set-up where the recording's tables were when they fit, else in the free space: N tall
+// triangles, every one in every band, take each of the three layouts (both in the tables'
+// place; the lists there and the scratch not; neither). Each frame is the picture loop's,
+// the frame needs exactly the arena it reports using, and nothing is written outside it.
+TEST(RasterBands, ReplayListsAndScratchFitWhereverThereIsRoom) {
+    for (int n : {1, 30, 47, 48, 60, 75, 76, 90, 140}) {
+        std::vector<fx_raster_vertex> v;
+        for (int i = 0; i < n; i++) {
+            const int x = 16 * (2 + i % (W - 6)) + (i * 7) % 16;
+            v.push_back(V(x, 16 * 1 + 3, 255, (uint8_t)(i * 37), 0, 255, (uint32_t)i << 20));
+            v.push_back(V(x + 16 * 3, 16 * (H - 2), 0, 255, (uint8_t)(i * 11), 255, (uint32_t)i << 20));
+            v.push_back(V(x - 16 * 1, 16 * (H - 3) + 5, 9, 9, 255, 255, (uint32_t)i << 20));
+        }
+        auto draw = [&](fx_context *ctx) {
+            fx_state st;
+            fx_state_default(&st);
+            st.cull = FX_CULL_NONE;
+            fx_set_state(ctx, &st);
+            for (size_t i = 0; i + 2 < v.size(); i += 3)
+                fx_raster_triangle(ctx, &v[i], &v[i + 1], &v[i + 2]);
+        };
+        Target ref(W, H, H, FX_FMT_RGB565_LE, false);
+        ref.run(draw);
+        Target big(W, H, 8, FX_FMT_RGB565_LE, true, 1 << 16);
+        big.run(draw);
+        ASSERT_EQ(fx_frame_status(&big.ctx), FX_OK) << n;
+        ASSERT_EQ(big.frame, ref.frame) << n;
+        const size_t used = fx_context_arena_used(&big.ctx);
+        for (size_t bytes = used - 96; bytes <= used + 32; bytes += 4) {
+            Target t(W, H, 8, FX_FMT_RGB565_LE, true, bytes);
+            t.run(draw);
+            ASSERT_EQ(t.frame, ref.frame) << n << " " << bytes;
+            ASSERT_EQ(fx_frame_status(&t.ctx), bytes >= used ? FX_OK : FX_ERR_ARENA_FULL) << n << " " << bytes;
+            ASSERT_TRUE(t.guards_ok()) << n << " " << bytes;
+        }
+    }
+}
+
 TEST(RasterBands, PingPongWaitsBeforeReuseAndFlushesEachBand) {
     Scene sc(3, 20);
     for (bool two : {false, true}) {

@@ -8,12 +8,14 @@
  *               sphere vertex, no bin arena.
  *   banded_32k  what a board with 32 KB of RAM for the renderer can afford, everything
  *               included (colour bands, depth band, bin arena, vertex cache, context,
- *               pipeline, stack): 6-row bands in two ping-pong RGB565 buffers (DMA one
+ *               pipeline, stack): 7-row bands in two ping-pong RGB565 buffers (DMA one
  *               while drawing the next), a 16-bit depth band, a 64-slot vertex cache (the
  *               sphere's rows are 33 vertices apart: 64 direct-mapped slots hold a row and
- *               the next) and a 16 KB bin arena. The anchor frame's records and vertices
- *               take about 9.5 KB of it; the rest keeps the set-up of the triangles that
- *               cross a band boundary (about 30 at a time), so each is set up once.
+ *               the next) and a 14.25 KB bin arena, what is left. The anchor frame's
+ *               records and vertices take about 9 KB of it; the rest keeps the set-up of
+ *               the triangles that cross a band boundary (about 30 at a time), so each is
+ *               set up once. (Taller bands cost fewer span-loop calls, but leave too little
+ *               arena for those set-ups; 6-row bands cost more calls.)
  *
  * Every size is a compile-time constant (ANCHOR_CFG_*), so programs can declare their
  * buffers statically; ANCHOR_CFG_MAX_* is the largest over all entries.
@@ -35,9 +37,9 @@ extern "C" {
 #define ANCHOR_CFG_FULL_BIN_ARENA_BYTES 0
 #define ANCHOR_CFG_FULL_VERTEX_CACHE_SLOTS ANCHOR_SPHERE_VERTICES
 
-#define ANCHOR_CFG_BANDED_32K_BAND_HEIGHT 6
+#define ANCHOR_CFG_BANDED_32K_BAND_HEIGHT 7
 #define ANCHOR_CFG_BANDED_32K_COLOR_BUFFERS 2
-#define ANCHOR_CFG_BANDED_32K_BIN_ARENA_BYTES 16128
+#define ANCHOR_CFG_BANDED_32K_BIN_ARENA_BYTES 14592
 #define ANCHOR_CFG_BANDED_32K_VERTEX_CACHE_SLOTS 64
 #define ANCHOR_CFG_BANDED_32K_RAM_BUDGET 32768
 

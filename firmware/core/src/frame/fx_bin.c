@@ -20,8 +20,11 @@
  *   vertex equal to the first 16 bytes of a wide one may take it (the same bytes).
  * - A state record (the draw state and the texture binding) precedes the first primitive
  *   after each state change; the state records are chained in order.
- * - The band arrays: each bucket's head and tail, and how many primitives each band holds
- *   (the replay's lists need 8 bytes for each in the fullest band; that much is kept free).
+ * - The band arrays: each bucket's tail, how many primitives each band holds, and each
+ *   bucket's head. The replay's two lists (8 bytes for each primitive of the fullest band)
+ *   and its scratch set-up (a triangle drawn in one band) go where the dedupe table, the
+ *   tails and the counts were, dead once the recording ends, when they fit there; else
+ *   that much of the free space is kept (replay_layout_of).
  * So the Gouraud anchor frame needs about 21 bytes a triangle (12 + about 9 of vertices).
  * When the two ends meet the arena is full: the frame falls back to the picture loop
  * (fx_frame.c), so a partly written arena is never replayed and nothing needs undoing.
@@ -78,7 +81,8 @@ static uint32_t *dedupe(const fx_context *ctx)
 {
     return (uint32_t *)(void *)ctx->arena;
 }
-/* which: 0 bucket heads, 1 bucket tails, 2 primitives per band (counted at the end) */
+/* which: 0 bucket tails, 1 primitives per band (counted at the end), 2 bucket heads (last:
+ * the replay needs only them, and everything before them is free for it) */
 static uint16_t *band_array(const fx_context *ctx, int which)
 {
     return (uint16_t *)(void *)(ctx->arena + BANDS_AT) + (size_t)which * ctx->bin_bands;
@@ -288,15 +292,15 @@ static FX_INLINE int append_prim(fx_context *ctx, int kind, int size, int row0, 
     b1 = band_of(ctx, row1 - 1);
     /* the primitives per band as differences: +1 at its first band, -1 after its last
      * (modulo 2^16; their sums, below 2^16 primitives, are taken at the close) */
-    counts = band_array(ctx, 2);
+    counts = band_array(ctx, 1);
     counts[b0]++;
     if ((unsigned)b1 + 1u < ctx->bin_bands)
         counts[b1 + 1]--;
-    tails = band_array(ctx, 1);
+    tails = band_array(ctx, 0);
     if (tails[b0])
         ((rec_prim *)(void *)at_ref(ctx, tails[b0]))->next = (uint16_t)ref;
     else
-        band_array(ctx, 0)[b0] = (uint16_t)ref;
+        band_array(ctx, 2)[b0] = (uint16_t)ref;
     tails[b0] = (uint16_t)ref;
     return 1;
 }
@@ -305,7 +309,7 @@ static FX_INLINE int append_prim(fx_context *ctx, int kind, int size, int row0, 
  * differences append_prim counted. */
 static void count_active(fx_context *ctx)
 {
-    const uint16_t *counts = band_array(ctx, 2);
+    const uint16_t *counts = band_array(ctx, 1);
     unsigned b, most = 0, active = 0;
     for (b = 0; b < ctx->bin_bands; b++) {
         active = (active + counts[b]) & 0xFFFFu;
@@ -314,12 +318,46 @@ static void count_active(fx_context *ctx)
     ctx->bin_max_active = (uint16_t)most;
 }
 
+/* Where the replay keeps its two lists and the set-up of a triangle it draws in one band
+ * (the scratch walk): at the arena's start, over the recording's tables (the dedupe table,
+ * the sentinel, the bucket tails and the counts: only the heads are read again), when they
+ * fit there, else at the start of the free space. Returns the bytes of the free space they
+ * take; the set-up slots take the rest of it. */
+typedef struct replay_layout {
+    uint8_t *lists, *scratch, *slots;
+} replay_layout;
+#define WALK_ALIGN(p) (((uintptr_t)(p) + sizeof(void *) * 2 - 1) & ~(uintptr_t)(sizeof(void *) * 2 - 1))
+static size_t replay_layout_of(const fx_context *ctx, replay_layout *L)
+{
+    uint8_t *const head_end = ctx->arena + BANDS_AT + (size_t)ctx->bin_bands * 4u;
+    uint8_t *const free0 = ctx->arena + ctx->arena_used;
+    uint8_t *at = ctx->arena, *mid = free0;
+    uint8_t *scratch;
+    if (ACTIVE_BYTES(ctx->bin_max_active) <= (size_t)(head_end - at)) {
+        L->lists = at;
+        at += ACTIVE_BYTES(ctx->bin_max_active);
+    } else {
+        L->lists = mid;
+        mid += ACTIVE_BYTES(ctx->bin_max_active);
+    }
+    scratch = (uint8_t *)WALK_ALIGN(at);
+    if (scratch <= head_end && sizeof(fx_tri_walk) <= (size_t)(head_end - scratch)) {
+        L->scratch = scratch;
+    } else {
+        L->scratch = (uint8_t *)WALK_ALIGN(mid);
+        mid = L->scratch + sizeof(fx_tri_walk);
+    }
+    L->slots = (uint8_t *)WALK_ALIGN(mid);
+    return (size_t)(mid - free0);
+}
+
 int fx__bin_close(fx_context *ctx)
 {
+    replay_layout L;
     if (!ctx->arena_pool)
         return 1; /* nothing recorded: empty bands */
     count_active(ctx);
-    return ACTIVE_BYTES(ctx->bin_max_active) <= ctx->arena_pool - ctx->arena_used;
+    return replay_layout_of(ctx, &L) <= ctx->arena_pool - ctx->arena_used;
 }
 
 static int32_t min3(int32_t a, int32_t b, int32_t c)
@@ -408,13 +446,13 @@ static FX_INLINE int append_tri_narrow(fx_context *ctx, const fx_raster_vertex *
     ctx->arena_used = used + sizeof(rec_prim);
     b0 = (unsigned)band_of(ctx, row0);
     b1 = (unsigned)band_of(ctx, row1 - 1) + 1u;
-    bands = (uint16_t *)(void *)(arena + BANDS_AT); /* band_array(ctx, 0) */
+    tails = (uint16_t *)(void *)(arena + BANDS_AT); /* band_array(ctx, 0) */
     {
         const unsigned nb = ctx->bin_bands;
-        tails = bands + nb;
         tails[nb + b0]++; /* the counts (append_prim) */
         if (b1 < nb)
             tails[nb + b1]--;
+        bands = tails + 2 * nb; /* the heads */
     }
     if (tails[b0])
         ((rec_prim *)(void *)(arena + (size_t)tails[b0] * 4u))->next = (uint16_t)ref;
@@ -570,7 +608,7 @@ static FX_INLINE int draw(replay *R, active *e, const int track)
     case REC_TRI: {
         const unsigned slot = keep ? R->free_slot : NO_SLOT;
         const fx_raster_vertex *a = pool_at(ctx, r->v[0]), *b = pool_at(ctx, r->v[1]), *c = pool_at(ctx, r->v[2]);
-        fx_tri_walk local, *W = slot == NO_SLOT ? &local : &R->slots[slot];
+        fx_tri_walk *W = slot == NO_SLOT ? R->scratch : &R->slots[slot];
         if (slot != NO_SLOT)
             R->free_slot = (unsigned)W->S.yend; /* taken (set up over below) */
         if (!fx__tri_setup(ctx, a, b, c, fx__area2(a, b, c), W)) {
@@ -607,16 +645,17 @@ void fx__bin_replay_begin(fx_context *ctx, fx_bin_replay *R)
     uint8_t *free_end = ctx->arena + ctx->arena_pool;
     unsigned nslots;
     uintptr_t p;
+    replay_layout L;
     R->ctx = ctx;
     R->app_state = ctx->state;
     binding_save(ctx, &R->app_binding);
-    R->heads = ctx->arena_pool ? band_array(ctx, 0) : NULL; /* NULL: no records */
-    R->cur = (active *)(void *)(ctx->arena + ctx->arena_used);
+    R->heads = ctx->arena_pool ? band_array(ctx, 2) : NULL; /* NULL: no records */
+    (void)replay_layout_of(ctx, &L); /* (fits: fx__bin_close checked it) */
+    R->cur = (active *)(void *)L.lists;
     R->next = R->cur + ctx->bin_max_active;
     R->ncur = 0;
-    /* the slots, aligned for their pointers, in what the lists leave */
-    p = (uintptr_t)(R->next + ctx->bin_max_active);
-    p = (p + sizeof(void *) * 2 - 1) & ~(uintptr_t)(sizeof(void *) * 2 - 1);
+    R->scratch = (fx_tri_walk *)(void *)L.scratch;
+    p = (uintptr_t)L.slots;
     R->slots = (fx_tri_walk *)p;
     nslots = p < (uintptr_t)free_end ? (unsigned)(((uintptr_t)free_end - p) / sizeof(fx_tri_walk)) : 0;
     if (nslots > NO_SLOT)
@@ -677,11 +716,15 @@ size_t fx_context_arena_used(const fx_context *ctx)
     size_t top, kept;
     if (!ctx->arena_pool)
         return 0;
-    /* records and vertices, and the replay's lists when they fitted (a frame that fell
-     * back uses no more than the arena either) */
+    /* records and vertices, and what the replay needs beside them when it fitted (a frame
+     * that fell back uses no more than the arena either) */
     top = arena_top(ctx);
     kept = ctx->arena_used + (top - ctx->arena_pool);
-    return kept + ACTIVE_BYTES(ctx->bin_max_active) <= top ? kept + ACTIVE_BYTES(ctx->bin_max_active) : kept;
+    {
+        replay_layout L;
+        const size_t replay = replay_layout_of(ctx, &L);
+        return kept + replay <= top ? kept + replay : kept;
+    }
 }
 
 #else

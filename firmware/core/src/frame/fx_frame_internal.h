@@ -81,6 +81,7 @@ typedef struct fx_bin_replay {
     fx_bin_active *cur, *next;  /* the primitives of this band, and of the next */
     unsigned ncur;
     struct fx_tri_walk *slots;  /* set-ups kept for the next band */
+    struct fx_tri_walk *scratch; /* the set-up of a triangle drawn in this band only */
     unsigned free_slot;         /* free slots are chained through their S.yend */
     unsigned state_at, state_next, state_applied; /* state chain position, next, applied */
     fx_state app_state;         /* the app's state and binding, restored at the end */

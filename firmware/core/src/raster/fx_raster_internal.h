@@ -17,9 +17,10 @@
 typedef struct fx_tri_walk {
     fx_span S;                   /* the planes, and the edges at row S.y */
     int32_t ymid, bottom;        /* first row of the lower half; the row after the last */
-    int32_t mx, my, bx, by;      /* middle and bottom vertex (1/16 px): the lower short edge */
-    uint8_t lower;               /* the short edge is the lower one already */
-    uint8_t long_left;           /* the long edge (top to bottom vertex) is on the left */
+    /* the middle and bottom vertex: the lower short edge (the caller's or bin mode's pool
+     * vertices, which outlive the walk) */
+    const fx_raster_vertex *mid, *bot;
+    /* (S.lower, S.long_left: the walk's two flags, kept in fx_span's last bytes) */
 } fx_tri_walk;
 
 /* Sets W up at the current band's first row the triangle covers; 0 when it draws nothing
@@ -45,7 +46,7 @@ static FX_INLINE void fx__tri_walk(fx_context *ctx, fx_tri_walk *W)
     fx_span *S = &W->S;
     const int yb = W->bottom < ctx->band_y1 ? W->bottom : ctx->band_y1;
     fx__span_rows(ctx, S);
-    if (!W->lower) {
+    if (!W->S.lower) {
         if (S->y < W->ymid) {
             S->yend = W->ymid < yb ? W->ymid : yb;
             ctx->loop(S);

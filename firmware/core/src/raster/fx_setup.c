@@ -386,7 +386,7 @@ int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_ve
     S->lod = 0;
     S->wmin = 0;
     S->uv_shift[0] = S->uv_shift[1] = 0;
-    S->persp_shift = ctx->persp_shift;
+    S->persp_shift = (int8_t)ctx->persp_shift;
 
     /* q = 2^30 wmin / w: perspective attributes and the w-buffer */
     {
@@ -441,8 +441,8 @@ int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_ve
                 /* P = U q 2^k / 2^30 with the headroom k of the triangle's coordinates, so
                  * the plane keeps 30 significant bits; rounded, so that no texel coordinate
                  * is biased towards a boundary */
-                S->uv_shift[0] = headroom(tu);
-                S->uv_shift[1] = headroom(tv);
+                S->uv_shift[0] = (int8_t)headroom(tu);
+                S->uv_shift[1] = (int8_t)headroom(tv);
                 for (i = 0; i < 3; i++) {
 #if FX_MUL_HALVES /* (the narrowing form would cost the M0+'s untextured set-up registers) */
                     tu[i] = (int32_t)fx__round_shift64(fx__smul(tu[i], q[i]), 30 - S->uv_shift[0]);
@@ -470,22 +470,22 @@ int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_ve
     S->width = ctx->width;
     S->stride = ctx->stride;
     S->y = ya;
-    W->long_left = area > 0;
-    W->lower = 0;
+    W->S.long_left = area > 0;
+    W->S.lower = 0;
     W->ymid = ymid;
     W->bottom = bottom;
-    W->mx = v[1]->x, W->my = v[1]->y, W->bx = v[2]->x, W->by = v[2]->y;
-    edge_init(W->long_left ? &S->l : &S->r, v[0]->x, v[0]->y, v[2]->x, v[2]->y, ya);
+    W->mid = v[1], W->bot = v[2];
+    edge_init(W->S.long_left ? &S->l : &S->r, v[0]->x, v[0]->y, v[2]->x, v[2]->y, ya);
     if (ya < ymid)
-        edge_init(W->long_left ? &S->r : &S->l, v[0]->x, v[0]->y, v[1]->x, v[1]->y, ya);
+        edge_init(W->S.long_left ? &S->r : &S->l, v[0]->x, v[0]->y, v[1]->x, v[1]->y, ya);
     return 1;
 }
 
 void fx__tri_lower_edge(fx_tri_walk *W)
 {
     fx_span *S = &W->S;
-    edge_init(W->long_left ? &S->r : &S->l, W->mx, W->my, W->bx, W->by, S->y);
-    W->lower = 1;
+    edge_init(W->S.long_left ? &S->r : &S->l, W->mid->x, W->mid->y, W->bot->x, W->bot->y, S->y);
+    W->S.lower = 1;
 }
 
 void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_vertex *b,
@@ -522,7 +522,7 @@ void fx__draw_point(fx_context *ctx, const fx_raster_vertex *v, int size)
     S.ctx = ctx;
     S.lod = 0;
     S.wmin = v->w > 0 ? v->w : 1;
-    S.persp_shift = ctx->persp_shift;
+    S.persp_shift = (int8_t)ctx->persp_shift;
     for (i = 0; i < FX_NATTR; i++)
         S.gx[i] = S.gy[i] = 0;
     S.c[FX_AZ] = ((v->z > 0xFFFF0000u ? 0xFFFF0000u : v->z) >> 1) + (1u << 14);

@@ -117,12 +117,15 @@ typedef struct fx_span {
     uint16_t *drow;                   /* depth row of band_y0 (with FX_K_DEPTH) */
     int32_t width, stride, band_y0;
     uint32_t key;
-    int persp_shift;                  /* log2 of the pixels between perspective divides */
-    int level;                        /* texture level (non-MIP filters: 0) */
     int32_t lod;                      /* lambda Q8.8 of an affine triangle */
     int32_t wmin;                     /* fx32: the smallest vertex w (q = 2^30 wmin / w) */
-    int uv_shift[2];                  /* FX_K_PUV: k of u and v (above) */
     const fx_context *ctx;
+    /* (bytes last: bin mode keeps an fx_tri_walk per triangle crossing a band boundary) */
+    int8_t persp_shift;               /* log2 of the pixels between perspective divides */
+    int8_t uv_shift[2];               /* FX_K_PUV: k of u and v (above) */
+    uint8_t lower, long_left;         /* the triangle walk's (fx_tri_walk), in what would be
+                                         padding: the short edge is the lower one already; the
+                                         long edge (top to bottom vertex) is on the left */
 } fx_span;
 
 typedef void (*fx_span_loop)(fx_span *s);
