@@ -122,7 +122,9 @@
 #endif
 
 /* Compiler features: forced inlining (the span template relies on it), count leading
- * zeros, and a type attribute for word-wide stores into buffers of narrower types. */
+ * zeros, a type attribute for word-wide stores into buffers of narrower types, and a
+ * barrier after which memory is read again (FX_RELOAD_BARRIER: a loop then re-reads a
+ * value rather than keep a copy on the stack). */
 /* Built for size (-Os): hot helpers are then left to the compiler's inlining, since the
  * code-size bound is measured at -Os (FX_OPT_SIZE). */
 #if defined(__OPTIMIZE_SIZE__)
@@ -137,12 +139,14 @@
 #define FX_HAVE_BUILTIN_CLZ 1
 #define FX_HAVE_MAY_ALIAS 1
 #define FX_MAY_ALIAS __attribute__((__may_alias__))
+#define FX_RELOAD_BARRIER() __asm__ __volatile__("" ::: "memory") /* memory is read again after it */
 #else
 #define FX_INLINE inline
 #define FX_NOINLINE
 #define FX_HAVE_BUILTIN_CLZ 0
 #define FX_HAVE_MAY_ALIAS 0
 #define FX_MAY_ALIAS
+#define FX_RELOAD_BARRIER() ((void)0)
 #endif
 
 /* Inline assembly and vector types (see above). */

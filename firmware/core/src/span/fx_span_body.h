@@ -614,13 +614,6 @@ static FX_INLINE void fx__span_row(const fx_span *S, const fx_tview *tv, uint32_
  * whose spans need many registers) they are walked FX__WALK_ROWS rows at a time into the
  * span bounds, then those rows drawn. The same rows either way; the generic loops take the
  * compact first form. */
-/* The next group of rows reads the edges from S again (stored above) rather than keep them
- * on the stack across the spans: most calls have one group, whose copies would be dead. */
-#if defined(__GNUC__)
-#define FX__RELOAD() __asm__ __volatile__("" ::: "memory")
-#else
-#define FX__RELOAD() ((void)0)
-#endif
 static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
 {
     const int w = S->width, mono = FX__FMT(key) == FX_FMT_MONO1_PAGE;
@@ -689,7 +682,9 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
             fx__span_row(S, &tv, key, row, drow, y, xs[2 * k], xs[2 * k + 1]);
             FX__ROW_DOWN();
         }
-        FX__RELOAD();
+        /* the next group reads the edges from S again (stored above) rather than keep them
+         * on the stack across the spans: most calls have one group, whose copies are dead */
+        FX_RELOAD_BARRIER();
     }
 #undef FX__ROW_DOWN
 #undef FX__ROW_OF
