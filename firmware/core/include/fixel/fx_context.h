@@ -62,6 +62,8 @@ struct fx_context {
     uint8_t clear_rgb[3];
     uint8_t track_rows;         /* fx_frame_track_rows: keep touch_first / touch_end */
     uint16_t clear_depth;
+    uint32_t clear_word;        /* clear_rgb packed in the target's format (at frame start and
+                                   fx_set_clear_color: not once a band) */
     fx32 wnear;                 /* w-buffer: depth = (w - wnear) / wrange of 65535 */
     uint32_t wrange;
     uint32_t wscale;            /* 65535 2^(15 + wscale_shift) / wrange, normalised */

@@ -194,6 +194,7 @@ void fx_set_clear_color(fx_context *ctx, uint8_t r, uint8_t g, uint8_t b)
     ctx->clear_rgb[0] = r;
     ctx->clear_rgb[1] = g;
     ctx->clear_rgb[2] = b;
+    ctx->clear_word = fx__pack_pixel(ctx, 0, 0, r, g, b, 0); /* (the next band clears with it) */
 }
 
 void fx_set_clear_depth(fx_context *ctx, uint16_t depth)

@@ -12,7 +12,7 @@ static void band_clear(fx_context *ctx, void *buf, int rows)
 {
     const uint8_t *c = ctx->clear_rgb;
     size_t px = (size_t)ctx->width * (size_t)rows;
-    uint32_t v = fx__pack_pixel(ctx, 0, 0, c[0], c[1], c[2], 0);
+    const uint32_t v = ctx->clear_word;
     switch (ctx->bytes_pp) {
     case 2:
         fx__fill16((uint16_t *)buf, px, (uint16_t)v);
@@ -90,6 +90,8 @@ fx_status fx_frame_band_rows(const fx_context *ctx, fx_band_rows *out)
 
 void fx_frame_begin(fx_context *ctx)
 {
+    const uint8_t *c = ctx->clear_rgb;
+    ctx->clear_word = fx__pack_pixel(ctx, 0, 0, c[0], c[1], c[2], 0);
     ctx->status = FX_OK;
     ctx->arena_used = 0;
     ctx->arena_full = 0;
