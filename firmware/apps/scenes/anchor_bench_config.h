@@ -11,8 +11,8 @@
  *               pipeline, stack): 7-row bands in two ping-pong RGB565 buffers (DMA one
  *               while drawing the next), a 16-bit depth band, a 64-slot vertex cache (the
  *               sphere's rows are 33 vertices apart: 64 direct-mapped slots hold a row and
- *               the next) and a 14.25 KB bin arena, what is left. The anchor frame's
- *               records and vertices take about 9 KB of it; the rest keeps the set-up of
+ *               the next) and a 14,528-byte bin arena, what is left. The anchor
+ *               frame's records and vertices take about 9.2 KB of it; the rest keeps the set-up of
  *               the triangles that cross a band boundary (about 30 at a time), so each is
  *               set up once. (Taller bands cost fewer span-loop calls, but leave too little
  *               arena for those set-ups; 6-row bands cost more calls.)
