@@ -111,3 +111,29 @@ def test_info_lists_the_memory_configurations():
 def test_unknown_config_is_refused():
     proc = subprocess.run([BENCH, "--pose", "0", "--config", "huge"], capture_output=True, text=True, timeout=30)
     assert proc.returncode == 2 and "error: --config: expected full|banded_32k, got 'huge'" in proc.stderr
+
+
+def _bench_report():
+    import sys
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+    import bench_report  # noqa: E402
+    return bench_report
+
+
+def test_banded_32k_stays_within_32k_and_1_15_of_the_full_frame(tmp_path):
+    """Issue 8's bounds for the banded configuration on the host, counted as `make bench`
+    counts them (callgrind, the 8 poses' mean, the host's band copy left out): RAM with the
+    stack high-water mark at most 32 KB, instructions at most 1.15 x the full frame's. The
+    margins are small (docs/bench.md): a change that costs bin mode more than the full frame
+    fails here before the board figures move."""
+    br = _bench_report()
+    info = json.loads(subprocess.run([BENCH, "--info"], check=True, capture_output=True, text=True,
+                                     timeout=30).stdout)
+    cfg = {c["name"]: c for c in info["configs"]}["banded_32k"]
+    banded = br.x86_banded(BENCH, "anchor_render_frame", str(tmp_path), info, cfg)
+    assert banded["same_frames_as_full"] and banded["frame_status"] == [0] * br.POSES
+    assert banded["ram_bytes"] <= 32768, banded["ram"]
+    full = [br.callgrind_count(BENCH, k, "anchor_render_frame", str(tmp_path / f"full{k}.out"))
+            for k in range(br.POSES)]
+    ratio = banded["instructions_per_frame"] / (sum(full) / len(full))
+    assert 1.0 < ratio <= 1.15, f"banded_32k costs {ratio:.4f} x the full frame"
