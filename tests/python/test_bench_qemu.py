@@ -154,3 +154,18 @@ def test_bad_plugin_arguments_stop_qemu(tmp_path):
                           cwd=tmp_path, capture_output=True, text=True, timeout=60)
     assert proc.returncode != 0
     assert "needs out=FILE, begin=ADDR and end=ADDR" in proc.stderr + proc.stdout
+
+
+def test_banded_32k_stays_within_1_15_of_the_full_frame_on_the_m4f(tmp_path):
+    """Issue 8's bound where its margin is smallest (docs/bench.md): the M4F's banded_32k
+    frame, the 8 poses' mean as `make bench` counts it, at most 1.15 x the full frame's, in
+    32 KB with the stack."""
+    poses = list(range(8))
+    img, full = count("m4f", "cortex_m4f", "gouraud", "full", poses, tmp_path / "full", "full")
+    _, banded = count("m4f", "cortex_m4f", "gouraud", "banded_32k", poses, tmp_path / "banded", "banded")
+    for f in banded:
+        st = f["stats"]
+        assert st["status"] == 0 and st["buffers"] + st["context"] + st["pipeline"] + st["stack"] <= 32768
+    full_mean = bench_qemu.analyse(img, full)["instructions_per_frame"]
+    ratio = bench_qemu.analyse(img, banded)["instructions_per_frame"] / full_mean
+    assert 1.0 < ratio <= 1.15, f"M4F banded_32k costs {ratio:.4f} x the full frame"
