@@ -11,8 +11,8 @@
  *   its bucket: the primitives whose first row is in band b, in record order.
  * - A pool vertex is 16 bytes (x, y, z, rgba) when the draw state reads nothing else, 28
  *   with w, u, v (perspective, w-buffer or texture): the first bytes of an fx_raster_vertex,
- *   so the replay sets a triangle up from the pool, with no copy. A vertex shared by several triangles
- *   (the usual mesh) is stored once: the dedupe table remembers, by the address it was
+ *   so the replay sets a triangle up from the pool, with no copy. A vertex shared by
+ *   several triangles (the usual mesh) is stored once: the dedupe table remembers, by the address it was
  *   passed at, the last vertex stored in each of its slots, and a hit is only taken when
  *   the words are equal, so a miss costs space, never a wrong vertex. An empty slot
  *   refers to a sentinel vertex at x = y = INT32_MIN, which no recorded vertex equals (they
@@ -120,8 +120,6 @@ void fx__bin_begin(fx_context *ctx)
     ctx->bin_band_m = fx__recip31((uint32_t)ctx->band_height);
 #endif
     ctx->bin_max_active = ctx->bin_first_state = ctx->bin_last_state = 0;
-    if (top < start)
-        return;
     if (top < start + POOL_SLACK)
         return;
     memset(ctx->arena + SENTINEL_AT, 0, start - SENTINEL_AT);
