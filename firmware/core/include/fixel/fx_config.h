@@ -148,6 +148,13 @@
 #define FX_MAY_ALIAS
 #define FX_RELOAD_BARRIER() ((void)0)
 #endif
+/* FX_INLINE where built for speed; at -Os the compiler decides (the code-size bounds are
+ * measured there). */
+#if FX_OPT_SIZE
+#define FX_SPEED_INLINE inline
+#else
+#define FX_SPEED_INLINE FX_INLINE
+#endif
 
 /* Inline assembly and vector types (see above). */
 #if !defined(FX_NO_ASM) && defined(__GNUC__) && defined(__thumb2__) && defined(__ARM_ARCH_PROFILE) && \

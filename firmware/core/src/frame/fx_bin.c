@@ -369,6 +369,14 @@ static int32_t max3(int32_t a, int32_t b, int32_t c)
     return c > m ? c : m;
 }
 
+/* The rows [*row0, *row1) a triangle's pixel centres can cover (before the frame's clip). */
+static FX_INLINE void tri_rows(const fx_raster_vertex *v0, const fx_raster_vertex *v1, const fx_raster_vertex *v2,
+                               int *row0, int *row1)
+{
+    *row0 = fx__ceil16(min3(v0->y, v1->y, v2->y) - 8);
+    *row1 = fx__ceil16(max3(v0->y, v1->y, v2->y) - 8);
+}
+
 /* Whether the state reads w, u, v (the vertices are stored with them). */
 static int wide_state(const fx_context *ctx)
 {
@@ -397,7 +405,7 @@ static FX_INLINE int same_narrow(const fx_arena_word *p, const fx_raster_vertex 
 #endif
 
 /* ref = the pool reference of narrow vertex v (pool_vertex's slot, test and layout), the
- * pool start in the local pool; to full when there is no room. A hit goes on with no test. */
+ * pool start in the local pool; to full when there is no room. */
 #define POOL_NARROW(v, ref)                                                                     \
     do {                                                                                        \
         fx_arena_word *slot_ = (fx_arena_word *)(void *)arena + (((uintptr_t)(v) >> 4) & (DEDUPE_SLOTS - 1)), *p_; \
@@ -481,7 +489,8 @@ static FX_NOINLINE int append_tri_wide(fx_context *ctx, const fx_raster_vertex *
 static FX_INLINE int narrow_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
                                      const fx_raster_vertex *v2)
 {
-    int r0 = fx__ceil16(min3(v0->y, v1->y, v2->y) - 8), r1 = fx__ceil16(max3(v0->y, v1->y, v2->y) - 8);
+    int r0, r1;
+    tri_rows(v0, v1, v2, &r0, &r1);
     r0 = r0 < 0 ? 0 : r0;
     r1 = r1 > ctx->height ? ctx->height : r1;
     if (r0 >= r1)
@@ -494,9 +503,11 @@ static FX_INLINE int bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, c
                                   const fx_raster_vertex *v2)
 {
     /* one copy per vertex size: the narrow one (plain Gouraud) is the hot one */
-    if (wide_state(ctx))
-        return append_tri_wide(ctx, v0, v1, v2, fx__ceil16(min3(v0->y, v1->y, v2->y) - 8),
-                               fx__ceil16(max3(v0->y, v1->y, v2->y) - 8));
+    if (wide_state(ctx)) {
+        int r0, r1;
+        tri_rows(v0, v1, v2, &r0, &r1);
+        return append_tri_wide(ctx, v0, v1, v2, r0, r1);
+    }
 #if FX_HAVE_MAY_ALIAS && FX_LITTLE_ENDIAN
     /* the first narrow triangle since the state changed: its state record, then the fast
      * path for the triangles after it */
@@ -507,9 +518,10 @@ static FX_INLINE int bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, c
 #else
     {
         const fx_raster_vertex *v[3];
+        int r0, r1;
         v[0] = v0, v[1] = v1, v[2] = v2;
-        return append_prim(ctx, REC_TRI, 0, fx__ceil16(min3(v0->y, v1->y, v2->y) - 8),
-                           fx__ceil16(max3(v0->y, v1->y, v2->y) - 8), v, 3, 0);
+        tri_rows(v0, v1, v2, &r0, &r1);
+        return append_prim(ctx, REC_TRI, 0, r0, r1, v, 3, 0);
     }
 #endif
 }
@@ -524,11 +536,15 @@ void fx__bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_rast
     else
 #endif
         kept = ctx->arena_full || bin_triangle(ctx, v0, v1, v2);
-    if (!kept) {
-        ctx->arena_full = 1; /* this frame falls back to the picture loop (fx_render.h) */
-        ctx->bin_fast = 0;
-        ctx->status = FX_ERR_ARENA_FULL;
-    }
+    if (!kept)
+        fx__bin_full(ctx);
+}
+
+void fx__bin_full(fx_context *ctx)
+{
+    ctx->arena_full = 1;
+    ctx->bin_fast = 0;
+    ctx->status = FX_ERR_ARENA_FULL;
 }
 
 int fx__bin_line(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1)

@@ -124,10 +124,8 @@ int fx_frame_next(fx_context *ctx)
         return 0;
 #if FX_CONFIG_BIN
     case FX_MODE_RECORD:
-        if (!ctx->arena_full && !fx__bin_close(ctx)) {
-            ctx->arena_full = 1;
-            ctx->status = FX_ERR_ARENA_FULL;
-        }
+        if (!ctx->arena_full && !fx__bin_close(ctx))
+            fx__bin_full(ctx);
         if (ctx->arena_full) {
             /* Fall back: the app redraws once per band. */
             ctx->mode = FX_MODE_PICTURE;

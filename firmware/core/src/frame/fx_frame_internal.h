@@ -54,6 +54,9 @@ void fx__bin_triangle(fx_context *ctx, const fx_raster_vertex *v0, const fx_rast
                       const fx_raster_vertex *v2);
 int fx__bin_line(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1);
 int fx__bin_point(fx_context *ctx, const fx_raster_vertex *v, int size);
+/* The arena is full: nothing more is recorded, the frame falls back to the picture loop
+ * (fx_render.h) with FX_ERR_ARENA_FULL. */
+void fx__bin_full(fx_context *ctx);
 /* A new frame: empty records, pool and dedupe table. */
 void fx__bin_begin(fx_context *ctx);
 /* The recording done: sizes the replay's lists; 0 when they do not fit (the frame then

@@ -6,17 +6,6 @@
 #include "frame/fx_frame_internal.h"
 #include "raster/fx_raster_internal.h"
 
-#if FX_CONFIG_BIN && FX_CONFIG_LINES
-/* The arena is full: this frame falls back to the picture loop (fx_render.h). Lines and
- * points only: triangles have fx__bin_triangle mark it. */
-static void arena_full(fx_context *ctx)
-{
-    ctx->arena_full = 1;
-    ctx->bin_fast = 0;
-    ctx->status = FX_ERR_ARENA_FULL;
-}
-#endif
-
 void fx__raster_triangle_kept(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster_vertex *v1,
                               const fx_raster_vertex *v2, int64_t area2)
 {
@@ -65,7 +54,7 @@ void fx_raster_line(fx_context *ctx, const fx_raster_vertex *v0, const fx_raster
 #if FX_CONFIG_BIN
     if (ctx->mode == FX_MODE_RECORD) {
         if (!ctx->arena_full && !fx__bin_line(ctx, v0, v1))
-            arena_full(ctx);
+            fx__bin_full(ctx);
         return;
     }
 #endif
@@ -90,7 +79,7 @@ void fx_raster_point(fx_context *ctx, const fx_raster_vertex *v, int size)
 #if FX_CONFIG_BIN
     if (ctx->mode == FX_MODE_RECORD) {
         if (!ctx->arena_full && !fx__bin_point(ctx, v, size))
-            arena_full(ctx);
+            fx__bin_full(ctx);
         return;
     }
 #endif

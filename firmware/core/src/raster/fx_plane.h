@@ -11,13 +11,6 @@
 
 #include "math/fx_arith.h"
 
-/* Inlined for speed at -O2; at -Os the compiler decides (issue 8's code bound is measured
- * there). */
-#if FX_OPT_SIZE
-#define FX_PLANE_INLINE inline
-#else
-#define FX_PLANE_INLINE FX_INLINE
-#endif
 
 typedef struct fx_area_recip {
     uint32_t ra;  /* 2^63 / an, an = |area2| normalised to [2^31, 2^32) */
@@ -99,7 +92,7 @@ static inline int fx__grad_scaled(const fx_area_recip *r, int32_t m, int scale, 
  * 2^(sh - 1): the exact product n ra rounded half away from zero, which is the magnitude
  * rounded half up with the sign applied: (n ra + half - [n < 0]) >> sh. No sliver test
  * (the caller's). One multiply-accumulate on 32-bit cores, no branch. */
-static FX_PLANE_INLINE int64_t fx__grad_rnd(int32_t n, uint32_t ra, uint32_t half, int sh)
+static FX_SPEED_INLINE int64_t fx__grad_rnd(int32_t n, uint32_t ra, uint32_t half, int sh)
 {
 #if UINTPTR_MAX > 0xFFFFFFFFu && !FX_MUL_HALVES
     return ((int64_t)n * (int64_t)ra + (int64_t)half + (n >> 31)) >> sh;
@@ -117,7 +110,7 @@ static FX_PLANE_INLINE int64_t fx__grad_rnd(int32_t n, uint32_t ra, uint32_t hal
 /* fx__grad, the same bits, with a short path for the common case: the magnitude's top 32
  * bits (all of it below 2^32) times ra and a shift of 33 .. 63, so the gradient is below
  * 2^32 and only the high word of the product is needed. Otherwise fx__grad itself. */
-static FX_PLANE_INLINE int fx__grad_fast(const fx_area_recip *r, int64_t n, int64_t *g)
+static FX_SPEED_INLINE int fx__grad_fast(const fx_area_recip *r, int64_t n, int64_t *g)
 {
     const uint64_t m = n < 0 ? 0u - (uint64_t)n : (uint64_t)n;
     const uint32_t hi = (uint32_t)(m >> 32), lo = (uint32_t)m;

@@ -46,7 +46,7 @@ static FX_INLINE void fx__tri_walk(fx_context *ctx, fx_tri_walk *W)
     fx_span *S = &W->S;
     const int yb = W->bottom < ctx->band_y1 ? W->bottom : ctx->band_y1;
     fx__span_rows(ctx, S);
-    if (!W->S.lower) {
+    if (!S->lower) {
         if (S->y < W->ymid) {
             S->yend = W->ymid < yb ? W->ymid : yb;
             ctx->loop(S);

@@ -39,14 +39,6 @@
 #include "texture/fx_texture_internal.h"
 #endif
 
-/* Inlined for speed at -O2; at -Os the compiler decides (the raster + span + texture code
- * bound of issue 8 is measured there). */
-#if FX_OPT_SIZE
-#define FX_SETUP_INLINE inline
-#else
-#define FX_SETUP_INLINE FX_INLINE
-#endif
-
 typedef struct fx_tri {
     int32_t dx1, dy1, dx2, dy2;   /* v1 - v0, v2 - v0 (sorted), 1/16 px */
     fx_area_recip rc;             /* the doubled area's reciprocal */
@@ -66,7 +58,7 @@ static void constant(fx_span *S, fx_tri *T, int i, uint32_t value)
  * gy (y - y0p) + floor((gx ex + gy ey + 8) / 16) at (x, y) = (0, 0), since 16 x0p = x0 + ex
  * - 8 — in int64 where the core is 64-bit, else as (gx >> 4) X + (gy >> 4) Y + floor(((gx &
  * 15) X + (gy & 15) Y + 8) / 16) with gx = 16 (gx >> 4) + (gx & 15), in 32-bit products. */
-static FX_SETUP_INLINE void plane_store(fx_span *S, const fx_tri *T, int i, int64_t gx, int64_t gy, uint32_t base)
+static FX_SPEED_INLINE void plane_store(fx_span *S, const fx_tri *T, int i, int64_t gx, int64_t gy, uint32_t base)
 {
 #if UINTPTR_MAX > 0xFFFFFFFFu && !FX_MUL_HALVES
     /* |gx|, |gy| < 2^40 and |X|, |Y| <= 2^17 + 8: the numerator fits int64 */
@@ -117,7 +109,7 @@ static FX_INLINE int grad_sh31(const fx_area_recip *r, int32_t m, int sh, int64_
  * products, which for |n| < 2^32 is fx__grad_scaled's n 2^0 (both round |n| ra / 2^(59 +
  * ea)); where 64-bit products cost four multiplies, small differences take the 32-bit
  * products of fx__grad_scaled first. */
-static FX_SETUP_INLINE void plane0(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t a2, uint32_t bias,
+static FX_SPEED_INLINE void plane0(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t a2, uint32_t bias,
                              int32_t prov)
 {
     const int32_t d1 = (int32_t)((uint32_t)a1 - (uint32_t)a0), d2 = (int32_t)((uint32_t)a2 - (uint32_t)a0);
@@ -172,14 +164,9 @@ static void plane(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t 
 }
 
 
-/* The edge from (ax, ay) to (bx, by), ay < by, on row `row`: x = ceil(m / d) for m = (ax -
- * 8) dy + (16 row + 8 - ay) dx, and e = x d - m; q = floor(16 dx / d) and r its remainder.
- * Each from one truncating divide and its remainder (the same divide instruction, or the
- * quotient and a multiply-subtract), the floor taken by stepping both once: x d - m is d -
- * 1 less the remainder of m + d - 1. */
 /* The edge's first pixel and error from n = m + d - 1 (d > 0) in 32 bits: x = floor(n / d)
  * and e = d - 1 - (n mod d), from one truncating divide and its remainder. */
-static FX_SETUP_INLINE void edge_start32(fx_edge *E, int32_t n, int32_t d)
+static FX_SPEED_INLINE void edge_start32(fx_edge *E, int32_t n, int32_t d)
 {
     int32_t x = n / d, rem = n % d;
     if (rem < 0)
@@ -188,7 +175,12 @@ static FX_SETUP_INLINE void edge_start32(fx_edge *E, int32_t n, int32_t d)
     E->e = d - 1 - rem;
 }
 
-static FX_SETUP_INLINE void edge_init(fx_edge *E, int32_t ax, int32_t ay, int32_t bx, int32_t by, int row)
+/* The edge from (ax, ay) to (bx, by), ay < by, on row `row`: x = ceil(m / d) for m = (ax -
+ * 8) dy + (16 row + 8 - ay) dx, and e = x d - m; q = floor(16 dx / d) and r its remainder.
+ * Each from one truncating divide and its remainder (the same divide instruction, or the
+ * quotient and a multiply-subtract), the floor taken by stepping both once: x d - m is d -
+ * 1 less the remainder of m + d - 1. */
+static FX_SPEED_INLINE void edge_init(fx_edge *E, int32_t ax, int32_t ay, int32_t bx, int32_t by, int row)
 {
     const int32_t dy = by - ay, dx = bx - ax;
     const int32_t d = 16 * dy, step = 16 * dx; /* |16 dx|, 16 dy <= 2^22 */
@@ -229,7 +221,7 @@ static FX_SETUP_INLINE void edge_init(fx_edge *E, int32_t ax, int32_t ay, int32_
 /* Channel ch's plane from the area-signed deltas sd = (dx1, dy1, dx2, dy2) (fx__grad_rnd,
  * shift sh in [2, 31]); 0, storing nothing, when a gradient is within 2^32 of 2^40 or
  * beyond (a sliver, or nearly): channel_sliver decides exactly. */
-static FX_SETUP_INLINE int channel_fast(fx_span *S, const fx_tri *T, int ch, const fx_raster_vertex *const v[3],
+static FX_SPEED_INLINE int channel_fast(fx_span *S, const fx_tri *T, int ch, const fx_raster_vertex *const v[3],
                                   const int32_t sd[4], uint32_t ra, uint32_t half, int sh)
 {
     const int32_t c0 = (&v[0]->r)[ch], d1 = (&v[1]->r)[ch] - c0, d2 = (&v[2]->r)[ch] - c0;
@@ -470,22 +462,22 @@ int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_ve
     S->width = ctx->width;
     S->stride = ctx->stride;
     S->y = ya;
-    W->S.long_left = area > 0;
-    W->S.lower = 0;
+    S->long_left = area > 0;
+    S->lower = 0;
     W->ymid = ymid;
     W->bottom = bottom;
     W->mid = v[1], W->bot = v[2];
-    edge_init(W->S.long_left ? &S->l : &S->r, v[0]->x, v[0]->y, v[2]->x, v[2]->y, ya);
+    edge_init(S->long_left ? &S->l : &S->r, v[0]->x, v[0]->y, v[2]->x, v[2]->y, ya);
     if (ya < ymid)
-        edge_init(W->S.long_left ? &S->r : &S->l, v[0]->x, v[0]->y, v[1]->x, v[1]->y, ya);
+        edge_init(S->long_left ? &S->r : &S->l, v[0]->x, v[0]->y, v[1]->x, v[1]->y, ya);
     return 1;
 }
 
 void fx__tri_lower_edge(fx_tri_walk *W)
 {
     fx_span *S = &W->S;
-    edge_init(W->S.long_left ? &S->r : &S->l, W->mid->x, W->mid->y, W->bot->x, W->bot->y, S->y);
-    W->S.lower = 1;
+    edge_init(S->long_left ? &S->r : &S->l, W->mid->x, W->mid->y, W->bot->x, W->bot->y, S->y);
+    S->lower = 1;
 }
 
 void fx__draw_triangle(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_vertex *b,
