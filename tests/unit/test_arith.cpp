@@ -126,6 +126,27 @@ TEST(Arith, ProductsAndShiftsFromHalves)
     }
 }
 
+// The set-up's cross products a b - c d from 32-bit products (fx__cross14), for |b|, |d| <=
+// 2^14 and any a, c, against the exact int64 value: the extremes of every operand, then
+// random ones.
+TEST(Arith, CrossProductFromHalves)
+{
+    const int32_t big[] = {INT32_MIN, INT32_MIN + 1, -65537, -65536, -65535, -1, 0, 1, 65535, 65536, INT32_MAX};
+    const int32_t small[] = {-16384, -16383, -1, 0, 1, 16383, 16384};
+    for (int32_t a : big)
+        for (int32_t b : small)
+            for (int32_t c : big)
+                for (int32_t d : small)
+                    ASSERT_EQ(fx__cross14(a, b, c, d), (int64_t)a * b - (int64_t)c * d) << a << " " << b << " " << c << " " << d;
+    std::mt19937_64 rng(17);
+    for (int i = 0; i < 3000000; i++) {
+        const uint64_t x = rng(), y = rng();
+        const int32_t a = (int32_t)(uint32_t)x >> ((x >> 59) % 32), c = (int32_t)(uint32_t)y >> ((y >> 59) % 32);
+        const int32_t b = (int32_t)((x >> 32) % 32769u) - 16384, d = (int32_t)((y >> 32) % 32769u) - 16384;
+        ASSERT_EQ(fx__cross14(a, b, c, d), (int64_t)a * b - (int64_t)c * d) << a << " " << b << " " << c << " " << d;
+    }
+}
+
 // The perspective divide of the chunks, P m 2^(s - 17 - k) rounded, in the ARMv6-M form
 // (a 32-bit path where the shift is 17 or more) against exact arithmetic, over every shift.
 TEST(Arith, ChunkDivideFromHalves)

@@ -53,6 +53,22 @@ static FX_INLINE int64_t fx__smul(int32_t a, int32_t b)
     return fx_mul64(a, b);
 }
 
+#if FX_MUL_HALVES
+/* a b - c d exactly for |b|, |d| <= 2^14 and any a, c: from the 16-bit halves of a and c,
+ * four 32 x 32 -> 32 products (a 64-bit product costs four multiplies and the sign
+ * corrections here). The high part (a >> 16) b - (c >> 16) d is below 2^30 in magnitude,
+ * the low part (a & 0xFFFF) b - (c & 0xFFFF) d below 2^31; the sum is composed in 32-bit
+ * halves (no 64-bit shift helper). */
+static FX_INLINE int64_t fx__cross14(int32_t a, int32_t b, int32_t c, int32_t d)
+{
+    const int32_t hi = (a >> 16) * b - (c >> 16) * d;
+    const int32_t lo = (int32_t)(a & 0xFFFF) * b - (int32_t)(c & 0xFFFF) * d;
+    const uint32_t rl = ((uint32_t)hi << 16) + (uint32_t)lo;
+    const uint32_t rh = (uint32_t)(hi >> 16) + (uint32_t)(lo >> 31) + (rl < ((uint32_t)hi << 16));
+    return (int64_t)(((uint64_t)rh << 32) | rl);
+}
+#endif
+
 /* The high word of a * b (unsigned). */
 static FX_INLINE uint32_t fx__umulhi(uint32_t a, uint32_t b)
 {
@@ -342,7 +358,11 @@ static FX_INLINE int32_t fx__div_small(int32_t n, int k)
         {2863311531u, 35}, {2643056798u, 35}, {2454267027u, 35}, {2290649225u, 35},
         {2147483649u, 35}};
     const uint32_t mag = n < 0 ? 0u - (uint32_t)n : (uint32_t)n;
-    const uint32_t q = fx__shr64_lo(fx__umul(mag, magic[k].m), magic[k].s);
+    uint32_t q;
+    if (k == 1)
+        return n;
+    /* s >= 32 from k = 2 on: the high word of the product, then the rest of the shift */
+    q = fx__umulhi(mag, magic[k].m) >> (magic[k].s - 32);
     return n < 0 ? -(int32_t)q : (int32_t)q;
 #endif
 }

@@ -41,6 +41,9 @@
 
 typedef struct fx_tri {
     int32_t dx1, dy1, dx2, dy2;   /* v1 - v0, v2 - v0 (sorted), 1/16 px */
+#if FX_MUL_HALVES
+    int small;                    /* each of them within +-2^14 (1,024 px): fx__cross14 */
+#endif
     fx_area_recip rc;             /* the doubled area's reciprocal */
     int32_t X, Y;                 /* 8 - x0, 8 - y0: the origin's centre from the top vertex */
 } fx_tri;
@@ -120,6 +123,10 @@ static FX_SPEED_INLINE void plane0(fx_span *S, fx_tri *T, int i, int32_t a0, int
         /* |d| < 2^12, |dx|, |dy| < 2^19: the cross products fit int32 */
         ok = fx__grad_scaled(&T->rc, d1 * T->dy2 - d2 * T->dy1, 0, &gx) &&
              fx__grad_scaled(&T->rc, d2 * T->dx1 - d1 * T->dx2, 0, &gy);
+    } else if (T->small) {
+        /* the same cross products from 32-bit products (fx__cross14) */
+        ok = fx__grad_fast(&T->rc, fx__cross14(d1, T->dy2, d2, T->dy1), &gx) &&
+             fx__grad_fast(&T->rc, fx__cross14(d2, T->dx1, d1, T->dx2), &gy);
     } else
 #endif
     {
@@ -372,6 +379,10 @@ int fx__tri_setup(fx_context *ctx, const fx_raster_vertex *a, const fx_raster_ve
     T.dy2 = v[2]->y - v[0]->y;
     T.X = 8 - v[0]->x;
     T.Y = 8 - v[0]->y;
+#if FX_MUL_HALVES
+    T.small = (((uint32_t)T.dx1 + 0x4000u) | ((uint32_t)T.dy1 + 0x4000u) | ((uint32_t)T.dx2 + 0x4000u) |
+               ((uint32_t)T.dy2 + 0x4000u)) <= 0x8000u ? 1 : 0;
+#endif
 
     S->key = key;
     S->ctx = ctx;
