@@ -59,7 +59,7 @@ static FX_INLINE int64_t fx__smul(int32_t a, int32_t b)
  * corrections here). The high part (a >> 16) b - (c >> 16) d is below 2^30 in magnitude,
  * the low part (a & 0xFFFF) b - (c & 0xFFFF) d below 2^31; the sum is composed in 32-bit
  * halves (no 64-bit shift helper). */
-static FX_INLINE int64_t fx__cross14(int32_t a, int32_t b, int32_t c, int32_t d)
+static FX_SPEED_INLINE int64_t fx__cross14(int32_t a, int32_t b, int32_t c, int32_t d)
 {
     const int32_t hi = (a >> 16) * b - (c >> 16) * d;
     const int32_t lo = (int32_t)(a & 0xFFFF) * b - (int32_t)(c & 0xFFFF) * d;
