@@ -294,14 +294,14 @@ static FX_INLINE int fx__frag_tex(const fx_span *S, uint32_t key, uint8_t *p, in
 #endif
 
 /* The loop shapes, chosen per core by measured counts (docs/bench.md), the same pixels
- * every way. An untextured run with a depth test and 16-bit pixels steps one pointer on
- * the Cortex-M cores (the colour pixel at a constant distance from the depth pixel), and
- * elsewhere indexes both buffers from the run's end with one counter; other runs step both
- * pointers (textured ones need the registers). Untextured trapezoids walk their edges
- * ahead of the spans on ARMv7-M, perspective ones everywhere (fx__walk). */
+ * every way. A run with a depth test and 16-bit pixels steps one pointer on the Cortex-M
+ * cores (the colour pixel at a constant distance from the depth pixel); elsewhere runs
+ * index both buffers from the run's end with one counter; the remaining Cortex-M runs step
+ * both pointers. Untextured trapezoids walk their edges ahead of the spans on ARMv7-M,
+ * perspective ones everywhere (fx__walk). */
 #define FX__ARM_M (FX_ARCH_ARMV6M || FX_ARCH_ARMV7M)
-#define FX__BY_OFFSET(key) (FX__ARM_M && !((key) & FX_K_TEX) && ((key) & FX_K_DEPTH) && fx__bpp(key) == 2)
-#define FX__BY_INDEX(key) (!FX__ARM_M && !((key) & FX_K_TEX))
+#define FX__BY_OFFSET(key) (FX__ARM_M && ((key) & FX_K_DEPTH) && fx__bpp(key) == 2)
+#define FX__BY_INDEX(key) (!FX__ARM_M)
 #define FX__WALK_AHEAD(key) (FX__USE_Q(key) || (FX_ARCH_ARMV7M && !((key) & FX_K_TEX)))
 
 /* One pixel at (x, y): p, d its colour and depth addresses, *v its values (then stepped by
