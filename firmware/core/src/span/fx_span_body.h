@@ -50,6 +50,9 @@ typedef struct fx_tview {
     int lw, lh;              /* log2 of its size */
     int wrap_u, wrap_v;
     uint32_t umask, vmask;   /* FX_K_REPEAT: 2^lw - 1 and (2^lh - 1) 2^lw (fx__texel) */
+    /* the span state's byte fields, read once: a byte-typed read may alias any store, so
+     * read from S they would be loaded again after every pixel written */
+    int persp_shift, ku, kv;
 } fx_tview;
 
 #define FX__FMT(key) ((key) & FX_K_FMT_MASK)
@@ -447,7 +450,7 @@ static FX_INLINE uint32_t fx__chunk_step(uint32_t a, uint32_t b, int k, int shif
 #if FX_CONFIG_TEXTURE
 /* lambda (Q8.8) at the start of a chunk of a perspective triangle, from the exact
  * derivatives dU/dx = (Pu_x - U q_x / 2^30) 2^30 / q (and y, V), 32-bit products. */
-static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, uint32_t key, uint32_t U, uint32_t V, uint32_t rn,
+static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, const fx_tview *tv, uint32_t key, uint32_t U, uint32_t V, uint32_t rn,
                                        int s)
 {
     int32_t d[4];
@@ -455,7 +458,7 @@ static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, uint32_t key, uint32_t 
     for (i = 0; i < 4; i++) {
         const uint32_t gp = i & 1 ? (i & 2 ? S->gy[FX_AV] : S->gx[FX_AV]) : (i & 2 ? S->gy[FX_AU] : S->gx[FX_AU]);
         const uint32_t gq = i & 2 ? S->gy[FX_AQ] : S->gx[FX_AQ];
-        const int k = S->uv_shift[i & 1];
+        const int k = i & 1 ? tv->kv : tv->ku;
         const uint32_t t = gp - (uint32_t)(fx__smul((int32_t)((i & 1 ? V : U) << k), (int32_t)gq) >> 30);
         d[i] = (int32_t)fx__unpersp_s(key, t, rn, s, k);
     }
@@ -471,7 +474,7 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
 {
     /* An affine span is one chunk of n pixels: one call site of the pixel loop. */
     const int chunked = (FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE) && (key & FX_K_CHUNK);
-    const int shift = S->persp_shift, bpp = fx__bpp(key);
+    const int shift = tv->persp_shift, bpp = fx__bpp(key);
     const uint32_t gq = S->gx[FX_AQ];
     const uint32_t *const gx = S->gx; /* the per-pixel steps of the planes */
     fx_px P = v, s; /* the premultiplied values at the current pixel; the run's steps */
@@ -493,8 +496,8 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
                 v.a = fx__uncol(key, P.a, rn, sh);
         }
         if (key & FX_K_PUV) {
-            v.u = fx__unpersp_s(key, P.u, rn, sh, S->uv_shift[0]);
-            v.v = fx__unpersp_s(key, P.v, rn, sh, S->uv_shift[1]);
+            v.u = fx__unpersp_s(key, P.u, rn, sh, tv->ku);
+            v.v = fx__unpersp_s(key, P.v, rn, sh, tv->kv);
         }
         if (key & FX_K_WBUF)
             v.z = fx__wdepth(S, key, rn, sh);
@@ -519,7 +522,7 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
             k = len < n ? len : len - 1; /* the last sample stays inside the span */
 #if FX_CONFIG_TEXTURE
             if ((key & FX_K_PUV) && FX__NEED_LOD(key))
-                lod = fx__chunk_lod(S, key, v.u, v.v, rn, sh);
+                lod = fx__chunk_lod(S, tv, key, v.u, v.v, rn, sh);
 #endif
             if (k) {
                 q += (uint32_t)k * gq;
@@ -540,8 +543,8 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
                 }
                 if (key & FX_K_PUV) {
                     P.u += (uint32_t)k * gx[FX_AU], P.v += (uint32_t)k * gx[FX_AV];
-                    e.u = fx__unpersp_s(key, P.u, rn, sh, S->uv_shift[0]);
-                    e.v = fx__unpersp_s(key, P.v, rn, sh, S->uv_shift[1]);
+                    e.u = fx__unpersp_s(key, P.u, rn, sh, tv->ku);
+                    e.v = fx__unpersp_s(key, P.v, rn, sh, tv->kv);
                     s.u = fx__chunk_step(v.u, e.u, k, shift);
                     s.v = fx__chunk_step(v.v, e.v, k, shift);
                 }
@@ -626,6 +629,7 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
     uint16_t *drow;
     const int yend = S->yend;
     fx_tview tv;
+    tv.persp_shift = S->persp_shift, tv.ku = S->uv_shift[0], tv.kv = S->uv_shift[1];
 #if FX_CONFIG_TEXTURE
     if (key & FX_K_TEX) {
         const fx_texture *tex = S->ctx->tex;
