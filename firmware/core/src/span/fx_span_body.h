@@ -53,6 +53,7 @@ typedef struct fx_tview {
     /* the span state's byte fields, read once: a byte-typed read may alias any store, so
      * read from S they would be loaded again after every pixel written */
     int persp_shift, ku, kv;
+    fx_px step;              /* the planes' per-pixel steps, set once per trapezoid */
 } fx_tview;
 
 #define FX__FMT(key) ((key) & FX_K_FMT_MASK)
@@ -305,6 +306,9 @@ static FX_INLINE int fx__frag_tex(const fx_span *S, uint32_t key, uint8_t *p, in
 #define FX__ARM_M (FX_ARCH_ARMV6M || FX_ARCH_ARMV7M)
 #define FX__BY_OFFSET(key) (FX__ARM_M && ((key) & FX_K_DEPTH) && fx__bpp(key) == 2)
 #define FX__BY_INDEX(key) (!FX__ARM_M)
+/* The run's steps read from the planes once per trapezoid (fx_tview), else once per row,
+ * as the registers of each core come out best (measured). */
+#define FX__STEPS_ONCE(key) (!FX__ARM_M || (FX_ARCH_ARMV6M && !((key) & FX_K_TEX)))
 #define FX__WALK_AHEAD(key) (FX__USE_Q(key) || (FX_ARCH_ARMV7M && !((key) & FX_K_TEX)))
 
 /* One pixel at (x, y): p, d its colour and depth addresses, *v its values (then stepped by
@@ -481,8 +485,12 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
     int32_t lod = S->lod;
     int sh = 0;
     uint32_t rn = 0;
-    s.z = gx[FX_AZ], s.r = gx[FX_AR], s.g = gx[FX_AG], s.b = gx[FX_AB];
-    s.a = gx[FX_AA], s.u = gx[FX_AU], s.v = gx[FX_AV];
+    if (FX__STEPS_ONCE(key)) {
+        s = tv->step; /* (the trapezoid's: one definition, not a copy per row) */
+    } else {
+        s.z = gx[FX_AZ], s.r = gx[FX_AR], s.g = gx[FX_AG], s.b = gx[FX_AB];
+        s.a = gx[FX_AA], s.u = gx[FX_AU], s.v = gx[FX_AV];
+    }
     (void)gq, (void)P, (void)q, (void)shift, (void)chunked, (void)sh, (void)rn;
 #if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
     if (chunked) {
@@ -630,6 +638,8 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
     const int yend = S->yend;
     fx_tview tv;
     tv.persp_shift = S->persp_shift, tv.ku = S->uv_shift[0], tv.kv = S->uv_shift[1];
+    tv.step.z = S->gx[FX_AZ], tv.step.r = S->gx[FX_AR], tv.step.g = S->gx[FX_AG], tv.step.b = S->gx[FX_AB];
+    tv.step.a = S->gx[FX_AA], tv.step.u = S->gx[FX_AU], tv.step.v = S->gx[FX_AV];
 #if FX_CONFIG_TEXTURE
     if (key & FX_K_TEX) {
         const fx_texture *tex = S->ctx->tex;
