@@ -32,6 +32,46 @@ TEST(ArithNative, ChunkDivide)
             }
 }
 
+// The signed form (the u, v of the perspective chunks): the magnitude's quotient, rounded
+// half up, with P's sign, modulo 2^32 — over every shift, random P of both signs, INT32_MIN,
+// and exact ties (P m = 2^(sh - 1) times an odd number), where rounding half up and half
+// away from zero differ for negative P.
+static uint32_t div16_signed_want(uint32_t P, uint32_t m, int s, int k)
+{
+    const int neg = (int32_t)P < 0, sh = 17 + k - s;
+    const uint64_t p = (uint64_t)(neg ? 0u - P : P) * m;
+    const uint32_t q = sh <= 0 ? (uint32_t)p << -sh : (uint32_t)((p + ((uint64_t)1 << (sh - 1))) >> sh);
+    return neg ? 0u - q : q;
+}
+
+TEST(ArithNative, ChunkDivideSigned)
+{
+    std::mt19937_64 rng(31);
+    for (int i = 0; i < 3000000; i++) {
+        const uint64_t x = rng();
+        const uint32_t P = (uint32_t)((int32_t)(uint32_t)x >> ((x >> 59) % 8));
+        const uint32_t m = (x >> 32) % 8 == 0 ? 65536u : 32768u + (uint32_t)((x >> 35) % 32769u);
+        const int s = (int)((x >> 48) % 32), k = (int)((x >> 53) % 29);
+        ASSERT_EQ(fx__div16_ks(P, m, s, k), div16_signed_want(P, m, s, k)) << P << " " << m << " " << s << " " << k;
+    }
+    long ties = 0;
+    for (int sh = 17; sh <= 32; sh++)
+        for (uint32_t odd = 1; odd < 4000; odd += 2)
+            for (int neg = 0; neg < 2; neg++) {
+                const uint32_t P0 = odd << (sh - 16); /* P 2^15 = odd 2^(sh - 1): a tie */
+                if (P0 >> 31)
+                    continue;
+                const uint32_t P = neg ? 0u - P0 : P0;
+                ASSERT_EQ(fx__div16_ks(P, 32768u, 0, sh - 17), div16_signed_want(P, 32768u, 0, sh - 17)) << P << " " << sh;
+                ties++;
+            }
+    ASSERT_GT(ties, 10000);
+    for (int sh = 17; sh <= 32; sh++)
+        for (uint32_t P : {0u, 1u, 0xFFFFFFFFu, 0x7FFFFFFFu, 0x80000000u, 0x80000001u})
+            for (uint32_t m : {32768u, 65535u, 65536u})
+                ASSERT_EQ(fx__div16_ks(P, m, 0, sh - 17), div16_signed_want(P, m, 0, sh - 17)) << P << " " << m << " " << sh;
+}
+
 // The span loops' RGB565 packing from doubled g and b (shld on x86-64) against the
 // definition, over random channels below 2^31 and the ends of every channel.
 #include "format/fx_pixel_pack.h"

@@ -322,6 +322,26 @@ static FX_INLINE uint32_t fx__div16_k(uint32_t P, uint32_t m, int s, int k)
         return (uint32_t)p << -sh;
     return (uint32_t)fx__shr64_round(p, sh);
 }
+/* fx__div16_k of a signed P: the magnitude's quotient with P's sign (rounded half away
+ * from zero), modulo 2^32. On 64-bit cores in one signed product: (P m 2^(32 - sh) + 2^31
+ * - [P < 0]) >> 32 is that quotient (the -1 turns round-half-up into half-away for
+ * negative P, as fx__grad_rnd); the 32-bit cores keep the magnitude's form, which their
+ * registers prefer (measured). */
+static FX_INLINE uint32_t fx__div16_ks(uint32_t P, uint32_t m, int s, int k)
+{
+    const int neg = (int32_t)P < 0;
+    uint32_t q;
+#if UINTPTR_MAX > 0xFFFFFFFFu && !FX_MUL_HALVES
+    const int sh = 17 + k - s;
+    if (sh >= 17 && sh <= 32) {
+        const int64_t w = (int64_t)(int32_t)P * (int64_t)(m << (32 - sh)) + (int64_t)(0x80000000u - (P >> 31));
+        return (uint32_t)(w >> 32);
+    }
+#endif
+    q = fx__div16_k(neg ? 0u - P : P, m, s, k);
+    return neg ? 0u - q : q;
+}
+
 static FX_INLINE uint32_t fx__div16(uint32_t P, uint32_t m, int s)
 {
     return fx__div16_k(P, m, s, 0);

@@ -414,7 +414,10 @@ static FX_INLINE uint32_t fx__unpersp_s(uint32_t key, uint32_t P, uint32_t rn, i
 {
     const int neg = (int32_t)P < 0;
     const uint32_t a = neg ? 0u - P : P;
-    const uint32_t m = (key & FX_K_EXACT) ? fx__div_recip_k(a, rn, s, k) : fx__div16_k(a, rn, s, k);
+    uint32_t m;
+    if (!(key & FX_K_EXACT))
+        return fx__div16_ks(P, rn, s, k);
+    m = fx__div_recip_k(a, rn, s, k);
     return neg ? 0u - m : m;
 }
 
