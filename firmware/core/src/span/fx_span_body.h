@@ -262,9 +262,9 @@ static FX_INLINE int fx__frag_tex(const fx_span *S, uint32_t key, uint8_t *p, in
         !(key & (FX_K_DITHER | FX_K_ATEST)) && (fmt == FX_FMT_RGB565_LE || fmt == FX_FMT_RGB565_BE)) {
         /* round(t c / 255) = ((t c + 128) 257) >> 16 exactly, and t 257 comes from a table
          * of the replicated 5/6-bit texel channels: three multiplies, then the top bits */
-        const unsigned o = (((fx__tex_rep5x257[texel >> 11] * (v->r >> 23) + 32896u) >> 19) << 11) |
-                           (((fx__tex_rep6x257[(texel >> 5) & 63u] * (v->g >> 23) + 32896u) >> 18) << 5) |
-                           ((fx__tex_rep5x257[texel & 31u] * (v->b >> 23) + 32896u) >> 19);
+        const unsigned o = (((FX__TEX_REP5(texel >> 11) * (v->r >> 23) + 32896u) >> 19) << 11) |
+                           (((FX__TEX_REP6((texel >> 5) & 63u) * (v->g >> 23) + 32896u) >> 18) << 5) |
+                           ((FX__TEX_REP5(texel & 31u) * (v->b >> 23) + 32896u) >> 19);
         *(uint16_t *)(void *)p = (uint16_t)(fmt == FX_FMT_RGB565_BE ? fx__bswap16(o) : o);
         return 1;
     }

@@ -44,9 +44,21 @@ static inline unsigned fx__tex_u16(const uint8_t *p)
 #endif
 }
 
-/* rep5(i) * 257 and rep6(i) * 257 (fx_texture.c): the modulate of the RGB565 span loops. */
+/* rep5(i) * 257 and rep6(i) * 257 (fx_texture.c): the modulate of the RGB565 span loops.
+ * One table (rep6 after rep5) so that a loop holds one base address for its three
+ * look-ups; two on ARMv6-M, whose loads take no offset besides the index and whose loop
+ * comes out better loading each table's address (measured). */
+#define FX__REP_SPLIT FX_ARCH_ARMV6M
+#if FX__REP_SPLIT
 extern const uint16_t fx__tex_rep5x257[32];
 extern const uint16_t fx__tex_rep6x257[64];
+#define FX__TEX_REP5(i) fx__tex_rep5x257[i]
+#define FX__TEX_REP6(i) fx__tex_rep6x257[i]
+#else
+extern const uint16_t fx__tex_rep_x257[96];
+#define FX__TEX_REP5(i) fx__tex_rep_x257[i]
+#define FX__TEX_REP6(i) fx__tex_rep_x257[32 + (i)]
+#endif
 
 static inline unsigned fx__tex_rep5(unsigned c5)
 {
