@@ -124,7 +124,8 @@
 /* Compiler features: forced inlining (the span template relies on it), count leading
  * zeros, a type attribute for word-wide stores into buffers of narrower types, and a
  * barrier after which memory is read again (FX_RELOAD_BARRIER: a loop then re-reads a
- * value rather than keep a copy on the stack). */
+ * value rather than keep a copy on the stack; FX_ESCAPE(p): the object at p is kept in memory,
+ * so that the barrier makes its reads memory operands). */
 /* Built for size (-Os): hot helpers are then left to the compiler's inlining, since the
  * code-size bound is measured at -Os (FX_OPT_SIZE). */
 #if defined(__OPTIMIZE_SIZE__)
@@ -140,6 +141,7 @@
 #define FX_HAVE_MAY_ALIAS 1
 #define FX_MAY_ALIAS __attribute__((__may_alias__))
 #define FX_RELOAD_BARRIER() __asm__ __volatile__("" ::: "memory") /* memory is read again after it */
+#define FX_ESCAPE(p) __asm__ __volatile__("" : : "r"(p) : "memory") /* *p lives in memory */
 #else
 #define FX_INLINE inline
 #define FX_NOINLINE
@@ -147,6 +149,7 @@
 #define FX_HAVE_MAY_ALIAS 0
 #define FX_MAY_ALIAS
 #define FX_RELOAD_BARRIER() ((void)0)
+#define FX_ESCAPE(p) ((void)(p))
 #endif
 /* FX_INLINE where built for speed; at -Os the compiler decides (the code-size bounds are
  * measured there). */

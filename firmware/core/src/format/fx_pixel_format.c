@@ -64,8 +64,9 @@ typedef uint32_t fx_fill_word;
 
 /* The block loop of fx__fill16 where the target stores more than 8 bytes an instruction:
  * fill_blocks(q, n, w) stores w (the value in every 16-bit lane) over the most whole blocks
- * of FILL_BLOCK halves that n >= FILL_BLOCK halves from q (FILL_ALIGN-aligned) hold, and
- * returns their end (the count runs down by blocks: no divide). Store-multiple on the
+ * of FILL_BLOCK halves that n >= FILL_BLOCK halves from q (FILL_ALIGN-aligned) hold (the
+ * vector form then the whole vectors after them too), and returns their end (the count
+ * runs down by blocks: no divide). Store-multiple on the
  * M-profile cores (ten registers, 40 bytes, on Thumb-2; five, 20 bytes, on Thumb-1), 16-byte
  * vector stores elsewhere; the portable word loop below does the rest (and everything on
  * other targets, or with FX_NO_ASM). tests/checks/core_fast_paths_qemu.sh compares each with the
@@ -132,13 +133,18 @@ static uint16_t *fill_blocks(uint16_t *q, size_t n, uint32_t w)
 {
     const fx_fill_vec x = {w, w, w, w};
     fx_fill_vec *o = (fx_fill_vec *)(void *)q;
-    size_t k = n / FILL_BLOCK;
+    size_t k = n / FILL_BLOCK, r = n % FILL_BLOCK / 8; /* then r whole vectors more */
     for (; k; k--, o += 32) {
         o[0] = x, o[1] = x, o[2] = x, o[3] = x, o[4] = x, o[5] = x, o[6] = x, o[7] = x;
         o[8] = x, o[9] = x, o[10] = x, o[11] = x, o[12] = x, o[13] = x, o[14] = x, o[15] = x;
         o[16] = x, o[17] = x, o[18] = x, o[19] = x, o[20] = x, o[21] = x, o[22] = x, o[23] = x;
         o[24] = x, o[25] = x, o[26] = x, o[27] = x, o[28] = x, o[29] = x, o[30] = x, o[31] = x;
     }
+    /* (a band's rows are seldom whole blocks: the rest by vectors, eight at a time) */
+    for (; r >= 8; r -= 8, o += 8)
+        o[0] = x, o[1] = x, o[2] = x, o[3] = x, o[4] = x, o[5] = x, o[6] = x, o[7] = x;
+    for (; r; r--)
+        *o++ = x;
     return (uint16_t *)(void *)o;
 }
 #endif

@@ -309,6 +309,10 @@ static FX_INLINE int fx__frag_tex(const fx_span *S, uint32_t key, uint8_t *p, in
 /* The run's steps read from the planes once per trapezoid (fx_tview), else once per row,
  * as the registers of each core come out best (measured). */
 #define FX__STEPS_ONCE(key) (!FX__ARM_M || (FX_ARCH_ARMV6M && !((key) & FX_K_TEX)))
+/* x86-64 (two-operand adds from memory): the run's steps stay in memory, read again by
+ * each pixel (FX_ESCAPE, then FX_RELOAD_BARRIER per pixel), so that a step is one add with
+ * a memory operand rather than a reload and an add; the registers go to the values. */
+#define FX__STEPS_IN_MEMORY(key) FX_HAVE_X86_ASM
 #define FX__WALK_AHEAD(key) (FX__USE_Q(key) || (FX_ARCH_ARMV7M && !((key) & FX_K_TEX)))
 
 /* One pixel at (x, y): p, d its colour and depth addresses, *v its values (then stepped by
@@ -381,9 +385,14 @@ static FX_INLINE void fx__run(const fx_span *S, const fx_tview *tv, uint32_t key
         uint8_t *const pe = p + n * bpp;
         uint16_t *const de = (key & FX_K_DEPTH) ? d + n : NULL;
         ptrdiff_t k;
-        for (k = -n; k < 0; k++)
+        if (FX__STEPS_IN_MEMORY(key))
+            FX_ESCAPE(&s);
+        for (k = -n; k < 0; k++) {
             fx__pixel(S, tv, key, pe + k * bpp, (key & FX_K_DEPTH) ? de + k : NULL, x + n + (int)k, y, &v, &s,
                       lod, pick);
+            if (FX__STEPS_IN_MEMORY(key))
+                FX_RELOAD_BARRIER();
+        }
     } else if (FX__BY_OFFSET(key)) {
         /* the colour pixel at a constant distance from the depth pixel: one pointer */
         const uintptr_t off = (uintptr_t)p - (uintptr_t)d;
