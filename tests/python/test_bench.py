@@ -137,3 +137,21 @@ def test_banded_32k_stays_within_32k_and_1_15_of_the_full_frame(tmp_path):
             for k in range(br.POSES)]
     ratio = banded["instructions_per_frame"] / (sum(full) / len(full))
     assert 1.0 < ratio <= 1.15, f"banded_32k costs {ratio:.4f} x the full frame"
+
+
+def test_raster_span_texture_code_fits_32k_on_the_m0plus():
+    """Issue 8's code bound, as `make bench` measures it (scripts/code_size.py): the raster,
+    span and texture folders of the Cortex-M0+ -Os core, every switch on, at most 32 KB of
+    code and const data. The generic loops are where it grows unseen (a shape that depends
+    on the key doubles their pixel code), so it is checked here, not only reported."""
+    import sys
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+    import code_size  # noqa: E402
+    lib = os.path.join(BUILD, "m0plus-Os", "libfixel.a")
+    subprocess.run(["make", "-s", lib], check=True, capture_output=True, timeout=600)
+    sizes = code_size.section_sizes(code_size.ARM_SIZE, lib)
+    assert sizes, f"could not measure {lib}"
+    folders = code_size.by_folder(sizes)
+    assert set(code_size.BUDGET_FOLDERS) <= set(folders), sorted(folders)
+    text = sum(folders[f]["text"] for f in code_size.BUDGET_FOLDERS)
+    assert 20000 < text <= code_size.BUDGET_BYTES, f"raster + span + texture: {text} B"

@@ -125,7 +125,8 @@
  * zeros, a type attribute for word-wide stores into buffers of narrower types, and a
  * barrier after which memory is read again (FX_RELOAD_BARRIER: a loop then re-reads a
  * value rather than keep a copy on the stack; FX_ESCAPE(p): the object at p is kept in memory,
- * so that the barrier makes its reads memory operands). */
+ * so that the barrier makes its reads memory operands), and whether a value is a
+ * compile-time constant (FX_KEY_IS_CONSTANT: a specialised span loop's key). */
 /* Built for size (-Os): hot helpers are then left to the compiler's inlining, since the
  * code-size bound is measured at -Os (FX_OPT_SIZE). */
 #if defined(__OPTIMIZE_SIZE__)
@@ -142,6 +143,7 @@
 #define FX_MAY_ALIAS __attribute__((__may_alias__))
 #define FX_RELOAD_BARRIER() __asm__ __volatile__("" ::: "memory") /* memory is read again after it */
 #define FX_ESCAPE(p) __asm__ __volatile__("" : : "r"(p) : "memory") /* *p lives in memory */
+#define FX_KEY_IS_CONSTANT(k) __builtin_constant_p(k) /* a specialised span loop's key */
 #else
 #define FX_INLINE inline
 #define FX_NOINLINE
@@ -150,6 +152,7 @@
 #define FX_MAY_ALIAS
 #define FX_RELOAD_BARRIER() ((void)0)
 #define FX_ESCAPE(p) ((void)(p))
+#define FX_KEY_IS_CONSTANT(k) 0
 #endif
 /* FX_INLINE where built for speed; at -Os the compiler decides (the code-size bounds are
  * measured there). */

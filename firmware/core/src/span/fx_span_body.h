@@ -300,12 +300,15 @@ static FX_INLINE int fx__frag_tex(const fx_span *S, uint32_t key, uint8_t *p, in
 /* The loop shapes, chosen per core by measured counts (docs/bench.md), the same pixels
  * every way. A run with a depth test and 16-bit pixels steps one pointer on the Cortex-M
  * cores (the colour pixel at a constant distance from the depth pixel); elsewhere runs
- * index both buffers from the run's end with one counter; the remaining Cortex-M runs step
- * both pointers. Untextured trapezoids walk their edges ahead of the spans on ARMv7-M,
+ * index both buffers from the run's end with one counter; the remaining runs step both
+ * pointers. Untextured trapezoids walk their edges ahead of the spans on ARMv7-M,
  * perspective ones everywhere (fx__walk). */
 #define FX__ARM_M (FX_ARCH_ARMV6M || FX_ARCH_ARMV7M)
-#define FX__BY_OFFSET(key) (FX__ARM_M && ((key) & FX_K_DEPTH) && fx__bpp(key) == 2)
-#define FX__BY_INDEX(key) (!FX__ARM_M)
+#define FX__BY_OFFSET(key) (FX__ARM_M && FX__SHAPED(key) && ((key) & FX_K_DEPTH) && fx__bpp(key) == 2)
+#define FX__BY_INDEX(key) (!FX__ARM_M && FX__SHAPED(key))
+/* Textured runs take those shapes in the specialised loops only: the generic textured
+ * loop, whose key is read at run time, keeps one shape (one copy of its pixel code). */
+#define FX__SHAPED(key) (!((key) & FX_K_TEX) || FX_KEY_IS_CONSTANT(key))
 /* The run's steps read from the planes once per trapezoid (fx_tview), else once per row,
  * as the registers of each core come out best (measured). */
 #define FX__STEPS_ONCE(key) (!FX__ARM_M || (FX_ARCH_ARMV6M && !((key) & FX_K_TEX)))
