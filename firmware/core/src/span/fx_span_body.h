@@ -424,13 +424,12 @@ static FX_INLINE uint32_t fx__unpersp(uint32_t key, uint32_t P, uint32_t rn, int
 /* The signed form, divided by 2^k more (the u, v headroom: fx_span.h). */
 static FX_INLINE uint32_t fx__unpersp_s(uint32_t key, uint32_t P, uint32_t rn, int s, int k)
 {
-    const int neg = (int32_t)P < 0;
-    const uint32_t a = neg ? 0u - P : P;
-    uint32_t m;
-    if (!(key & FX_K_EXACT))
-        return fx__div16_ks(P, rn, s, k);
-    m = fx__div_recip_k(a, rn, s, k);
-    return neg ? 0u - m : m;
+    if (key & FX_K_EXACT) {
+        const int neg = (int32_t)P < 0;
+        const uint32_t m = fx__div_recip_k(neg ? 0u - P : P, rn, s, k);
+        return neg ? 0u - m : m;
+    }
+    return fx__div16_ks(P, rn, s, k);
 }
 
 /* Colour from its premultiplied value (below 2^31; rounding may take it just under 0),
@@ -469,8 +468,8 @@ static FX_INLINE uint32_t fx__chunk_step(uint32_t a, uint32_t b, int k, int shif
 #if FX_CONFIG_TEXTURE
 /* lambda (Q8.8) at the start of a chunk of a perspective triangle, from the exact
  * derivatives dU/dx = (Pu_x - U q_x / 2^30) 2^30 / q (and y, V), 32-bit products. */
-static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, const fx_tview *tv, uint32_t key, uint32_t U, uint32_t V, uint32_t rn,
-                                       int s)
+static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, const fx_tview *tv, uint32_t key, uint32_t U, uint32_t V,
+                                       uint32_t rn, int s)
 {
     int32_t d[4];
     int i;
