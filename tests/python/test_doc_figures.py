@@ -70,7 +70,7 @@ def test_asset_loader_code_size_matches_the_asset_format_doc(tmp_path):
 
 def test_texture_code_sizes_match_the_textures_doc(tmp_path):
     quoted("textures.md", "Code size at -O2 on Cortex-M0+: textured span loops 18.9 KB, of which the generic loop 13.7 KB")
-    quoted("textures.md", "set-up 12.9 KB (shared with untextured triangles;")
+    quoted("textures.md", "set-up 14.0 KB (shared with untextured triangles;")
     quoted("textures.md", "sampler and builder 3.5 KB")
     lib = lib_sizes()
     assert_figure(lib["fx_span_tex.o"], 18.9, "textured span loops")       # measured 18880
@@ -79,5 +79,5 @@ def test_texture_code_sizes_match_the_textures_doc(tmp_path):
     subprocess.run([PREFIX + "gcc", *M0_FLAGS, "-O2", "-I", str(ROOT / "firmware" / "core" / "src"),
                     "-DFX_CONFIG_SPECIALISED=0", "-c", str(source("fx_span_tex.c")), "-o", str(obj)], check=True)
     assert_figure(sum(sizes(obj).values()), 13.7, "generic textured loop")  # measured 13684
-    assert_figure(lib["fx_setup.o"], 12.9, "triangle set-up")               # measured 12904
+    assert_figure(lib["fx_setup.o"], 14.0, "triangle set-up")               # measured 13960 (fx__cross14 inlined)
     assert_figure(lib["fx_texture.o"], 3.5, "sampler and MIP builder")      # measured 3472 (the mag / min picks)
