@@ -485,6 +485,15 @@ static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, const fx_tview *tv, uin
 #endif
 #endif
 
+/* The planes' per-pixel steps as a pixel's values (fx_px). */
+static FX_INLINE fx_px fx__plane_steps(const fx_span *S)
+{
+    fx_px s;
+    s.z = S->gx[FX_AZ], s.r = S->gx[FX_AR], s.g = S->gx[FX_AG], s.b = S->gx[FX_AB];
+    s.a = S->gx[FX_AA], s.u = S->gx[FX_AU], s.v = S->gx[FX_AV];
+    return s;
+}
+
 /* One row's span [x, x + n) with the values v at its first pixel: straight to the pixel
  * loop, or in perspective chunks. */
 static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key, uint8_t *p,
@@ -499,12 +508,8 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
     int32_t lod = S->lod;
     int sh = 0;
     uint32_t rn = 0;
-    if (FX__STEPS_ONCE(key)) {
-        s = tv->step; /* (the trapezoid's: one definition, not a copy per row) */
-    } else {
-        s.z = gx[FX_AZ], s.r = gx[FX_AR], s.g = gx[FX_AG], s.b = gx[FX_AB];
-        s.a = gx[FX_AA], s.u = gx[FX_AU], s.v = gx[FX_AV];
-    }
+    /* (the trapezoid's: one definition, not a copy per row; or read again per row) */
+    s = FX__STEPS_ONCE(key) ? tv->step : fx__plane_steps(S);
     (void)gq, (void)P, (void)q, (void)shift, (void)chunked, (void)sh, (void)rn;
 #if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
     if (chunked) {
@@ -652,8 +657,7 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
     const int yend = S->yend;
     fx_tview tv;
     tv.persp_shift = S->persp_shift, tv.ku = S->uv_shift[0], tv.kv = S->uv_shift[1];
-    tv.step.z = S->gx[FX_AZ], tv.step.r = S->gx[FX_AR], tv.step.g = S->gx[FX_AG], tv.step.b = S->gx[FX_AB];
-    tv.step.a = S->gx[FX_AA], tv.step.u = S->gx[FX_AU], tv.step.v = S->gx[FX_AV];
+    tv.step = fx__plane_steps(S);
 #if FX_CONFIG_TEXTURE
     if (key & FX_K_TEX) {
         const fx_texture *tex = S->ctx->tex;
