@@ -60,8 +60,9 @@ static void constant(fx_span *S, fx_tri *T, int i, uint32_t value)
  * 8) / 16) modulo 2^32 — which is the definition of the header, a0 + bias + gx (x - x0p) +
  * gy (y - y0p) + floor((gx ex + gy ey + 8) / 16) at (x, y) = (0, 0), since 16 x0p = x0 + ex
  * - 8 — in int64 where the core is 64-bit, else as (gx >> 4) X + (gy >> 4) Y + floor(((gx &
- * 15) X + (gy & 15) Y + 8) / 16) with gx = 16 (gx >> 4) + (gx & 15), in 32-bit products. */
-static FX_SPEED_INLINE void plane_store(fx_span *S, const fx_tri *T, int i, int64_t gx, int64_t gy, uint32_t base)
+ * 15) X + (gy & 15) Y + 8) / 16) with gx = 16 (gx >> 4) + (gx & 15), in 32-bit products.
+ * Inlined at -Os too (90 B there; its call cost more than its body). */
+static FX_INLINE void plane_store(fx_span *S, const fx_tri *T, int i, int64_t gx, int64_t gy, uint32_t base)
 {
 #if UINTPTR_MAX > 0xFFFFFFFFu && !FX_MUL_HALVES
     /* |gx|, |gy| < 2^40 and |X|, |Y| <= 2^17 + 8: the numerator fits int64 */

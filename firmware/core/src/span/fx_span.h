@@ -94,8 +94,8 @@ typedef struct fx_edge {
     int32_t x, e, q, r, d;
 } fx_edge;
 
-/* One row down. */
-static inline void fx__edge_step(fx_edge *E)
+/* One row down (inlined at -Os too: called there, it cost 8 % of the M4F's Gouraud frame). */
+static FX_INLINE void fx__edge_step(fx_edge *E)
 {
     E->x += E->q;
     E->e -= E->r;

@@ -310,8 +310,9 @@ static FX_INLINE int fx__frag_tex(const fx_span *S, uint32_t key, uint8_t *p, in
  * loop, whose key is read at run time, keeps one shape (one copy of its pixel code). */
 #define FX__SHAPED(key) (!((key) & FX_K_TEX) || FX_KEY_IS_CONSTANT(key))
 /* The run's steps read from the planes once per trapezoid (fx_tview), else once per row,
- * as the registers of each core come out best (measured). */
-#define FX__STEPS_ONCE(key) (!FX__ARM_M || (FX_ARCH_ARMV6M && !((key) & FX_K_TEX)))
+ * as the registers of each core come out best (measured; the M4F's untextured loop at -Os
+ * takes them once, at -O2 per row). */
+#define FX__STEPS_ONCE(key) (!FX__ARM_M || (!((key) & FX_K_TEX) && (FX_ARCH_ARMV6M || FX_OPT_SIZE)))
 /* x86-64 (two-operand adds from memory): the run's steps stay in memory, read again by
  * each pixel (FX_ESCAPE, then FX_RELOAD_BARRIER per pixel), so that a step is one add with
  * a memory operand rather than a reload and an add; the registers go to the values. */
