@@ -69,11 +69,11 @@ def test_asset_loader_code_size_matches_the_asset_format_doc(tmp_path):
 
 
 def test_texture_code_sizes_match_the_textures_doc(tmp_path):
-    quoted("textures.md", "Code size at -O2 on Cortex-M0+: textured span loops 18.9 KB, of which the generic loop 13.7 KB")
+    quoted("textures.md", "Code size at -O2 on Cortex-M0+: textured span loops 20.1 KB, of which the generic loop 13.7 KB")
     quoted("textures.md", "set-up 14.0 KB (shared with untextured triangles;")
     quoted("textures.md", "sampler and builder 3.5 KB")
     lib = lib_sizes()
-    assert_figure(lib["fx_span_tex.o"], 18.9, "textured span loops")       # measured 18880
+    assert_figure(lib["fx_span_tex.o"], 20.1, "textured span loops")       # measured 20052 (a row's last chunk: its own pixel loop)
     # the generic loop alone: the same file without the specialised loops
     obj = tmp_path / "fx_span_tex_generic.o"
     subprocess.run([PREFIX + "gcc", *M0_FLAGS, "-O2", "-I", str(ROOT / "firmware" / "core" / "src"),

@@ -486,6 +486,51 @@ static FX_INLINE int32_t fx__chunk_lod(const fx_span *S, const fx_tview *tv, uin
 #endif
 #endif
 
+#if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
+/* A chunk's end sample k >= 1 pixels on from the values v at its start, and the run's steps
+ * to it: q and the premultiplied values P step k pixels, rn and sh become the reciprocal
+ * there, e the end sample's perspective values, s their steps. */
+static FX_INLINE void fx__chunk_end(const fx_span *S, const fx_tview *tv, uint32_t key, int k, int shift, uint32_t *q,
+                                    fx_px *P, uint32_t *rn, int *sh, const fx_px *v, fx_px *e, fx_px *s)
+{
+    const uint32_t *const gx = S->gx;
+    *q += (uint32_t)k * gx[FX_AQ];
+    *rn = FX__PRECIP(*q ? *q : 1u, sh);
+    if (key & FX_K_PCOL) {
+        P->r += (uint32_t)k * gx[FX_AR], P->g += (uint32_t)k * gx[FX_AG], P->b += (uint32_t)k * gx[FX_AB];
+        e->r = fx__uncol(key, P->r, *rn, *sh);
+        e->g = fx__uncol(key, P->g, *rn, *sh);
+        e->b = fx__uncol(key, P->b, *rn, *sh);
+        s->r = fx__chunk_step(v->r, e->r, k, shift);
+        s->g = fx__chunk_step(v->g, e->g, k, shift);
+        s->b = fx__chunk_step(v->b, e->b, k, shift);
+        if (FX__USE_A(key)) {
+            P->a += (uint32_t)k * gx[FX_AA];
+            e->a = fx__uncol(key, P->a, *rn, *sh);
+            s->a = fx__chunk_step(v->a, e->a, k, shift);
+        }
+    }
+    if (key & FX_K_PUV) {
+        P->u += (uint32_t)k * gx[FX_AU], P->v += (uint32_t)k * gx[FX_AV];
+        e->u = fx__unpersp_s(key, P->u, *rn, *sh, tv->ku);
+        e->v = fx__unpersp_s(key, P->v, *rn, *sh, tv->kv);
+        s->u = fx__chunk_step(v->u, e->u, k, shift);
+        s->v = fx__chunk_step(v->v, e->v, k, shift);
+    }
+    if (key & FX_K_WBUF) {
+        e->z = fx__wdepth(S, key, *rn, *sh);
+        s->z = fx__chunk_step(v->z, e->z, k, shift);
+    }
+}
+#endif
+
+/* A row's last perspective chunk (most rows are one chunk: they average 6.5 pixels) goes
+ * straight to its run in the specialised perspective loops (the ones that walk ahead:
+ * fx__walk) built for speed, so that none of the chunk walk's state is live across that
+ * pixel loop (textured: the M4F 2.5 % less, the M0+ 2.2 %, x86-64 0.5 %). It is a second
+ * copy of the pixel loop, so not at -Os (the code-size bound) nor in the generic loops. */
+#define FX__TAIL_RUN(ahead) ((ahead) && !FX_OPT_SIZE)
+
 /* The planes' per-pixel steps as a pixel's values (fx_px). */
 static FX_INLINE fx_px fx__plane_steps(const fx_span *S)
 {
@@ -496,9 +541,9 @@ static FX_INLINE fx_px fx__plane_steps(const fx_span *S)
 }
 
 /* One row's span [x, x + n) with the values v at its first pixel: straight to the pixel
- * loop, or in perspective chunks. */
+ * loop, or in perspective chunks; ahead: the trapezoid is walked ahead (FX__TAIL_RUN). */
 static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key, uint8_t *p,
-                              uint16_t *d, int n, int x, int y, fx_px v, uint32_t q)
+                              uint16_t *d, int n, int x, int y, fx_px v, uint32_t q, const int ahead)
 {
     /* An affine span is one chunk of n pixels: one call site of the pixel loop. */
     const int chunked = (FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE) && (key & FX_K_CHUNK);
@@ -511,7 +556,7 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
     uint32_t rn = 0;
     /* (the trapezoid's: one definition, not a copy per row; or read again per row) */
     s = FX__STEPS_ONCE(key) ? tv->step : fx__plane_steps(S);
-    (void)gq, (void)P, (void)q, (void)shift, (void)chunked, (void)sh, (void)rn;
+    (void)gq, (void)P, (void)q, (void)shift, (void)chunked, (void)sh, (void)rn, (void)ahead;
 #if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
     if (chunked) {
         rn = FX__PRECIP(q ? q : 1u, &sh);
@@ -535,6 +580,17 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
         int len = n;
         fx_px e = v; /* the end sample of the chunk */
 #if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
+        if (FX__TAIL_RUN(ahead) && chunked && !(key & FX_K_WBUF) && n <= (1 << shift)) {
+            /* the row's last chunk: the general path below with len = n, k = n - 1 */
+#if FX_CONFIG_TEXTURE
+            if ((key & FX_K_PUV) && FX__NEED_LOD(key))
+                lod = fx__chunk_lod(S, tv, key, v.u, v.v, rn, sh);
+#endif
+            if (n > 1)
+                fx__chunk_end(S, tv, key, n - 1, shift, &q, &P, &rn, &sh, &v, &e, &s);
+            fx__run(S, tv, key, p, d, n, x, y, &v, &s, lod);
+            return;
+        }
         if (chunked) {
             int k;
             len = n > (1 << shift) ? 1 << shift : n;
@@ -552,35 +608,8 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
             if ((key & FX_K_PUV) && FX__NEED_LOD(key))
                 lod = fx__chunk_lod(S, tv, key, v.u, v.v, rn, sh);
 #endif
-            if (k) {
-                q += (uint32_t)k * gq;
-                rn = FX__PRECIP(q ? q : 1u, &sh);
-                if (key & FX_K_PCOL) {
-                    P.r += (uint32_t)k * gx[FX_AR], P.g += (uint32_t)k * gx[FX_AG], P.b += (uint32_t)k * gx[FX_AB];
-                    e.r = fx__uncol(key, P.r, rn, sh);
-                    e.g = fx__uncol(key, P.g, rn, sh);
-                    e.b = fx__uncol(key, P.b, rn, sh);
-                    s.r = fx__chunk_step(v.r, e.r, k, shift);
-                    s.g = fx__chunk_step(v.g, e.g, k, shift);
-                    s.b = fx__chunk_step(v.b, e.b, k, shift);
-                    if (FX__USE_A(key)) {
-                        P.a += (uint32_t)k * gx[FX_AA];
-                        e.a = fx__uncol(key, P.a, rn, sh);
-                        s.a = fx__chunk_step(v.a, e.a, k, shift);
-                    }
-                }
-                if (key & FX_K_PUV) {
-                    P.u += (uint32_t)k * gx[FX_AU], P.v += (uint32_t)k * gx[FX_AV];
-                    e.u = fx__unpersp_s(key, P.u, rn, sh, tv->ku);
-                    e.v = fx__unpersp_s(key, P.v, rn, sh, tv->kv);
-                    s.u = fx__chunk_step(v.u, e.u, k, shift);
-                    s.v = fx__chunk_step(v.v, e.v, k, shift);
-                }
-                if (key & FX_K_WBUF) {
-                    e.z = fx__wdepth(S, key, rn, sh);
-                    s.z = fx__chunk_step(v.z, e.z, k, shift);
-                }
-            }
+            if (k)
+                fx__chunk_end(S, tv, key, k, shift, &q, &P, &rn, &sh, &v, &e, &s);
         }
 #endif
         fx__run(S, tv, key, p, d, len, x, y, &v, &s, lod);
@@ -615,9 +644,9 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
 
 /* One row's span [x0, x1) of the trapezoid: its values straight from the planes, value =
  * c + gx x0 + gy y (the same bits as any other path to that pixel: fx_setup.c), so the
- * walk keeps no values from row to row, only the edges and pointers. */
+ * walk keeps no values from row to row, only the edges and pointers (ahead: fx__row). */
 static FX_INLINE void fx__span_row(const fx_span *S, const fx_tview *tv, uint32_t key, uint8_t *row,
-                                   uint16_t *drow, int y, int x0, int x1)
+                                   uint16_t *drow, int y, int x0, int x1, const int ahead)
 {
     const uint32_t ux = (uint32_t)x0, uy = (uint32_t)y;
     fx_px pv;
@@ -632,7 +661,7 @@ static FX_INLINE void fx__span_row(const fx_span *S, const fx_tview *tv, uint32_
     pv.u = FX__USE_UV(key) ? FX__AT(FX_AU) : 0u;
     pv.v = FX__USE_UV(key) ? FX__AT(FX_AV) : 0u;
     fx__row(S, tv, key, row + (size_t)x0 * (size_t)fx__bpp(key), FX__USE_Z(key) ? drow + x0 : NULL, x1 - x0,
-            x0, y, pv, FX__USE_Q(key) ? FX__AT(FX_AQ) : 0u);
+            x0, y, pv, FX__USE_Q(key) ? FX__AT(FX_AQ) : 0u, ahead);
 #undef FX__AT
 }
 
@@ -689,7 +718,7 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
     if (!ahead) {
         row = FX__ROW_OF(y), drow = FX__DROW_OF(y);
         for (; y < yend; y++) {
-            fx__span_row(S, &tv, key, row, drow, y, S->l.x < 0 ? 0 : S->l.x, S->r.x > w ? w : S->r.x);
+            fx__span_row(S, &tv, key, row, drow, y, S->l.x < 0 ? 0 : S->l.x, S->r.x > w ? w : S->r.x, 0);
             fx__edge_step(&S->l);
             fx__edge_step(&S->r);
             FX__ROW_DOWN();
@@ -712,7 +741,7 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
         /* (each group's rows from y: nothing to carry past the last group) */
         row = FX__ROW_OF(y), drow = FX__DROW_OF(y);
         for (k = 0; k < n; k++, y++) {
-            fx__span_row(S, &tv, key, row, drow, y, xs[2 * k], xs[2 * k + 1]);
+            fx__span_row(S, &tv, key, row, drow, y, xs[2 * k], xs[2 * k + 1], 1);
             FX__ROW_DOWN();
         }
         /* the next group reads the edges from S again (stored above) rather than keep them
