@@ -1,6 +1,6 @@
 """The anchor scene's frames, pinned: the CRC-32 of every pose's frame in each variant the
 bench draws (Gouraud; textured at persp_step 8, 16, 1 and 0), against the values of the
-arithmetic as it is defined today (docs/bench.md, "Frames").
+arithmetic as it is defined today (docs/bench.md, "Tests").
 
 The conformance suites compare pixels with an oracle within tolerances, so a change to the
 span or set-up arithmetic that moves a few texels inside those tolerances passes them (a
