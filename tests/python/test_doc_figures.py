@@ -78,6 +78,6 @@ def test_texture_code_sizes_match_the_textures_doc(tmp_path):
     obj = tmp_path / "fx_span_tex_generic.o"
     subprocess.run([PREFIX + "gcc", *M0_FLAGS, "-O2", "-I", str(ROOT / "firmware" / "core" / "src"),
                     "-DFX_CONFIG_SPECIALISED=0", "-c", str(source("fx_span_tex.c")), "-o", str(obj)], check=True)
-    assert_figure(sum(sizes(obj).values()), 13.7, "generic textured loop")  # measured 13684
+    assert_figure(sum(sizes(obj).values()), 13.7, "generic textured loop")  # measured 13872
     assert_figure(lib["fx_setup.o"], 14.0, "triangle set-up")               # measured 13960 (fx__cross14 inlined)
     assert_figure(lib["fx_texture.o"], 3.5, "sampler and MIP builder")      # measured 3472 (the mag / min picks)
