@@ -580,12 +580,12 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
         int len = n;
         fx_px e = v; /* the end sample of the chunk */
 #if FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
+#if FX_CONFIG_TEXTURE
+        if (chunked && (key & FX_K_PUV) && FX__NEED_LOD(key))
+            lod = fx__chunk_lod(S, tv, key, v.u, v.v, rn, sh); /* at the chunk's start */
+#endif
         if (FX__TAIL_RUN(ahead) && chunked && !(key & FX_K_WBUF) && n <= (1 << shift)) {
             /* the row's last chunk: the general path below with len = n, k = n - 1 */
-#if FX_CONFIG_TEXTURE
-            if ((key & FX_K_PUV) && FX__NEED_LOD(key))
-                lod = fx__chunk_lod(S, tv, key, v.u, v.v, rn, sh);
-#endif
             if (n > 1)
                 fx__chunk_end(S, tv, key, n - 1, shift, &q, &P, &rn, &sh, &v, &e, &s);
             fx__run(S, tv, key, p, d, n, x, y, &v, &s, lod);
@@ -604,10 +604,6 @@ static FX_INLINE void fx__row(const fx_span *S, const fx_tview *tv, uint32_t key
                 }
             }
             k = len < n ? len : len - 1; /* the last sample stays inside the span */
-#if FX_CONFIG_TEXTURE
-            if ((key & FX_K_PUV) && FX__NEED_LOD(key))
-                lod = fx__chunk_lod(S, tv, key, v.u, v.v, rn, sh);
-#endif
             if (k)
                 fx__chunk_end(S, tv, key, k, shift, &q, &P, &rn, &sh, &v, &e, &s);
         }
