@@ -82,8 +82,14 @@ $(B)/bin/fixel-demo: $(B)/host/runners/headless/fixel_demo.o $(B)/host/runners/h
 # Cortex-M link of just what the anchor scene uses (link map: $(B)/<profile>/anchor_link.map).
 $(eval $(call core_profile,host-Os,$(HOST_CC),-Os,ar))
 ARM_OS := -Os -ffunction-sections -fdata-sections
-$(eval $(call core_profile,m0plus-Os,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OS),$(ARM_PREFIX)ar))
-$(eval $(call core_profile,m4f-Os,$(ARM_PREFIX)gcc,$(M4F_FLAGS) $(ARM_OS),$(ARM_PREFIX)ar))
+# At -Os GCC allocates registers with the whole function as one region (-fira-region=one),
+# which leaves the textured pixel loop's values on the stack around its chunk walk; with the
+# loops as regions the textured loops keep them in registers (measured, docs/bench.md: M4F
+# -Os textured 7 % fewer instructions, M0+ 0.6 %, 76 B smaller). The untextured loops get
+# worse that way (M4F +5 %), so only this object; -O2 allocates per loop already.
+ARM_OS_OBJ_span/fx_span_tex := -fira-region=all
+$(eval $(call core_profile,m0plus-Os,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OS),$(ARM_PREFIX)ar,ARM_OS))
+$(eval $(call core_profile,m4f-Os,$(ARM_PREFIX)gcc,$(M4F_FLAGS) $(ARM_OS),$(ARM_PREFIX)ar,ARM_OS))
 $(eval $(call apps_profile,m0plus-Os,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OS),$(ARM_PREFIX)ar))
 $(eval $(call apps_profile,m4f-Os,$(ARM_PREFIX)gcc,$(M4F_FLAGS) $(ARM_OS),$(ARM_PREFIX)ar))
 $(B)/m0plus-Os/anchor_link.elf: ARM_LINK_FLAGS := $(M0PLUS_FLAGS)
@@ -96,7 +102,7 @@ $(B)/%-Os/anchor_link.elf: firmware/apps/scenes/link_probe/anchor_link_main.c $(
 # tests/python/test_core_structure.py checks that it names every switch and compiles).
 FX_MINIMAL_CONFIG := -DFX_CONFIG_SPECIALISED=1 -DFX_CONFIG_RGB565_BE=0 -DFX_CONFIG_GENERIC=0 \
   -DFX_CONFIG_PERSPECTIVE=0 -DFX_CONFIG_TEXTURE=0 -DFX_CONFIG_BIN=0 -DFX_CONFIG_LINES=0
-$(eval $(call core_profile,m0plus-min,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OS) $(FX_MINIMAL_CONFIG),$(ARM_PREFIX)ar))
+$(eval $(call core_profile,m0plus-min,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OS) $(FX_MINIMAL_CONFIG),$(ARM_PREFIX)ar,ARM_OS))
 $(eval $(call apps_profile,m0plus-min,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OS) $(FX_MINIMAL_CONFIG),$(ARM_PREFIX)ar))
 $(B)/m0plus-min/anchor_link.elf: firmware/apps/scenes/link_probe/anchor_link_main.c $(B)/m0plus-min/libfxapps.a $(B)/m0plus-min/libfixel.a
 	$(ARM_PREFIX)gcc $(M0PLUS_FLAGS) $(ARM_OS) $(FX_MINIMAL_CONFIG) $(C99_STRICT) $(CORE_INC) $(APPS_INC) \
@@ -104,7 +110,7 @@ $(B)/m0plus-min/anchor_link.elf: firmware/apps/scenes/link_probe/anchor_link_mai
 # The cost of each switch: the core for Cortex-M0+ at -Os with that one FX_CONFIG_* switch of
 # fx_config.h at 0, $(B)/size/no-<SWITCH>/libfixel.a (scripts/code_size.py compares them).
 FX_SWITCHES := $(shell sed -n 's/^\#ifndef FX_CONFIG_\([A-Z0-9_]*\).*/\1/p' firmware/core/include/fixel/fx_config.h)
-$(foreach s,$(FX_SWITCHES),$(eval $(call core_profile,size/no-$(s),$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OS) -DFX_CONFIG_$(s)=0,$(ARM_PREFIX)ar)))
+$(foreach s,$(FX_SWITCHES),$(eval $(call core_profile,size/no-$(s),$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OS) -DFX_CONFIG_$(s)=0,$(ARM_PREFIX)ar,ARM_OS)))
 BENCH_SIZE_BUILDS := $(B)/m0plus/libfixel.a $(B)/m4f/libfixel.a $(B)/host-Os/libfixel.a \
                      $(B)/m0plus-Os/libfixel.a $(B)/m4f-Os/libfixel.a \
                      $(B)/m0plus-Os/anchor_link.elf $(B)/m4f-Os/anchor_link.elf

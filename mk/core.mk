@@ -6,12 +6,13 @@
 CORE_SRCS := $(sort $(shell find firmware/core/src -name '*.c'))
 CORE_SRC_INC := -Ifirmware/core/src
 
-# $(call core_profile,NAME,CC,FLAGS,AR)
+# $(call core_profile,NAME,CC,FLAGS,AR[,SET]): SET names per-object flags, $(SET)_OBJ_<stem>
+# for firmware/core/src/<stem>.c (mk/apps.mk: ARM_OS_OBJ_span/fx_span_tex)
 define core_profile
 CORE_OBJS_$(1) := $$(CORE_SRCS:firmware/core/src/%.c=$(B)/$(1)/core/%.o)
 $(B)/$(1)/core/%.o: firmware/core/src/%.c
 	@mkdir -p $$(@D)
-	$(2) $(3) $(C99_STRICT) $(CORE_INC) $(CORE_SRC_INC) -MMD -MP -c $$< -o $$@
+	$(2) $(3) $$(if $(5),$$($(5)_OBJ_$$*)) $(C99_STRICT) $(CORE_INC) $(CORE_SRC_INC) -MMD -MP -c $$< -o $$@
 $(B)/$(1)/libfixel.a: $$(CORE_OBJS_$(1))
 	@rm -f $$@
 	$(4) rcs $$@ $$^
