@@ -45,11 +45,18 @@ typedef struct fx_px {
 
 /* What the pixel loop reads of the bound texture, loaded once per trapezoid (the loop's
  * stores could otherwise make the compiler read them again per pixel). */
+/* FX_K_REPEAT's texel masks, 2^lw - 1 and (2^lh - 1) 2^lw (fx__texel): on x86-64 in memory
+ * (FX_ESCAPE), so that the pixel loop takes them as memory operands, not as spilled
+ * registers reloaded (textured 1.3 % less); apart from the view, whose other fields the row
+ * code would then have to read again after every pixel loop. */
+typedef struct fx_tmasks {
+    uint32_t umask, vmask;
+} fx_tmasks;
 typedef struct fx_tview {
+    const fx_tmasks *m;      /* the walk's masks */
     const uint8_t *texels;   /* level 0 */
     int lw, lh;              /* log2 of its size */
     int wrap_u, wrap_v;
-    uint32_t umask, vmask;   /* FX_K_REPEAT: 2^lw - 1 and (2^lh - 1) 2^lw (fx__texel) */
     /* the span state's byte fields, read once: a byte-typed read may alias any store, so
      * read from S they would be loaded again after every pixel written */
     int persp_shift, ku, kv;
@@ -209,7 +216,7 @@ static FX_INLINE uint32_t fx__texel(const fx_span *S, const fx_tview *tv, uint32
         if (FX__V_SCALED(key)) {
             /* v comes scaled by 2^lw (fx__run): bits 16.. of it are ty 2^lw modulo the
              * texture (lw + lh <= 16), so the offset is two masks, no shift by lw */
-            return fx__tex_u16(tv->texels + 2 * (size_t)(((v >> 16) & tv->vmask) | ((u >> 16) & tv->umask)));
+            return fx__tex_u16(tv->texels + 2 * (size_t)(((v >> 16) & tv->m->vmask) | ((u >> 16) & tv->m->umask)));
         }
         if (key & FX_K_REPEAT) {
             tx &= (1 << lw) - 1;
@@ -690,6 +697,9 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
     uint16_t *drow;
     const int yend = S->yend;
     fx_tview tv;
+    fx_tmasks tm;
+    tm.umask = tm.vmask = 0;
+    tv.m = &tm;
     tv.persp_shift = S->persp_shift, tv.ku = S->uv_shift[0], tv.kv = S->uv_shift[1];
     tv.step = fx__plane_steps(S);
 #if FX_CONFIG_TEXTURE
@@ -698,8 +708,10 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
         tv.texels = (const uint8_t *)tex->level[0];
         tv.lw = tex->log2_w, tv.lh = tex->log2_h;
         tv.wrap_u = S->ctx->sampler->wrap_u, tv.wrap_v = S->ctx->sampler->wrap_v;
-        tv.umask = (1u << tv.lw) - 1u;
-        tv.vmask = ((1u << tv.lh) - 1u) << tv.lw;
+        tm.umask = (1u << tv.lw) - 1u;
+        tm.vmask = ((1u << tv.lh) - 1u) << tv.lw;
+        if (FX__STEPS_IN_MEMORY(key))
+            FX_ESCAPE(&tm);
         /* an affine triangle's lambda: the set-up computes it for the MIP min filters; the
          * mag / min choice of the others needs it too (the same value from the planes) */
         if (!(key & FX_K_PUV) && FX__NEED_LOD(key) && FX__MIN(key) < FX_MIN_NEAREST_MIPMAP_NEAREST)
@@ -710,7 +722,6 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
     {
         tv.texels = NULL;
         tv.lw = tv.lh = tv.wrap_u = tv.wrap_v = 0;
-        tv.umask = tv.vmask = 0;
     }
 #define FX__ROW_DOWN()                                                                              \
     do {                                                                                            \
