@@ -22,13 +22,13 @@ const uint32_t fx__tex_log2_table[33] = {
 #define REP5x8(i) REP5(i), REP5(i + 1), REP5(i + 2), REP5(i + 3), REP5(i + 4), REP5(i + 5), REP5(i + 6), REP5(i + 7)
 #define REP6x8(i) REP6(i), REP6(i + 1), REP6(i + 2), REP6(i + 3), REP6(i + 4), REP6(i + 5), REP6(i + 6), REP6(i + 7)
 #if FX__REP_SPLIT
-const uint16_t fx__tex_rep5x257[32] = {REP5x8(0), REP5x8(8), REP5x8(16), REP5x8(24)};
-const uint16_t fx__tex_rep6x257[64] = {REP6x8(0), REP6x8(8), REP6x8(16), REP6x8(24),
-                                       REP6x8(32), REP6x8(40), REP6x8(48), REP6x8(56)};
+const fx__rep_t fx__tex_rep5x257[32] = {REP5x8(0), REP5x8(8), REP5x8(16), REP5x8(24)};
+const fx__rep_t fx__tex_rep6x257[64] = {REP6x8(0), REP6x8(8), REP6x8(16), REP6x8(24),
+                                        REP6x8(32), REP6x8(40), REP6x8(48), REP6x8(56)};
 #else
-const uint16_t fx__tex_rep_x257[96] = {REP5x8(0),  REP5x8(8),  REP5x8(16), REP5x8(24), /* rep5 */
-                                       REP6x8(0),  REP6x8(8),  REP6x8(16), REP6x8(24), /* rep6 */
-                                       REP6x8(32), REP6x8(40), REP6x8(48), REP6x8(56)};
+const fx__rep_t fx__tex_rep_x257[96] = {REP5x8(0),  REP5x8(8),  REP5x8(16), REP5x8(24), /* rep5 */
+                                        REP6x8(0),  REP6x8(8),  REP6x8(16), REP6x8(24), /* rep6 */
+                                        REP6x8(32), REP6x8(40), REP6x8(48), REP6x8(56)};
 #endif
 
 static int log2_exact(int n)

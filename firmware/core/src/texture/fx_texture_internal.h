@@ -49,13 +49,20 @@ static inline unsigned fx__tex_u16(const uint8_t *p)
  * look-ups; two on ARMv6-M, whose loads take no offset besides the index and whose loop
  * comes out better loading each table's address (measured). */
 #define FX__REP_SPLIT FX_ARCH_ARMV6M
+/* Entries of 32 bits on x86-64, whose multiply then takes the entry as its memory operand
+ * (no zero-extending load per channel), else of 16. */
+#if FX_HAVE_X86_ASM
+typedef uint32_t fx__rep_t;
+#else
+typedef uint16_t fx__rep_t;
+#endif
 #if FX__REP_SPLIT
-extern const uint16_t fx__tex_rep5x257[32];
-extern const uint16_t fx__tex_rep6x257[64];
+extern const fx__rep_t fx__tex_rep5x257[32];
+extern const fx__rep_t fx__tex_rep6x257[64];
 #define FX__TEX_REP5(i) fx__tex_rep5x257[i]
 #define FX__TEX_REP6(i) fx__tex_rep6x257[i]
 #else
-extern const uint16_t fx__tex_rep_x257[96];
+extern const fx__rep_t fx__tex_rep_x257[96];
 #define FX__TEX_REP5(i) fx__tex_rep_x257[i]
 #define FX__TEX_REP6(i) fx__tex_rep_x257[32 + (i)]
 #endif
