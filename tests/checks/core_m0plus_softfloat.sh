@@ -7,6 +7,7 @@
 # 3. A soft-float M0+ program that uses the maths (and forces in every global function of
 #    the library), linked with --gc-sections, contains none either (its symbol table).
 # 4. firmware/core has no floating-point type names and no <math.h>.
+# 5. Its only external references are memcpy, memset, memcmp and libgcc helpers (README).
 # A negative self-test first proves the scan catches a helper: a scratch file with a
 # floating-point operation, compiled the same way in a temp dir, must be flagged.
 set -u
@@ -125,6 +126,17 @@ if [ -n "$words$mathh" ]; then
     fail=1
 else
     echo "firmware/core sources: no floating-point type names, no <math.h>"
+fi
+
+# --- 5. what the core needs from outside (README: libc's memcpy, memset, memcmp; libgcc) ---
+ext=$($NM -u "$LIB" | awk 'NF {print $NF}' | grep -v ':$' | sort -u | grep -v '^fx_\|^fx__' || true)
+other=$(printf '%s\n' "$ext" | grep -v -E '^(memcpy|memset|memcmp|__aeabi_[a-z0-9]+|__gnu_thumb1_case_[a-z]+)$' | grep -v '^$' || true)
+if [ -n "$other" ]; then
+    echo "the core references symbols beyond memcpy, memset, memcmp and libgcc's helpers (README):"
+    echo "$other" | sed 's/^/    /'
+    fail=1
+else
+    echo "library: external references only memcpy, memset, memcmp and libgcc helpers ($(printf '%s\n' "$ext" | grep -c .) symbols)"
 fi
 
 if [ $fail -ne 0 ]; then
