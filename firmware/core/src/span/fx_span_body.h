@@ -43,15 +43,16 @@ typedef struct fx_px {
     uint32_t z, r, g, b, a, u, v;
 } fx_px;
 
-/* What the pixel loop reads of the bound texture, loaded once per trapezoid (the loop's
- * stores could otherwise make the compiler read them again per pixel). */
-/* FX_K_REPEAT's texel masks, 2^lw - 1 and (2^lh - 1) 2^lw (fx__texel): on x86-64 in memory
- * (FX_ESCAPE), so that the pixel loop takes them as memory operands, not as spilled
- * registers reloaded (textured 1.3 % less); apart from the view, whose other fields the row
- * code would then have to read again after every pixel loop. */
+/* FX_K_REPEAT's texel masks, 2^lw - 1 and (2^lh - 1) 2^lw (fx__texel; times 2^16 on
+ * x86-64). On x86-64 they live in memory (FX_ESCAPE), so that the pixel loop takes them as
+ * memory operands rather than as spilled registers reloaded (textured 1.3 % less); apart
+ * from the view, whose other fields the row code would then read again after every run. */
 typedef struct fx_tmasks {
     uint32_t umask, vmask;
 } fx_tmasks;
+
+/* What the pixel loop reads of the bound texture, loaded once per trapezoid (the loop's
+ * stores could otherwise make the compiler read them again per pixel). */
 typedef struct fx_tview {
     const fx_tmasks *m;      /* the walk's masks */
     const uint8_t *texels;   /* level 0 */
@@ -216,7 +217,11 @@ static FX_INLINE uint32_t fx__texel(const fx_span *S, const fx_tview *tv, uint32
         if (FX__V_SCALED(key)) {
             /* v comes scaled by 2^lw (fx__run): bits 16.. of it are ty 2^lw modulo the
              * texture (lw + lh <= 16), so the offset is two masks, no shift by lw */
+#if FX_HAVE_X86_ASM /* (masks 2^16 times: one shift, as x86-64's operands take none) */
+            return fx__tex_u16(tv->texels + 2 * (size_t)(((v & tv->m->vmask) | (u & tv->m->umask)) >> 16));
+#else
             return fx__tex_u16(tv->texels + 2 * (size_t)(((v >> 16) & tv->m->vmask) | ((u >> 16) & tv->m->umask)));
+#endif
         }
         if (key & FX_K_REPEAT) {
             tx &= (1 << lw) - 1;
@@ -708,8 +713,8 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
         tv.texels = (const uint8_t *)tex->level[0];
         tv.lw = tex->log2_w, tv.lh = tex->log2_h;
         tv.wrap_u = S->ctx->sampler->wrap_u, tv.wrap_v = S->ctx->sampler->wrap_v;
-        tm.umask = (1u << tv.lw) - 1u;
-        tm.vmask = ((1u << tv.lh) - 1u) << tv.lw;
+        tm.umask = ((1u << tv.lw) - 1u) << (FX_HAVE_X86_ASM ? 16 : 0);
+        tm.vmask = ((1u << tv.lh) - 1u) << (tv.lw + (FX_HAVE_X86_ASM ? 16 : 0));
         if (FX__STEPS_IN_MEMORY(key))
             FX_ESCAPE(&tm);
         /* an affine triangle's lambda: the set-up computes it for the MIP min filters; the
