@@ -50,6 +50,7 @@ typedef struct fx_px {
 typedef struct fx_tmasks {
     uint32_t umask, vmask;
 } fx_tmasks;
+#define FX__TMASK_SHIFT (FX_HAVE_X86_ASM ? 16 : 0)
 
 /* What the pixel loop reads of the bound texture, loaded once per trapezoid (the loop's
  * stores could otherwise make the compiler read them again per pixel). */
@@ -217,11 +218,9 @@ static FX_INLINE uint32_t fx__texel(const fx_span *S, const fx_tview *tv, uint32
         if (FX__V_SCALED(key)) {
             /* v comes scaled by 2^lw (fx__run): bits 16.. of it are ty 2^lw modulo the
              * texture (lw + lh <= 16), so the offset is two masks, no shift by lw */
-#if FX_HAVE_X86_ASM /* (masks 2^16 times: one shift, as x86-64's operands take none) */
-            return fx__tex_u16(tv->texels + 2 * (size_t)(((v & tv->m->vmask) | (u & tv->m->umask)) >> 16));
-#else
+            if (FX__TMASK_SHIFT) /* one shift: x86-64's operands take none */
+                return fx__tex_u16(tv->texels + 2 * (size_t)(((v & tv->m->vmask) | (u & tv->m->umask)) >> 16));
             return fx__tex_u16(tv->texels + 2 * (size_t)(((v >> 16) & tv->m->vmask) | ((u >> 16) & tv->m->umask)));
-#endif
         }
         if (key & FX_K_REPEAT) {
             tx &= (1 << lw) - 1;
@@ -713,9 +712,9 @@ static FX_INLINE void fx__walk(fx_span *S, uint32_t key, const int ahead)
         tv.texels = (const uint8_t *)tex->level[0];
         tv.lw = tex->log2_w, tv.lh = tex->log2_h;
         tv.wrap_u = S->ctx->sampler->wrap_u, tv.wrap_v = S->ctx->sampler->wrap_v;
-        tm.umask = ((1u << tv.lw) - 1u) << (FX_HAVE_X86_ASM ? 16 : 0);
-        tm.vmask = ((1u << tv.lh) - 1u) << (tv.lw + (FX_HAVE_X86_ASM ? 16 : 0));
-        if (FX__STEPS_IN_MEMORY(key))
+        tm.umask = ((1u << tv.lw) - 1u) << FX__TMASK_SHIFT;
+        tm.vmask = ((1u << tv.lh) - 1u) << (tv.lw + FX__TMASK_SHIFT);
+        if (FX_HAVE_X86_ASM)
             FX_ESCAPE(&tm);
         /* an affine triangle's lambda: the set-up computes it for the MIP min filters; the
          * mag / min choice of the others needs it too (the same value from the planes) */
