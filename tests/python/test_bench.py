@@ -155,3 +155,16 @@ def test_raster_span_texture_code_fits_32k_on_the_m0plus():
     assert set(code_size.BUDGET_FOLDERS) <= set(folders), sorted(folders)
     text = sum(folders[f]["text"] for f in code_size.BUDGET_FOLDERS)
     assert 20000 < text <= code_size.BUDGET_BYTES, f"raster + span + texture: {text} B"
+
+
+def test_gouraud_speed_must_holds_on_x86_64(tmp_path):
+    """Issue 8's must where it holds on the host (docs/bench.md): the Gouraud frame, the 8
+    poses' mean counted by callgrind as `make bench` counts it, at most 0.8 x the best other
+    renderer of shared/BENCH-SCENE.md (tgx). The textured must does not hold there (docs say
+    why), so it is not here."""
+    br = _bench_report()
+    best = br.best_of(br.reference_table(), "gouraud", "x86_64")
+    counts = [br.callgrind_count(BENCH, k, "anchor_render_frame", str(tmp_path / f"g{k}.out"))
+              for k in range(br.POSES)]
+    ratio = sum(counts) / len(counts) / best["x86_64"]
+    assert ratio <= 0.8, f"x86-64 Gouraud {ratio:.3f} x {best['renderer']} (must: 0.8 x)"

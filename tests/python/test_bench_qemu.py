@@ -169,3 +169,23 @@ def test_banded_32k_stays_within_1_15_of_the_full_frame_on_the_m4f(tmp_path):
     full_mean = bench_qemu.analyse(img, full)["instructions_per_frame"]
     ratio = bench_qemu.analyse(img, banded)["instructions_per_frame"] / full_mean
     assert 1.0 < ratio <= 1.15, f"M4F banded_32k costs {ratio:.4f} x the full frame"
+
+
+# Issue 8's speed musts that hold (docs/bench.md): at most 0.8 x the best other renderer of
+# shared/BENCH-SCENE.md (scripts/bench_report.py's table), the 8 poses' mean at -O2 as
+# `make bench` counts it. The textured must on the M4F does not hold (docs/bench.md says why),
+# so it is not here; a change that loses one of these fails before `make bench` is read.
+@pytest.mark.parametrize("profile,core,variant", [
+    ("m4f", "cortex_m4f", "gouraud"),
+    ("m0plus", "cortex_m0plus", "gouraud"),
+    ("m0plus", "cortex_m0plus", "textured"),
+])
+def test_speed_musts_that_hold_on_the_cortex_m_cores(tmp_path, profile, core, variant):
+    sys.path.insert(0, os.path.join(ROOT, "scripts"))
+    import bench_report  # noqa: E402
+    best = bench_report.best_of(bench_report.reference_table(), variant, core)
+    img, frames = count(profile, core, variant, "full", list(range(bench_report.POSES)), tmp_path, "must")
+    per_frame = bench_qemu.analyse(img, frames)["instructions_per_frame"]
+    ratio = per_frame / best[core]
+    assert ratio <= 0.8, (f"{core} {variant}: {per_frame:,.0f} instructions per frame, {ratio:.3f} x "
+                          f"{best['renderer']}'s {best[core]:,.0f} (issue 8's must: 0.8 x)")
