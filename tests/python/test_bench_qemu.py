@@ -17,6 +17,7 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 BUILD = os.path.abspath(os.environ.get("B", "build"))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 import bench_qemu  # noqa: E402
+import bench_report  # noqa: E402
 
 PLUGIN = os.path.join(BUILD, "bench", "qemu", "libfxcount.so")
 BENCH = os.path.join(BUILD, "bin", "fixel-bench")
@@ -181,8 +182,6 @@ def test_banded_32k_stays_within_1_15_of_the_full_frame_on_the_m4f(tmp_path):
     ("m0plus", "cortex_m0plus", "textured"),
 ])
 def test_speed_musts_that_hold_on_the_cortex_m_cores(tmp_path, profile, core, variant):
-    sys.path.insert(0, os.path.join(ROOT, "scripts"))
-    import bench_report  # noqa: E402
     best = bench_report.best_of(bench_report.reference_table(), variant, core)
     img, frames = count(profile, core, variant, "full", list(range(bench_report.POSES)), tmp_path, "must")
     per_frame = bench_qemu.analyse(img, frames)["instructions_per_frame"]
