@@ -41,6 +41,9 @@ CORES = {
 }
 PROFILES = {("cortex_m0plus", "O2"): "m0plus", ("cortex_m0plus", "Os"): "m0plus-Os",
             ("cortex_m4f", "O2"): "m4f", ("cortex_m4f", "Os"): "m4f-Os"}
+# The benchmark image's variants (firmware/apps/bench/anchor_bench.h): the page's two, and
+# the textured one drawn affinely (what that frame costs without a perspective divide).
+VARIANTS = ("gouraud", "textured", "textured_affine")
 MARKERS = ("anchor_bench_frame_begin", "anchor_bench_frame_end")
 FRAME_FUNCTION = "anchor_render_frame"
 PREFIX = os.environ.get("ARM_PREFIX", "arm-none-eabi-")
@@ -339,7 +342,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--elf", help="the benchmark image")
     ap.add_argument("--core", choices=sorted(CORES), help="which core the image is for")
-    ap.add_argument("--variant", choices=("gouraud", "textured"), default="gouraud")
+    ap.add_argument("--variant", choices=VARIANTS, default="gouraud",
+                    help="gouraud, textured (a divide every 8 pixels) or textured_affine (persp_step 0)")
     ap.add_argument("--config", default="full", help="anchor_bench_config name (full, banded_32k)")
     ap.add_argument("--poses", default="0,1,2,3,4,5,6,7")
     ap.add_argument("--plugin", default=os.path.join("build", "bench", "qemu", "libfxcount.so"))

@@ -69,6 +69,8 @@ TEXTURED_MODES = {
     "persp_step_8": ["--textured", "--persp-step", "8"],
     "affine": ["--textured", "--persp-step", "0"],
 }
+# Their frames' names in the frames folder (the Cortex-M images' variants: bench_qemu.VARIANTS).
+TEXTURED_FRAMES = {"persp_step_8": "textured", "affine": "textured_affine"}
 TEXTURE_VARIANTS = ("texture", "lit texture")
 
 
@@ -77,8 +79,7 @@ def textured_runs(bench, function, outdir, framedir):
     for name, extra in TEXTURED_MODES.items():
         counts, pixels, crcs = [], [], []
         for k in range(POSES):
-            frame = ["--frame-out", os.path.join(framedir, f"x86_64.textured.pose{k}.rgb565")] \
-                if name == "persp_step_8" else []
+            frame = ["--frame-out", os.path.join(framedir, f"x86_64.{TEXTURED_FRAMES[name]}.pose{k}.rgb565")]
             stats = run_json([bench, "--pose", str(k), "--json", *extra, *frame])
             pixels.append(stats["covered_pixels"])
             crcs.append(stats["frame_crc32"])
@@ -301,6 +302,35 @@ def cortex_runs(build, outdir, framedir, refs, configs, log):
     return scene, banded
 
 
+def cortex_affine(build, outdir, framedir, refs, log):
+    """The textured frame drawn affinely (persp_step 0) on each Cortex-M core at -O2: what it
+    costs with no perspective divide at all, beside the textured must ({core: entry})."""
+    qdir = os.path.join(outdir, "qemu")
+    plugin = os.path.join(qdir, "libfxcount.so")
+    out = {}
+    for core in ("cortex_m4f", "cortex_m0plus"):
+        image = bench_qemu.Image(os.path.join(build, bench_qemu.PROFILES[(core, "O2")], "anchor-bench.elf"))
+        tag = f"{core}.O2.textured_affine"
+        frames = bench_qemu.run(image, core, "textured_affine", "full", list(range(POSES)), qdir, plugin, tag)
+        prof = bench_qemu.analyse(image, frames)
+        prof_file = os.path.join(qdir, tag + ".profile.txt")
+        bench_qemu.write_profile(prof_file, f"{image.elf}: anchor scene, textured affine, {core} -O2", prof, frames)
+        same = []
+        for f in frames:
+            ok = same_bytes(f["frame_file"], os.path.join(framedir, f"x86_64.textured_affine.pose{f['pose']}.rgb565"))
+            same.append(ok)
+            if ok:
+                os.remove(f["frame_file"])
+        best = best_of(refs, "textured", core)
+        entry = figures([f["instructions"] for f in frames], [f["stats"]["covered"] for f in frames])
+        entry.update({"same_frames_as_x86_64": all(same), "profile": {"file": prof_file, **profile_summary(prof, 6)},
+                      "textured_must": 0.8 * best[core], "ratio_to_best": entry["instructions_per_frame"] / best[core]})
+        out[core] = entry
+        log(f"{core} textured affine -O2: {entry['instructions_per_frame'] / 1e6:.3f}M per frame, "
+            f"frames {'identical to x86-64' if all(same) else 'DIFFER from x86-64'}")
+    return out
+
+
 def cortex_banded(images, core, qdir, plugin, framedir, config, log):
     out = None
     for opt, image in images.items():
@@ -521,6 +551,12 @@ def report(args):
 
     # Cortex-M0+ and M4F under QEMU.
     cortex, banded = cortex_runs(args.build, outdir, framedir, refs, configs, log)
+    affine = {"x86_64": {**{k: textured["affine"][k] for k in ("instructions_per_frame", "per_pose",
+                                                                 "instructions_per_pixel")},
+                         "textured_must": 0.8 * best_of(refs, "textured", "x86_64")["x86_64"],
+                         "ratio_to_best": textured["affine"]["instructions_per_frame"] /
+                         best_of(refs, "textured", "x86_64")["x86_64"]},
+              **cortex_affine(args.build, outdir, framedir, refs, log)}
     anchor_scene = {v: {"x86_64": x86[v], **cortex[v]} for v in VARIANTS}
     for core, b in banded.items():
         anchor_scene["gouraud"][core]["banded_32k"] = b
@@ -578,6 +614,8 @@ def report(args):
         # x86-64 textured modes (persp_step_8 is anchor_scene.textured.x86_64; affine only here).
         "textured": {
             "modes": textured,
+            # the textured frame drawn affinely on every core (-O2), beside the textured must
+            "affine": affine,
             "reference": [r for r in refs if r["fixel_variant"] == "textured"],
         },
     }
@@ -586,8 +624,9 @@ def report(args):
         fh.write("\n")
 
     print_report(results, log)
-    print("  x86-64 textured, affine (no perspective divide): "
-          f"{textured['affine']['instructions_per_frame'] / 1e6:.3f}M per frame")
+    print("  textured, affine (persp_step 0: no perspective divide), -O2: " + ", ".join(
+        f"{CORE_TITLES[c]} {affine[c]['instructions_per_frame'] / 1e6:.3f}M ({affine[c]['ratio_to_best']:.2f}x best; "
+        f"the textured must {affine[c]['textured_must'] / 1e6:.2f}M)" for c in CORES))
     for name, mode in band_modes.items():
         extra = f", arena used up to {mode['bin_arena_used_max']:,} B" if mode["bin_arena_used_max"] else ""
         print(f"  x86-64 {name}: {mode['instructions_per_frame'] / 1e6:.3f}M per frame"
@@ -613,6 +652,7 @@ def report(args):
     print(f"  results: {out}")
     bad = [f"{v}/{c}" for v in VARIANTS for c in ("cortex_m4f", "cortex_m0plus")
            if not (anchor_scene[v][c]["repeatable"] and anchor_scene[v][c]["same_frames_as_x86_64"])]
+    bad += [f"textured_affine/{c}" for c in ("cortex_m4f", "cortex_m0plus") if not affine[c]["same_frames_as_x86_64"]]
     if bad or not (anchor_scene["gouraud"]["cortex_m0plus"]["armv6m_only"]):
         print("bench_report: error: Cortex-M counts not repeatable, frames differing from x86-64, or v7-M "
               f"instructions in the M0+ image: {', '.join(bad) or 'cortex_m0plus'}", file=sys.stderr)

@@ -39,7 +39,8 @@ def tools_present():
 
 def host_frame(tmp_path, pose, variant):
     out = tmp_path / f"host.{variant}.{pose}.rgb565"
-    extra = ["--textured", "--persp-step", "8"] if variant == "textured" else []
+    extra = {"gouraud": [], "textured": ["--textured", "--persp-step", "8"],
+             "textured_affine": ["--textured", "--persp-step", "0"]}[variant]
     subprocess.run([BENCH, "--pose", str(pose), "--frame-out", str(out), *extra], check=True, timeout=60)
     return out.read_bytes()
 
@@ -100,6 +101,8 @@ def test_plugin_attributes_a_helper_to_its_caller(calib):
     ("m0plus", "cortex_m0plus", "textured", 3),
     ("m4f", "cortex_m4f", "gouraud", 5),
     ("m4f", "cortex_m4f", "textured", 2),
+    ("m0plus", "cortex_m0plus", "textured_affine", 4),
+    ("m4f", "cortex_m4f", "textured_affine", 7),
 ])
 def test_counts_repeat_and_frames_match_the_host(tmp_path, profile, core, variant, pose):
     img, first = count(profile, core, variant, "full", [pose], tmp_path, "a")

@@ -104,7 +104,7 @@ static char *word(char **p)
     return w;
 }
 
-static int setup(const anchor_bench_config *c, anchor_variant variant)
+static int setup(const anchor_bench_config *c, anchor_variant variant, int persp_step)
 {
     fx_target_config cfg;
     memset(&cfg, 0, sizeof cfg);
@@ -125,12 +125,12 @@ static int setup(const anchor_bench_config *c, anchor_variant variant)
         fx_pipeline_init(&pipe, &ctx, cache, c->vertex_cache_slots) != FX_OK)
         return -1;
     if (variant == ANCHOR_TEXTURED)
-        return anchor_setup_textured(&ctx, &tex, &sampler, texels, 8) == FX_OK ? 0 : -1;
+        return anchor_setup_textured(&ctx, &tex, &sampler, texels, persp_step) == FX_OK ? 0 : -1;
     return anchor_setup(&ctx, &pipe, ANCHOR_GOURAUD) == FX_OK ? 0 : -1;
 }
 
-static int run_pose(const anchor_bench_config *c, anchor_variant variant, const char *variant_name,
-                    int pose, const char *prefix)
+static int run_pose(const anchor_bench_config *c, anchor_variant variant, int persp_step,
+                    const char *variant_name, int pose, const char *prefix)
 {
     static char path[200];
     line l;
@@ -139,7 +139,7 @@ static int run_pose(const anchor_bench_config *c, anchor_variant variant, const 
     long covered = -1;
     int i;
 
-    if (setup(c, variant) != 0)
+    if (setup(c, variant, persp_step) != 0)
         return fail("set-up failed");
     l.n = 0;
     put_s(&l, prefix);
@@ -202,7 +202,7 @@ int main(void)
     char *p = cmdline, *v, *cfg_name, *poses, *prefix;
     const anchor_bench_config *c;
     anchor_variant variant;
-    int rc = 0;
+    int persp_step = 8, rc = 0;
 
     if (anchor_bench_port_cmdline(cmdline, (int)sizeof cmdline) < 0)
         return fail("no command line (semihosting arg=...)");
@@ -216,8 +216,10 @@ int main(void)
         variant = ANCHOR_GOURAUD;
     else if (!strcmp(v, "textured"))
         variant = ANCHOR_TEXTURED;
+    else if (!strcmp(v, "textured_affine"))
+        variant = ANCHOR_TEXTURED, persp_step = 0;
     else
-        return fail("variant must be gouraud or textured");
+        return fail("variant must be gouraud, textured or textured_affine");
     c = anchor_bench_config_find(cfg_name);
     if (!c)
         return fail("unknown configuration");
@@ -231,7 +233,7 @@ int main(void)
             return fail("poses: comma-separated numbers 0..7");
         if (*p == ',')
             p++;
-        rc |= run_pose(c, variant, v, pose, prefix);
+        rc |= run_pose(c, variant, persp_step, v, pose, prefix);
     }
     anchor_bench_port_print(rc ? "fxbench: FAILED\n" : "fxbench: done\n");
     return rc ? 2 : 0;
