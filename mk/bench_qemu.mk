@@ -4,7 +4,8 @@
 #   $(B)/<profile>/anchor-bench.elf    the bare-metal benchmark program (firmware/apps/bench)
 #                                      on the qemu-mps2 port's startup (firmware/ports/qemu-mps2),
 #                                      for profile m0plus, m4f (-O2: the headline) and
-#                                      m0plus-Os, m4f-Os; the link map beside it (.map)
+#                                      m0plus-Os, m4f-Os, m0plus-min (the minimal
+#                                      configuration); the link map beside it (.map)
 #   $(B)/bin/fixel-bench-Os            the host runner on the -Os core (the x86-64 -Os figure)
 #
 # ARMv6-M images run on mps2-an385, Cortex-M4F ones on mps2-an386 (scripts/bench_qemu.py).
@@ -37,6 +38,9 @@ $(eval $(call bench_elf,m0plus,$(M0PLUS_FLAGS) $(ARM_OPT)))
 $(eval $(call bench_elf,m0plus-Os,$(M0PLUS_FLAGS) $(ARM_OS)))
 $(eval $(call bench_elf,m4f,$(M4F_FLAGS) $(ARM_OPT)))
 $(eval $(call bench_elf,m4f-Os,$(M4F_FLAGS) $(ARM_OS)))
+# The minimal configuration (mk/apps.mk): run as well as linked, so that its frames are
+# checked against the host's and its cost is counted (Gouraud only: it has no texture).
+$(eval $(call bench_elf,m0plus-min,$(M0PLUS_FLAGS) $(ARM_OS) $(FX_MINIMAL_CONFIG)))
 
 PLUGIN_CFLAGS := -O2 -std=c99 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wpedantic -Werror \
                  -fPIC -shared -fvisibility=hidden
@@ -50,6 +54,6 @@ $(B)/bin/fixel-bench-Os: $(B)/host/runners/headless/fixel_bench.o $(B)/host/runn
 	$(HOST_CC) $(HOST_OPT) -o $@ $^ -pthread -Wl,-z,now
 
 BENCH_QEMU_BUILDS := $(B)/bench/qemu/libfxcount.so $(B)/bin/fixel-bench-Os \
-                     $(foreach p,m0plus m0plus-Os m4f m4f-Os,$(B)/$(p)/anchor-bench.elf)
+                     $(foreach p,m0plus m0plus-Os m4f m4f-Os m0plus-min,$(B)/$(p)/anchor-bench.elf)
 ALL_BUILDS += $(BENCH_QEMU_BUILDS)
 TOOLS += $(B)/bin/fixel-bench-Os

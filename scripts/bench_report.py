@@ -331,6 +331,33 @@ def cortex_affine(build, outdir, framedir, refs, log):
     return out
 
 
+def cortex_minimal(build, outdir, framedir, log):
+    """The minimal configuration's image (FX_MINIMAL_CONFIG, Cortex-M0+ -Os): the Gouraud
+    frame counted and its frames compared with the host's (the full core's)."""
+    qdir = os.path.join(outdir, "qemu")
+    elf = os.path.join(build, "m0plus-min", "anchor-bench.elf")
+    image = bench_qemu.Image(elf)
+    tag = "cortex_m0plus.min.gouraud"
+    frames = bench_qemu.run(image, "cortex_m0plus", "gouraud", "full", list(range(POSES)), qdir,
+                            os.path.join(qdir, "libfxcount.so"), tag)
+    prof = bench_qemu.analyse(image, frames)
+    prof_file = os.path.join(qdir, tag + ".profile.txt")
+    bench_qemu.write_profile(prof_file, f"{elf}: anchor scene, gouraud, minimal configuration", prof, frames)
+    same = []
+    for f in frames:
+        ok = same_bytes(f["frame_file"], os.path.join(framedir, f"x86_64.gouraud.pose{f['pose']}.rgb565"))
+        same.append(ok)
+        if ok:
+            os.remove(f["frame_file"])
+    entry = figures([f["instructions"] for f in frames], [f["stats"]["covered"] for f in frames])
+    entry.update({"elf": elf, "flags": code_size.minimal_flags(), "same_frames_as_x86_64": all(same),
+                  "armv6m_only": not bench_qemu.armv6m_violations(elf),
+                  "profile": {"file": prof_file, **profile_summary(prof, 6)}})
+    log(f"cortex_m0plus gouraud, minimal configuration (-Os): {entry['instructions_per_frame'] / 1e6:.3f}M per frame, "
+        f"frames {'identical to x86-64' if all(same) else 'DIFFER from x86-64'}")
+    return entry
+
+
 def cortex_banded(images, core, qdir, plugin, framedir, config, log):
     out = None
     for opt, image in images.items():
@@ -424,7 +451,13 @@ def print_report(results, log):
     m0 = scene["gouraud"].get("cortex_m0plus")
     if m0:
         print(f"  Cortex-M0+ images hold only ARMv6-M instructions: -O2 {'yes' if m0['armv6m_only'] else 'NO'}, "
-              f"-Os {'yes' if m0['Os_armv6m_only'] else 'NO'}")
+              f"-Os {'yes' if m0['Os_armv6m_only'] else 'NO'}"
+              + (f", minimal {'yes' if m0['minimal']['armv6m_only'] else 'NO'}" if m0.get("minimal") else ""))
+        mi = m0.get("minimal")
+        if mi:
+            print(f"  Cortex-M0+ gouraud, minimal configuration (-Os, {' '.join(mi['flags'] or [])}): "
+                  f"{m(mi['instructions_per_frame'])} per frame, frames identical to x86-64: "
+                  f"{'yes' if mi['same_frames_as_x86_64'] else 'NO'}")
     for variant in VARIANTS:
         for core in ("cortex_m4f", "cortex_m0plus"):
             e = scene[variant].get(core)
@@ -560,6 +593,7 @@ def report(args):
     anchor_scene = {v: {"x86_64": x86[v], **cortex[v]} for v in VARIANTS}
     for core, b in banded.items():
         anchor_scene["gouraud"][core]["banded_32k"] = b
+    anchor_scene["gouraud"]["cortex_m0plus"]["minimal"] = cortex_minimal(args.build, outdir, framedir, log)
     for core, entry in anchor_scene["gouraud"].items():
         b = entry.get("banded_32k")
         if b:  # the issue's bound: at most 1.15x the full frame, in 32 KB
@@ -653,6 +687,9 @@ def report(args):
     bad = [f"{v}/{c}" for v in VARIANTS for c in ("cortex_m4f", "cortex_m0plus")
            if not (anchor_scene[v][c]["repeatable"] and anchor_scene[v][c]["same_frames_as_x86_64"])]
     bad += [f"textured_affine/{c}" for c in ("cortex_m4f", "cortex_m0plus") if not affine[c]["same_frames_as_x86_64"]]
+    mi = anchor_scene["gouraud"]["cortex_m0plus"]["minimal"]
+    if not (mi["same_frames_as_x86_64"] and mi["armv6m_only"]):
+        bad.append("gouraud/cortex_m0plus minimal")
     if bad or not (anchor_scene["gouraud"]["cortex_m0plus"]["armv6m_only"]):
         print("bench_report: error: Cortex-M counts not repeatable, frames differing from x86-64, or v7-M "
               f"instructions in the M0+ image: {', '.join(bad) or 'cortex_m0plus'}", file=sys.stderr)

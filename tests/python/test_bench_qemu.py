@@ -122,6 +122,21 @@ def test_counts_repeat_and_frames_match_the_host(tmp_path, profile, core, varian
     assert prof["functions"][0]["group"] in ("core", "libgcc")
 
 
+def test_minimal_configuration_draws_the_hosts_frames(tmp_path):
+    """The minimal configuration (FX_MINIMAL_CONFIG, M0+ -Os) is run, not only linked: its
+    Gouraud frames are the full core's, byte for byte, and it refuses the textured variant
+    with a message rather than drawing something else."""
+    assert os.path.exists(image("m0plus-min")), f"{image('m0plus-min')} missing (make build)"
+    assert bench_qemu.armv6m_violations(image("m0plus-min")) == []
+    _, frames = count("m0plus-min", "cortex_m0plus", "gouraud", "full", [0, 5], tmp_path, "min")
+    for f in frames:
+        assert f["stats"]["status"] == 0 and f["stats"]["covered"] > 18000
+        with open(f["frame_file"], "rb") as fh:
+            assert fh.read() == host_frame(tmp_path, f["pose"], "gouraud"), f"pose {f['pose']} differs"
+    with pytest.raises(bench_qemu.Error, match="no texture support"):
+        count("m0plus-min", "cortex_m0plus", "textured", "full", [0], tmp_path, "min.tex")
+
+
 def test_banded_32k_draws_the_full_frame_within_32k(tmp_path):
     _, frames = count("m0plus", "cortex_m0plus", "gouraud", "banded_32k", [1], tmp_path, "banded")
     f = frames[0]

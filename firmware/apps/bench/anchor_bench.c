@@ -18,9 +18,11 @@ static uint16_t band_buf[W * ANCHOR_CFG_BANDED_32K_BAND_HEIGHT] __attribute__((a
 static uint16_t depth_buf[W * ANCHOR_CFG_MAX_BAND_HEIGHT] __attribute__((aligned(8)));
 static fx_pipeline_vertex cache[ANCHOR_CFG_MAX_VERTEX_CACHE_SLOTS] __attribute__((aligned(8)));
 static uint8_t arena[ANCHOR_CFG_MAX_BIN_ARENA_BYTES + 1] __attribute__((aligned(8)));
+#if FX_CONFIG_TEXTURE
 static uint16_t texels[ANCHOR_TEXTURE_SIDE * ANCHOR_TEXTURE_SIDE] __attribute__((aligned(8)));
 static fx_texture tex;
 static fx_sampler sampler;
+#endif
 static fx_context ctx;
 static fx_pipeline pipe;
 
@@ -124,8 +126,12 @@ static int setup(const anchor_bench_config *c, anchor_variant variant, int persp
     if (fx_context_init(&ctx, &cfg) != FX_OK ||
         fx_pipeline_init(&pipe, &ctx, cache, c->vertex_cache_slots) != FX_OK)
         return -1;
+#if FX_CONFIG_TEXTURE
     if (variant == ANCHOR_TEXTURED)
         return anchor_setup_textured(&ctx, &tex, &sampler, texels, persp_step) == FX_OK ? 0 : -1;
+#else
+    (void)variant, (void)persp_step; /* main() refuses the textured variants without texture support */
+#endif
     return anchor_setup(&ctx, &pipe, ANCHOR_GOURAUD) == FX_OK ? 0 : -1;
 }
 
@@ -220,6 +226,10 @@ int main(void)
         variant = ANCHOR_TEXTURED, persp_step = 0;
     else
         return fail("variant must be gouraud, textured or textured_affine");
+#if !FX_CONFIG_TEXTURE
+    if (variant == ANCHOR_TEXTURED)
+        return fail("this image has no texture support (FX_CONFIG_TEXTURE=0): gouraud only");
+#endif
     c = anchor_bench_config_find(cfg_name);
     if (!c)
         return fail("unknown configuration");

@@ -8,7 +8,9 @@
  *       VARIANT  gouraud | textured (the page's: 256x256 RGB565 checker, nearest,
  *                perspective-correct with a divide every 8 pixels) | textured_affine
  *                (the same texture drawn affinely, persp_step 0: what the textured
- *                frame costs without any perspective divide)
+ *                frame costs without any perspective divide); an image built without
+ *                texture support (FX_CONFIG_TEXTURE=0: the minimal configuration) refuses
+ *                the textured ones with an error line
  *       CONFIG   an anchor_bench_config name: full | banded_32k
  *       POSES    comma-separated pose numbers 0..7, drawn in that order
  *       PREFIX   output files: PREFIX.poseK.rgb565 (the frame, 320x240 little-endian
