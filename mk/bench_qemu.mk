@@ -7,6 +7,8 @@
 #                                      m0plus-Os, m4f-Os, m0plus-min (the minimal
 #                                      configuration); the link map beside it (.map)
 #   $(B)/bin/fixel-bench-Os            the host runner on the -Os core (the x86-64 -Os figure)
+#   $(B)/bin/fixel-bench-nofast        the host runner on a core without its fast forms
+#                                      (FX_NO_FAST_FORMS): the same frames (test_bench_golden)
 #
 # ARMv6-M images run on mps2-an385, Cortex-M4F ones on mps2-an386 (scripts/bench_qemu.py).
 
@@ -20,6 +22,10 @@ BENCH_ELF_INC := $(CORE_INC) $(APPS_INC) -Ifirmware/apps/bench -I$(QEMU_PORT_DIR
 # the host -Os one.
 $(eval $(call apps_profile,m4f,$(ARM_PREFIX)gcc,$(M4F_FLAGS) $(ARM_OPT),$(ARM_PREFIX)ar))
 $(eval $(call apps_profile,host-Os,$(HOST_CC),-Os,ar))
+# The host runner on a core without its fast forms (FX_NO_FAST_FORMS, mk/apps.mk): the same
+# frames, by the general forms alone.
+$(eval $(call core_profile,host-nofast,$(HOST_CC),$(HOST_OPT) $(FX_NO_FAST_FORMS),ar))
+$(eval $(call apps_profile,host-nofast,$(HOST_CC),$(HOST_OPT) $(FX_NO_FAST_FORMS),ar))
 
 # $(call bench_elf,PROFILE,FLAGS): $(B)/PROFILE/anchor-bench.elf, linked with newlib's libc
 # (memset/memcpy) and libgcc (the arithmetic helpers), --gc-sections.
@@ -53,7 +59,12 @@ $(B)/bin/fixel-bench-Os: $(B)/host/runners/headless/fixel_bench.o $(B)/host/runn
 	@mkdir -p $(@D)
 	$(HOST_CC) $(HOST_OPT) -o $@ $^ -pthread -Wl,-z,now
 
-BENCH_QEMU_BUILDS := $(B)/bench/qemu/libfxcount.so $(B)/bin/fixel-bench-Os \
+$(B)/bin/fixel-bench-nofast: $(B)/host/runners/headless/fixel_bench.o $(B)/host/runners/headless/tri_count.o \
+                             $(RUNNER_CLI_OBJ) $(B)/host-nofast/libfxapps.a $(B)/host-nofast/libfixel.a
+	@mkdir -p $(@D)
+	$(HOST_CC) $(HOST_OPT) -o $@ $^ -pthread -Wl,-z,now
+
+BENCH_QEMU_BUILDS := $(B)/bench/qemu/libfxcount.so $(B)/bin/fixel-bench-Os $(B)/bin/fixel-bench-nofast \
                      $(foreach p,m0plus m0plus-Os m4f m4f-Os m0plus-min,$(B)/$(p)/anchor-bench.elf)
 ALL_BUILDS += $(BENCH_QEMU_BUILDS)
-TOOLS += $(B)/bin/fixel-bench-Os
+TOOLS += $(B)/bin/fixel-bench-Os $(B)/bin/fixel-bench-nofast

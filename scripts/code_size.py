@@ -213,11 +213,18 @@ def measure(build):
 
 
 def minimal_flags():
+    """FX_MINIMAL_CONFIG's flags as mk/apps.mk defines them (continued lines joined, the
+    $(NAME) references to the file's other variables expanded), or None."""
     path = os.path.join(core_checks.ROOT, "mk", "apps.mk")
     with open(path) as fh:
         text = fh.read().replace("\\\n", " ")
-    m = re.search(r"^FX_MINIMAL_CONFIG\s*:?=(.*)$", text, re.M)
-    return m.group(1).split() if m else None
+    defs = dict(re.findall(r"^([A-Z0-9_]+)\s*:?=(.*)$", text, re.M))
+    if "FX_MINIMAL_CONFIG" not in defs:
+        return None
+    value = defs["FX_MINIMAL_CONFIG"]
+    for _ in range(8):  # (nested references)
+        value = re.sub(r"\$\(([A-Z0-9_]+)\)", lambda m: defs.get(m.group(1), ""), value)
+    return value.split()
 
 
 def kb(n):

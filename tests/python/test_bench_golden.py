@@ -6,12 +6,13 @@ The conformance suites compare pixels with an oracle within tolerances, so a cha
 span or set-up arithmetic that moves a few texels inside those tolerances passes them (a
 chunk's end sample taken one pixel too far does). Issue 8 asks that the bench's frames stay
 the same where the arithmetic is meant to be the same: these tests are that check, for the
--O2 host runner (fixel-bench), the -Os one (fixel-bench-Os: the FX_OPT_SIZE code paths) and
-the 32 KB banded configuration. The Cortex-M frames equal the host's (test_bench_qemu.py).
+-O2 host runner (fixel-bench), the -Os one (fixel-bench-Os: the FX_OPT_SIZE code paths), the
+one on a core without its fast forms (fixel-bench-nofast: FX_CONFIG_FAST_PATHS and
+FX_CONFIG_FAST_TRANSFORM at 0, so the general forms alone) and the 32 KB banded configuration. The Cortex-M frames equal the host's (test_bench_qemu.py).
 
 A deliberate change of the arithmetic (a new rounding, another interpolation) changes these
 values: update GOLDEN with the new ones and say in the commit and in docs/bench.md what
-changed and why. Binaries: $B/bin/fixel-bench and $B/bin/fixel-bench-Os.
+changed and why. Binaries: $B/bin/fixel-bench, fixel-bench-Os and fixel-bench-nofast.
 """
 
 import json
@@ -23,6 +24,9 @@ import pytest
 BUILD = os.environ.get("B", "build")
 BENCH = os.path.join(BUILD, "bin", "fixel-bench")
 BENCH_OS = os.path.join(BUILD, "bin", "fixel-bench-Os")
+# the core without its fast forms (FX_CONFIG_FAST_PATHS=0, FX_CONFIG_FAST_TRANSFORM=0): the
+# general forms alone must draw the same frames
+BENCH_NOFAST = os.path.join(BUILD, "bin", "fixel-bench-nofast")
 
 # variant: (fixel-bench arguments, the frame CRC-32 of poses 0..7)
 GOLDEN = {
@@ -53,12 +57,12 @@ def crc(binary, pose, args):
 
 @pytest.fixture(autouse=True)
 def need_binaries():
-    for b in (BENCH, BENCH_OS):
+    for b in (BENCH, BENCH_OS, BENCH_NOFAST):
         assert os.path.exists(b), f"{b} not built (make test builds it; or make {b})"
 
 
 @pytest.mark.parametrize("variant", sorted(GOLDEN))
-@pytest.mark.parametrize("binary", [BENCH, BENCH_OS], ids=["O2", "Os"])
+@pytest.mark.parametrize("binary", [BENCH, BENCH_OS, BENCH_NOFAST], ids=["O2", "Os", "nofast"])
 def test_anchor_frames_are_the_pinned_ones(binary, variant):
     args, expected = GOLDEN[variant]
     got = " ".join(crc(binary, k, args) for k in POSES)

@@ -29,6 +29,7 @@ import pytest
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 BUILD = os.path.join(ROOT, os.environ.get("B", "build"))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import code_size  # noqa: E402
 import core_checks  # noqa: E402
 
 
@@ -147,12 +148,11 @@ def test_compiler_tests_only_in_fx_config():
 
 
 def minimal_config():
-    """The -D flags of FX_MINIMAL_CONFIG in mk/apps.mk (continued lines joined)."""
-    with open(os.path.join(ROOT, "mk", "apps.mk")) as fh:
-        text = fh.read().replace("\\\n", " ")
-    m = re.search(r"^FX_MINIMAL_CONFIG\s*:?=(.*)$", text, re.M)
-    assert m, "mk/apps.mk defines no FX_MINIMAL_CONFIG"
-    return m.group(1).split()
+    """The -D flags of FX_MINIMAL_CONFIG in mk/apps.mk (scripts/code_size.py reads them, as
+    `make bench` reports them)."""
+    flags = code_size.minimal_flags()
+    assert flags, "mk/apps.mk defines no FX_MINIMAL_CONFIG"
+    return flags
 
 
 SWITCHES = sorted(core_checks.config_switches()[0])

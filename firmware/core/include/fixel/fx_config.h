@@ -20,6 +20,15 @@
  *   FX_CONFIG_BIN          bin mode (without it a bin arena is ignored: picture loop)
  *                                                                               default 1
  *   FX_CONFIG_LINES        fx_raster_line / fx_raster_point (without: no-ops)   default 1
+ *   FX_CONFIG_FAST_PATHS   the fast forms beside the general ones, which give the same
+ *                          bits for less work: the set-up's planes (32-bit cross products,
+ *                          one-product gradients), indexed triangle lists assembled from the
+ *                          cache inline, the buffer fill's block stores. Without them only
+ *                          the general forms: the same pixels, smaller, slower  default 1
+ *   FX_CONFIG_FAST_TRANSFORM  the vertex transform's and projection's fast form (32-bit
+ *                          words for coordinates in range, the same bits); without it every
+ *                          vertex takes the general form: smaller, the vertex stage several
+ *                          times slower                                         default 1
  *
  * Architecture tests (derived, not switches):
  *   FX_ARCH_ARMV6M     ARMv6-M (Cortex-M0/M0+/M1): no 32x32->64 multiply, no divide, so
@@ -70,6 +79,12 @@
 #endif
 #ifndef FX_CONFIG_LINES
 #define FX_CONFIG_LINES 1
+#endif
+#ifndef FX_CONFIG_FAST_PATHS
+#define FX_CONFIG_FAST_PATHS 1
+#endif
+#ifndef FX_CONFIG_FAST_TRANSFORM
+#define FX_CONFIG_FAST_TRANSFORM 1
 #endif
 
 #if defined(__ARM_ARCH_6M__) || (defined(__ARM_ARCH) && __ARM_ARCH == 6 && defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M')

@@ -158,7 +158,7 @@ void fx__fill16(uint16_t *p, size_t n, uint16_t v)
     fx_fill_word w, *q;
     size_t m, i;
 #ifdef FILL_BLOCK
-    if (n >= FILL_BLOCK + FILL_ALIGN / 2 && !((uintptr_t)p & 1u)) {
+    if (FX_CONFIG_FAST_PATHS && n >= FILL_BLOCK + FILL_ALIGN / 2 && !((uintptr_t)p & 1u)) {
         uint16_t *end;
         while ((uintptr_t)p % FILL_ALIGN) {
             *p++ = v;

@@ -94,7 +94,8 @@ fx_status fx_context_init(fx_context *ctx, const fx_target_config *c)
     ctx->clear_depth = 0xFFFF;
     ctx->mode = FX_MODE_IDLE;
     ctx->status = FX_OK;
-    fx_set_wbuffer_range(ctx, FX_HALF, 100 * FX_ONE);
+    if (FX_CONFIG_PERSPECTIVE) /* (without it no state reads the w-buffer's range) */
+        fx_set_wbuffer_range(ctx, FX_HALF, 100 * FX_ONE);
     {
         fx_state st;
         fx_state_default(&st);

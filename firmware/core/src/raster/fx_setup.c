@@ -112,7 +112,8 @@ static FX_INLINE int grad_sh31(const fx_area_recip *r, int32_t m, int sh, int64_
  * < 2^31; prov: the provoking vertex's a, for slivers. fx__grad_fast on the 64-bit cross
  * products, which for |n| < 2^32 is fx__grad_scaled's n 2^0 (both round |n| ra / 2^(59 +
  * ea)); where 64-bit products cost four multiplies, small differences take the 32-bit
- * products of fx__grad_scaled first. */
+ * products of fx__grad_scaled first. (Those fast forms and fx__grad_fast go with
+ * FX_CONFIG_FAST_PATHS=0: fx__grad alone, the same bits.) */
 static FX_SPEED_INLINE void plane0(fx_span *S, fx_tri *T, int i, int32_t a0, int32_t a1, int32_t a2, uint32_t bias,
                              int32_t prov)
 {
@@ -120,11 +121,11 @@ static FX_SPEED_INLINE void plane0(fx_span *S, fx_tri *T, int i, int32_t a0, int
     int64_t gx, gy;
     int ok;
 #if FX_MUL_HALVES
-    if ((uint32_t)(d1 + 4096) < 8192u && (uint32_t)(d2 + 4096) < 8192u) {
+    if (FX_CONFIG_FAST_PATHS && (uint32_t)(d1 + 4096) < 8192u && (uint32_t)(d2 + 4096) < 8192u) {
         /* |d| < 2^12, |dx|, |dy| < 2^19: the cross products fit int32 */
         ok = fx__grad_scaled(&T->rc, d1 * T->dy2 - d2 * T->dy1, 0, &gx) &&
              fx__grad_scaled(&T->rc, d2 * T->dx1 - d1 * T->dx2, 0, &gy);
-    } else if (T->small) {
+    } else if (FX_CONFIG_FAST_PATHS && T->small) {
         /* the same cross products from 32-bit products (fx__cross14) */
         ok = fx__grad_fast(&T->rc, fx__cross14(d1, T->dy2, d2, T->dy1), &gx) &&
              fx__grad_fast(&T->rc, fx__cross14(d2, T->dx1, d1, T->dx2), &gy);
@@ -133,7 +134,8 @@ static FX_SPEED_INLINE void plane0(fx_span *S, fx_tri *T, int i, int32_t a0, int
     {
         const int64_t nx = fx__smul(d1, T->dy2) - fx__smul(d2, T->dy1);
         const int64_t ny = fx__smul(d2, T->dx1) - fx__smul(d1, T->dx2);
-        ok = fx__grad_fast(&T->rc, nx, &gx) && fx__grad_fast(&T->rc, ny, &gy);
+        ok = FX_CONFIG_FAST_PATHS ? fx__grad_fast(&T->rc, nx, &gx) && fx__grad_fast(&T->rc, ny, &gy)
+                                  : fx__grad(&T->rc, nx, &gx) && fx__grad(&T->rc, ny, &gy);
     }
     if (!ok) {
         constant(S, T, i, (uint32_t)prov + bias);
@@ -261,10 +263,11 @@ static void channel_planes(fx_span *S, fx_tri *T, uint32_t key, const fx_raster_
     const int nch = FX__USE_A(key) ? 4 : 3;
     const int sh = 59 + T->rc.ea - 23;
     int ch, k;
-    if (!(key & FX_K_PCOL) && sh >= 2 && sh <= 31) {
-        /* the common case, straight: 8-bit differences, one shift for every gradient, the
-         * area's sign folded into the cross products (fx__grad_rnd); a gradient within
-         * 2^32 of 2^40 or beyond (a sliver, or nearly) goes the exact way, channel_sliver */
+    if (FX_CONFIG_FAST_PATHS && !(key & FX_K_PCOL) && sh >= 2 && sh <= 31) {
+        /* the common case, straight (a fast form, FX_CONFIG_FAST_PATHS; the loop below
+         * gives the same bits): 8-bit differences, one shift for every gradient, the area's
+         * sign folded into the cross products (fx__grad_rnd); a gradient within 2^32 of
+         * 2^40 or beyond (a sliver, or nearly) goes the exact way, channel_sliver */
         const uint32_t ra = T->rc.ra, half = 1u << (sh - 1);
         const int32_t sg = T->rc.negative ? -1 : 1;
         const int32_t sd[4] = {sg * T->dx1, sg * T->dy1, sg * T->dx2, sg * T->dy2};

@@ -9,7 +9,8 @@
  * inside the view volume with 32-bit words (project_fast), else fx_clip.c's outcode and
  * fx_project.c's general projection. tests/unit/test_pipeline_project.cpp and
  * test_pipeline_halves.cpp (the ARMv6-M forms on the host) check both against the exact
- * definitions.
+ * definitions. FX_CONFIG_FAST_TRANSFORM=0 leaves the fast forms out, FX_CONFIG_FAST_PATHS=0
+ * the inline assembly of indexed lists (fx_config.h): the same bits from less code.
  */
 #include <string.h>
 
@@ -50,6 +51,8 @@ static void mvp_changed(fx_pipeline *p)
 {
     const fx32 *m = p->mvp.m;
     int r;
+    if (!FX_CONFIG_FAST_TRANSFORM)
+        return; /* no transform_fast */
 #if FX_MUL_HALVES
     /* Per row: the coarse elements m >> a, |m >> a| <= 2^12, and the translation's low
      * word t 2^16 + 2^15. Coordinates are taken while |x >> b| <= 2^12 (b = 16 - a),
@@ -429,7 +432,7 @@ static FX_NOINLINE void transform_slow(const fx_pipeline *p, const fx_vertex_arr
 static FX_NOINLINE void transform(const fx_pipeline *p, const fx_vertex_arrays *va, uint32_t i,
                                    fx_pipeline_vertex *e)
 {
-    if (!transform_fast(p, va->position + 3 * (size_t)i, e)) {
+    if (!FX_CONFIG_FAST_TRANSFORM || !transform_fast(p, va->position + 3 * (size_t)i, e)) {
         transform_slow(p, va, i, e);
         return;
     }
@@ -685,7 +688,7 @@ fx_status fx_draw_triangles(fx_pipeline *p, const fx_vertex_arrays *va,
     fx_status s = fetcher_begin(&f, p, va, indices, count);
     if (s != FX_OK)
         return s;
-    if (indices && p->cache) {
+    if (FX_CONFIG_FAST_PATHS && indices && p->cache) {
         /* the cull state is the draw call's: nothing a triangle's drawing or recording does
          * changes it */
         const int back = p->ctx->state.cull == FX_CULL_BACK;
