@@ -100,10 +100,6 @@ $(B)/%-Os/anchor_link.elf: firmware/apps/scenes/link_probe/anchor_link_main.c $(
 # The minimal configuration the page asks about: only the specialised RGB565 LE Gouraud +
 # depth LEQUAL loop and the vertex stage (every other FX_CONFIG_* switch of fx_config.h at 0;
 # tests/python/test_core_structure.py checks that it names every switch and compiles).
-# The fast forms the core keeps beside its general ones (the same bits, more code): the
-# minimal configuration leaves them out, and a host build without them draws the bench's
-# frames again (fixel-bench-nofast, tests/python/test_bench_golden.py).
-FX_NO_FAST_FORMS := -DFX_CONFIG_FAST_PATHS=0 -DFX_CONFIG_FAST_TRANSFORM=0
 FX_MINIMAL_CONFIG := -DFX_CONFIG_SPECIALISED=1 -DFX_CONFIG_RGB565_BE=0 -DFX_CONFIG_GENERIC=0 \
   -DFX_CONFIG_PERSPECTIVE=0 -DFX_CONFIG_TEXTURE=0 -DFX_CONFIG_BIN=0 -DFX_CONFIG_LINES=0 $(FX_NO_FAST_FORMS)
 $(eval $(call core_profile,m0plus-min,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OS) $(FX_MINIMAL_CONFIG),$(ARM_PREFIX)ar,ARM_OS))

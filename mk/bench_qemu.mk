@@ -22,9 +22,8 @@ BENCH_ELF_INC := $(CORE_INC) $(APPS_INC) -Ifirmware/apps/bench -I$(QEMU_PORT_DIR
 # the host -Os one.
 $(eval $(call apps_profile,m4f,$(ARM_PREFIX)gcc,$(M4F_FLAGS) $(ARM_OPT),$(ARM_PREFIX)ar))
 $(eval $(call apps_profile,host-Os,$(HOST_CC),-Os,ar))
-# The host runner on a core without its fast forms (FX_NO_FAST_FORMS, mk/apps.mk): the same
-# frames, by the general forms alone.
-$(eval $(call core_profile,host-nofast,$(HOST_CC),$(HOST_OPT) $(FX_NO_FAST_FORMS),ar))
+# The host runner on the core without its fast forms (FX_NO_FAST_FORMS, mk/core.mk): the
+# same frames, by the general forms alone.
 $(eval $(call apps_profile,host-nofast,$(HOST_CC),$(HOST_OPT) $(FX_NO_FAST_FORMS),ar))
 
 # $(call bench_elf,PROFILE,FLAGS): $(B)/PROFILE/anchor-bench.elf, linked with newlib's libc

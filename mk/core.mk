@@ -24,6 +24,11 @@ $(eval $(call core_profile,san,$(HOST_CC),$(SAN_OPT),ar))
 $(eval $(call core_profile,m0plus,$(ARM_PREFIX)gcc,$(M0PLUS_FLAGS) $(ARM_OPT),$(ARM_PREFIX)ar))
 $(eval $(call core_profile,m3,$(ARM_PREFIX)gcc,$(M3_FLAGS) $(ARM_OPT),$(ARM_PREFIX)ar))
 $(eval $(call core_profile,m4f,$(ARM_PREFIX)gcc,$(M4F_FLAGS) $(ARM_OPT),$(ARM_PREFIX)ar))
+# The fast forms the core keeps beside its general ones (the same bits, more code, fx_config.h)
+# left out: the minimal configuration does (mk/apps.mk); the host core without them runs the
+# bench's frames (fixel-bench-nofast) and the conformance suites (tests/tests.mk) again.
+FX_NO_FAST_FORMS := -DFX_CONFIG_FAST_PATHS=0 -DFX_CONFIG_FAST_TRANSFORM=0
+$(eval $(call core_profile,host-nofast,$(HOST_CC),$(HOST_OPT) $(FX_NO_FAST_FORMS),ar))
 
 CORE_LIBS := $(foreach p,host san m0plus m3 m4f,$(B)/$(p)/libfixel.a)
 ALL_BUILDS += $(CORE_LIBS)

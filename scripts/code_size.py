@@ -214,11 +214,13 @@ def measure(build):
 
 def minimal_flags():
     """FX_MINIMAL_CONFIG's flags as mk/apps.mk defines them (continued lines joined, the
-    $(NAME) references to the file's other variables expanded), or None."""
-    path = os.path.join(core_checks.ROOT, "mk", "apps.mk")
-    with open(path) as fh:
-        text = fh.read().replace("\\\n", " ")
-    defs = dict(re.findall(r"^([A-Z0-9_]+)\s*:?=(.*)$", text, re.M))
+    $(NAME) references to variables of mk/*.mk expanded), or None."""
+    defs = {}
+    for name in sorted(os.listdir(os.path.join(core_checks.ROOT, "mk"))):
+        if name.endswith(".mk"):
+            with open(os.path.join(core_checks.ROOT, "mk", name)) as fh:
+                text = fh.read().replace("\\\n", " ")
+            defs.update(re.findall(r"^([A-Z0-9_]+)\s*:?=(.*)$", text, re.M))
     if "FX_MINIMAL_CONFIG" not in defs:
         return None
     value = defs["FX_MINIMAL_CONFIG"]

@@ -1,5 +1,6 @@
 # Native tests: every tests/unit/test_*.cpp is a GoogleTest binary, built twice —
-# $(B)/host/tests/NAME (optimised) and $(B)/san/tests/NAME (ASan + UBSan).
+# $(B)/host/tests/NAME (optimised) and $(B)/san/tests/NAME (ASan + UBSan); the suites of
+# NOFAST_UNIT_NAMES a third time, $(B)/host-nofast/tests/NAME (the core without its fast forms).
 # tests/reference/*.cpp is the float oracle (GLM, double precision), linked into each.
 # A test that needs more libraries sets LDLIBS_<name> (e.g. LDLIBS_test_mesa := -lOSMesa), or
 # LDLIBS_<profile>_<name> for libraries of the profile (and lists them as prerequisites);
@@ -31,14 +32,27 @@ endef
 
 $(eval $(call test_profile,host,$(HOST_OPT)))
 $(eval $(call test_profile,san,$(SAN_OPT)))
+$(eval $(call test_profile,host-nofast,$(HOST_OPT) $(FX_NO_FAST_FORMS)))
 
 HOST_TESTS := $(UNIT_NAMES:%=$(B)/host/tests/%)
 SAN_TESTS := $(filter-out $(SAN_SKIP:%=$(B)/san/tests/%),$(UNIT_NAMES:%=$(B)/san/tests/%))
 .SECONDARY: $(UNIT_NAMES:%=$(B)/host/tests/%.o) $(UNIT_NAMES:%=$(B)/san/tests/%.o)
 
 ALL_BUILDS += $(HOST_TESTS) $(SAN_TESTS)
+# The suites of the set-up, the vertex stage and the fill again on the core without its fast
+# forms (FX_NO_FAST_FORMS, mk/core.mk: FX_CONFIG_FAST_PATHS=0, FX_CONFIG_FAST_TRANSFORM=0):
+# the general forms alone must pass them as the fast ones do.
+NOFAST_UNIT_NAMES := test_conformance_bands test_conformance_coverage test_conformance_depth \
+  test_conformance_extreme test_conformance_gouraud test_conformance_nearplane \
+  test_conformance_watertight test_exact_mode test_mesa_coverage test_pipeline_clip \
+  test_pipeline_draw test_pipeline_halves test_pipeline_project test_pipeline_render \
+  test_raster_extreme test_raster_formats test_raster_setup_fast test_raster_setup_halves \
+  test_texture_conformance
+NOFAST_TESTS := $(NOFAST_UNIT_NAMES:%=$(B)/host-nofast/tests/%)
+.SECONDARY: $(NOFAST_UNIT_NAMES:%=$(B)/host-nofast/tests/%.o)
+ALL_BUILDS += $(NOFAST_TESTS)
 CHECK_SCRIPTS := $(sort $(wildcard tests/checks/*.sh))
-TEST_SUITES += $(HOST_TESTS:%=--gtest %) $(SAN_TESTS:%=--gtest %) \
+TEST_SUITES += $(HOST_TESTS:%=--gtest %) $(SAN_TESTS:%=--gtest %) $(NOFAST_TESTS:%=--gtest %) \
                $(CHECK_SCRIPTS:%=--check %) --pytest tests/python
 
 # Conformance suites (oracle helper): Mesa llvmpipe through OSMesa as the independent reference.

@@ -23,8 +23,9 @@
  *   FX_CONFIG_FAST_PATHS   the fast forms beside the general ones, which give the same
  *                          bits for less work: the set-up's planes (32-bit cross products,
  *                          one-product gradients), indexed triangle lists assembled from the
- *                          cache inline, the buffer fill's block stores. Without them only
- *                          the general forms: the same pixels, smaller, slower  default 1
+ *                          cache inline, the buffer fill's block stores, ARMv6-M's leading-
+ *                          zero table. Without them only the general forms: the same pixels,
+ *                          smaller, slower                                      default 1
  *   FX_CONFIG_FAST_TRANSFORM  the vertex transform's and projection's fast form (32-bit
  *                          words for coordinates in range, the same bits); without it every
  *                          vertex takes the general form: smaller, the vertex stage several

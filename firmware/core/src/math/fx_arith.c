@@ -6,7 +6,7 @@
  */
 #include "math/fx_arith.h"
 
-#if FX_ARCH_ARMV6M
+#if FX_ARCH_ARMV6M && FX_CONFIG_FAST_PATHS
 const uint8_t fx__clz8[256] = {
     8, 7, 6, 6, 5, 5, 5, 5, 4, 4, 4, 4, 4, 4, 4, 4, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3,
     2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2,

@@ -17,9 +17,9 @@
 #include "fixel/fx_config.h"
 #include "fixel/fx_math.h"
 
-#if FX_ARCH_ARMV6M
+#if FX_ARCH_ARMV6M && FX_CONFIG_FAST_PATHS
 /* Leading zeros of the top byte (fx_arith.c): ARMv6-M has no CLZ, and libgcc's
- * __clzsi2 is a call. */
+ * __clzsi2 is a call. (A fast form: without it, a nibble's from a constant.) */
 extern const uint8_t fx__clz8[256];
 #endif
 
@@ -32,7 +32,14 @@ static FX_INLINE int fx__clz32(uint32_t x)
         n = 16, x <<= 16;
     if (x < 0x1000000u)
         n += 8, x <<= 8;
+#if FX_CONFIG_FAST_PATHS
     return n + fx__clz8[x >> 24];
+#else
+    if (x < 0x10000000u)
+        n += 4, x <<= 4;
+    /* the top nibble t (1..15) has 3, 2, 2, 1 x 4, 0 x 8 leading zeros: 2 bits each at 2t */
+    return n + (int)((0x55ACu >> ((x >> 28) << 1)) & 3u);
+#endif
 #elif FX_HAVE_BUILTIN_CLZ
     return __builtin_clz(x);
 #else
