@@ -245,11 +245,32 @@ def profile_summary(prof, top=10):
     }
 
 
+def qemu_frames(image, core, variant, config, qdir, plugin, tag, title, host_frame):
+    """One counted run of the 8 poses under QEMU: its frames, profile (written to
+    QDIR/TAG.profile.txt) and whether every frame equals the host's (host_frame(pose): its
+    file; the Cortex-M copy of an identical frame is removed, the host's is kept)."""
+    frames = bench_qemu.run(image, core, variant, config, list(range(POSES)), qdir, plugin, tag)
+    prof = bench_qemu.analyse(image, frames)
+    prof_file = os.path.join(qdir, tag + ".profile.txt")
+    bench_qemu.write_profile(prof_file, f"{image.elf}: anchor scene, {title}", prof, frames)
+    same = []
+    for f in frames:
+        ok = same_bytes(f["frame_file"], host_frame(f["pose"]))
+        same.append(ok)
+        if ok:
+            os.remove(f["frame_file"])
+    return frames, prof, prof_file, all(same)
+
+
+def host_frames(framedir, name):
+    """The host's frame files of one variant (x86_64.NAME.poseK.rgb565), by pose."""
+    return lambda pose: os.path.join(framedir, f"x86_64.{name}.pose{pose}.rgb565")
+
+
 def cortex_runs(build, outdir, framedir, refs, configs, log):
     """Every Cortex-M figure: {variant: {core: entry}} and {core: banded_32k entry}."""
     qdir = os.path.join(outdir, "qemu")
     plugin = os.path.join(qdir, "libfxcount.so")
-    poses = list(range(POSES))
     scene = {v: {} for v in VARIANTS}
     banded = {}
     for core in ("cortex_m4f", "cortex_m0plus"):
@@ -259,23 +280,15 @@ def cortex_runs(build, outdir, framedir, refs, configs, log):
             entry = None
             for opt, image in images.items():
                 tag = f"{core}.{opt}.{variant}"
-                frames = bench_qemu.run(image, core, variant, "full", poses, qdir, plugin, tag)
-                prof = bench_qemu.analyse(image, frames)
-                prof_file = os.path.join(qdir, tag + ".profile.txt")
-                bench_qemu.write_profile(prof_file, f"{image.elf}: anchor scene, {variant}, {core} -{opt}", prof, frames)
-                same = []
-                for f in frames:
-                    ok = same_bytes(f["frame_file"], os.path.join(framedir, f"x86_64.{variant}.pose{f['pose']}.rgb565"))
-                    same.append(ok)
-                    if ok:
-                        os.remove(f["frame_file"])  # identical: the host's copy is kept
+                frames, prof, prof_file, same = qemu_frames(image, core, variant, "full", qdir, plugin, tag,
+                                                            f"{variant}, {core} -{opt}", host_frames(framedir, variant))
                 fig = figures([f["instructions"] for f in frames], [f["stats"]["covered"] for f in frames])
                 fig.update({
                     "compiler": f"arm-none-eabi-gcc -{opt} " + ("-mcpu=cortex-m0plus -mthumb -mfloat-abi=soft"
                                                               if core == "cortex_m0plus" else
                                                               "-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16"),
                     "elf": image.elf,
-                    "same_frames_as_x86_64": all(same),
+                    "same_frames_as_x86_64": same,
                     "stack_bytes": max(f["stats"]["stack"] for f in frames),
                     "harness_instructions_per_frame": mean([f["harness"] for f in frames]),
                     "profile": {"file": prof_file, "fxcount_file": os.path.join(qdir, tag + ".fxcount"),
@@ -296,7 +309,7 @@ def cortex_runs(build, outdir, framedir, refs, configs, log):
                 else:
                     entry["Os"] = fig
                 log(f"{core} {variant} -{opt}: {fig['instructions_per_frame'] / 1e6:.3f}M per frame, "
-                    f"frames {'identical to x86-64' if all(same) else 'DIFFER from x86-64'}")
+                    f"frames {'identical to x86-64' if same else 'DIFFER from x86-64'}")
             scene[variant][core] = entry
         banded[core] = cortex_banded(images, core, qdir, plugin, framedir, configs["banded_32k"], log)
     return scene, banded
@@ -310,24 +323,16 @@ def cortex_affine(build, outdir, framedir, refs, log):
     out = {}
     for core in ("cortex_m4f", "cortex_m0plus"):
         image = bench_qemu.Image(os.path.join(build, bench_qemu.PROFILES[(core, "O2")], "anchor-bench.elf"))
-        tag = f"{core}.O2.textured_affine"
-        frames = bench_qemu.run(image, core, "textured_affine", "full", list(range(POSES)), qdir, plugin, tag)
-        prof = bench_qemu.analyse(image, frames)
-        prof_file = os.path.join(qdir, tag + ".profile.txt")
-        bench_qemu.write_profile(prof_file, f"{image.elf}: anchor scene, textured affine, {core} -O2", prof, frames)
-        same = []
-        for f in frames:
-            ok = same_bytes(f["frame_file"], os.path.join(framedir, f"x86_64.textured_affine.pose{f['pose']}.rgb565"))
-            same.append(ok)
-            if ok:
-                os.remove(f["frame_file"])
+        frames, prof, prof_file, same = qemu_frames(image, core, "textured_affine", "full", qdir, plugin,
+                                                    f"{core}.O2.textured_affine", f"textured affine, {core} -O2",
+                                                    host_frames(framedir, "textured_affine"))
         best = best_of(refs, "textured", core)
         entry = figures([f["instructions"] for f in frames], [f["stats"]["covered"] for f in frames])
-        entry.update({"same_frames_as_x86_64": all(same), "profile": {"file": prof_file, **profile_summary(prof, 6)},
+        entry.update({"same_frames_as_x86_64": same, "profile": {"file": prof_file, **profile_summary(prof, 6)},
                       "textured_must": 0.8 * best[core], "ratio_to_best": entry["instructions_per_frame"] / best[core]})
         out[core] = entry
         log(f"{core} textured affine -O2: {entry['instructions_per_frame'] / 1e6:.3f}M per frame, "
-            f"frames {'identical to x86-64' if all(same) else 'DIFFER from x86-64'}")
+            f"frames {'identical to x86-64' if same else 'DIFFER from x86-64'}")
     return out
 
 
@@ -337,42 +342,24 @@ def cortex_minimal(build, outdir, framedir, log):
     qdir = os.path.join(outdir, "qemu")
     elf = os.path.join(build, "m0plus-min", "anchor-bench.elf")
     image = bench_qemu.Image(elf)
-    tag = "cortex_m0plus.min.gouraud"
-    frames = bench_qemu.run(image, "cortex_m0plus", "gouraud", "full", list(range(POSES)), qdir,
-                            os.path.join(qdir, "libfxcount.so"), tag)
-    prof = bench_qemu.analyse(image, frames)
-    prof_file = os.path.join(qdir, tag + ".profile.txt")
-    bench_qemu.write_profile(prof_file, f"{elf}: anchor scene, gouraud, minimal configuration", prof, frames)
-    same = []
-    for f in frames:
-        ok = same_bytes(f["frame_file"], os.path.join(framedir, f"x86_64.gouraud.pose{f['pose']}.rgb565"))
-        same.append(ok)
-        if ok:
-            os.remove(f["frame_file"])
+    frames, prof, prof_file, same = qemu_frames(image, "cortex_m0plus", "gouraud", "full", qdir,
+                                                os.path.join(qdir, "libfxcount.so"), "cortex_m0plus.min.gouraud",
+                                                "gouraud, minimal configuration", host_frames(framedir, "gouraud"))
     entry = figures([f["instructions"] for f in frames], [f["stats"]["covered"] for f in frames])
-    entry.update({"elf": elf, "flags": code_size.minimal_flags(), "same_frames_as_x86_64": all(same),
+    entry.update({"elf": elf, "flags": code_size.minimal_flags(), "same_frames_as_x86_64": same,
                   "armv6m_only": not bench_qemu.armv6m_violations(elf),
                   "profile": {"file": prof_file, **profile_summary(prof, 6)}})
     log(f"cortex_m0plus gouraud, minimal configuration (-Os): {entry['instructions_per_frame'] / 1e6:.3f}M per frame, "
-        f"frames {'identical to x86-64' if all(same) else 'DIFFER from x86-64'}")
+        f"frames {'identical to x86-64' if same else 'DIFFER from x86-64'}")
     return entry
 
 
 def cortex_banded(images, core, qdir, plugin, framedir, config, log):
     out = None
     for opt, image in images.items():
-        tag = f"{core}.{opt}.gouraud.banded_32k"
-        frames = bench_qemu.run(image, core, "gouraud", "banded_32k", list(range(POSES)), qdir, plugin, tag)
-        prof = bench_qemu.analyse(image, frames)
-        prof_file = os.path.join(qdir, tag + ".profile.txt")
-        bench_qemu.write_profile(prof_file, f"{image.elf}: anchor scene, gouraud, banded_32k, {core} -{opt}",
-                                 prof, frames)
-        same = []
-        for f in frames:
-            ok = same_bytes(f["frame_file"], os.path.join(framedir, f"x86_64.gouraud.pose{f['pose']}.rgb565"))
-            same.append(ok)
-            if ok:
-                os.remove(f["frame_file"])
+        frames, prof, prof_file, same = qemu_frames(image, core, "gouraud", "banded_32k", qdir, plugin,
+                                                    f"{core}.{opt}.gouraud.banded_32k",
+                                                    f"gouraud, banded_32k, {core} -{opt}", host_frames(framedir, "gouraud"))
         st = frames[0]["stats"]
         stack = max(f["stats"]["stack"] for f in frames)
         ram = {"color_bytes": config["color_bytes"], "depth_bytes": config["depth_bytes"],
@@ -384,7 +371,7 @@ def cortex_banded(images, core, qdir, plugin, framedir, config, log):
                "fits_budget": sum(ram.values()) <= config["ram_budget_bytes"],
                "frame_status": [f["stats"]["frame_status"] for f in frames],
                "bin_arena_used_max": max(f["stats"]["arena_used"] for f in frames),
-               "same_frames_as_full": all(same),
+               "same_frames_as_full": same,
                "profile": {"file": prof_file, **profile_summary(prof, top=8)}}
         if opt == "O2":
             out = {"config": config, **fig}
