@@ -7,8 +7,9 @@
 #                                      m0plus-Os, m4f-Os, m0plus-min (the minimal
 #                                      configuration); the link map beside it (.map)
 #   $(B)/bin/fixel-bench-Os            the host runner on the -Os core (the x86-64 -Os figure)
-#   $(B)/bin/fixel-bench-nofast        the host runner on a core without its fast forms
-#                                      (FX_NO_FAST_FORMS): the same frames (test_bench_golden)
+#   $(B)/host-nofast/fixel-bench       the host runner on a core without its fast forms
+#                                      (FX_NO_FAST_FORMS): the same frames (test_bench_golden;
+#                                      a test fixture, not a program of the project: not in bin/)
 #
 # ARMv6-M images run on mps2-an385, Cortex-M4F ones on mps2-an386 (scripts/bench_qemu.py).
 
@@ -58,12 +59,12 @@ $(B)/bin/fixel-bench-Os: $(B)/host/runners/headless/fixel_bench.o $(B)/host/runn
 	@mkdir -p $(@D)
 	$(HOST_CC) $(HOST_OPT) -o $@ $^ -pthread -Wl,-z,now
 
-$(B)/bin/fixel-bench-nofast: $(B)/host/runners/headless/fixel_bench.o $(B)/host/runners/headless/tri_count.o \
+$(B)/host-nofast/fixel-bench: $(B)/host/runners/headless/fixel_bench.o $(B)/host/runners/headless/tri_count.o \
                              $(RUNNER_CLI_OBJ) $(B)/host-nofast/libfxapps.a $(B)/host-nofast/libfixel.a
 	@mkdir -p $(@D)
 	$(HOST_CC) $(HOST_OPT) -o $@ $^ -pthread -Wl,-z,now
 
-BENCH_QEMU_BUILDS := $(B)/bench/qemu/libfxcount.so $(B)/bin/fixel-bench-Os $(B)/bin/fixel-bench-nofast \
+BENCH_QEMU_BUILDS := $(B)/bench/qemu/libfxcount.so $(B)/bin/fixel-bench-Os $(B)/host-nofast/fixel-bench \
                      $(foreach p,m0plus m0plus-Os m4f m4f-Os m0plus-min,$(B)/$(p)/anchor-bench.elf)
 ALL_BUILDS += $(BENCH_QEMU_BUILDS)
-TOOLS += $(B)/bin/fixel-bench-Os $(B)/bin/fixel-bench-nofast
+TOOLS += $(B)/bin/fixel-bench-Os

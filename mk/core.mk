@@ -26,7 +26,7 @@ $(eval $(call core_profile,m3,$(ARM_PREFIX)gcc,$(M3_FLAGS) $(ARM_OPT),$(ARM_PREF
 $(eval $(call core_profile,m4f,$(ARM_PREFIX)gcc,$(M4F_FLAGS) $(ARM_OPT),$(ARM_PREFIX)ar))
 # The fast forms the core keeps beside its general ones (the same bits, more code, fx_config.h)
 # left out: the minimal configuration does (mk/apps.mk); the host core without them runs the
-# bench's frames (fixel-bench-nofast) and the conformance suites (tests/tests.mk) again.
+# bench's frames ($(B)/host-nofast/fixel-bench) and the conformance suites (tests/tests.mk) again.
 FX_NO_FAST_FORMS := -DFX_CONFIG_FAST_PATHS=0 -DFX_CONFIG_FAST_TRANSFORM=0
 $(eval $(call core_profile,host-nofast,$(HOST_CC),$(HOST_OPT) $(FX_NO_FAST_FORMS),ar))
 

@@ -7,12 +7,12 @@ span or set-up arithmetic that moves a few texels inside those tolerances passes
 chunk's end sample taken one pixel too far does). Issue 8 asks that the bench's frames stay
 the same where the arithmetic is meant to be the same: these tests are that check, for the
 -O2 host runner (fixel-bench), the -Os one (fixel-bench-Os: the FX_OPT_SIZE code paths), the
-one on a core without its fast forms (fixel-bench-nofast: FX_CONFIG_FAST_PATHS and
+one on a core without its fast forms ($B/host-nofast/fixel-bench: FX_CONFIG_FAST_PATHS and
 FX_CONFIG_FAST_TRANSFORM at 0, so the general forms alone) and the 32 KB banded configuration. The Cortex-M frames equal the host's (test_bench_qemu.py).
 
 A deliberate change of the arithmetic (a new rounding, another interpolation) changes these
 values: update GOLDEN with the new ones and say in the commit and in docs/bench.md what
-changed and why. Binaries: $B/bin/fixel-bench, fixel-bench-Os and fixel-bench-nofast.
+changed and why. Binaries: $B/bin/fixel-bench, $B/bin/fixel-bench-Os, $B/host-nofast/fixel-bench.
 """
 
 import json
@@ -26,7 +26,7 @@ BENCH = os.path.join(BUILD, "bin", "fixel-bench")
 BENCH_OS = os.path.join(BUILD, "bin", "fixel-bench-Os")
 # the core without its fast forms (FX_CONFIG_FAST_PATHS=0, FX_CONFIG_FAST_TRANSFORM=0): the
 # general forms alone must draw the same frames
-BENCH_NOFAST = os.path.join(BUILD, "bin", "fixel-bench-nofast")
+BENCH_NOFAST = os.path.join(BUILD, "host-nofast", "fixel-bench")
 
 # variant: (fixel-bench arguments, the frame CRC-32 of poses 0..7)
 GOLDEN = {
