@@ -179,6 +179,31 @@ inline void check_transform(fx_pipeline &p, std::mt19937 &rng, int n)
         for (int r = 0; r < 4; r++)
             ASSERT_EQ(got[r], transform_row(m, r, pos)) << "iter " << iter << " row " << r;
     }
+    // The edges the random draws hardly reach: sums at and around the saturation bounds
+    // (results near +-2^31, and 2^31 - 2^16 where the high word's top bits change), and the
+    // carries of two or three extreme products, from a list of extreme entries.
+    static const int32_t L[] = {INT32_MIN, INT32_MIN + 1, -0x7FFF0000, -65536, -1, 0, 1, 65536,
+                                0x7FFF0000, 0x7FFF8000, INT32_MAX};
+    const int nl = (int)(sizeof L / sizeof L[0]);
+    for (int i = 0; i < nl; i++)
+        for (int j = 0; j < nl; j++)
+            for (int k = 0; k < nl; k++) {
+                fx_mat4 m;
+                for (int r = 0; r < 4; r++) {
+                    m.m[r] = r == 1 ? 65536 : L[(i + r) % nl];     // row 1: x itself, plus
+                    m.m[4 + r] = r == 1 ? 0 : L[(i + j + r) % nl]; // the translation
+                    m.m[8 + r] = r == 1 ? 0 : L[(2 * k + r) % nl];
+                    m.m[12 + r] = L[(k + r) % nl] >> (r == 1 ? 20 : 0);
+                }
+                const fx32 pos[3] = {L[j], L[(j + k) % nl], L[(2 * i + k) % nl]};
+                fx_pipeline_set_mvp(&p, &m);
+                fx_vertex_arrays va = {pos, nullptr, nullptr, nullptr, 1};
+                fx_clip_vertex c;
+                ASSERT_EQ(fx_pipeline_transform_vertex(&p, &va, 0, &c), FX_OK);
+                const fx32 got[4] = {c.x, c.y, c.z, c.w};
+                for (int r = 0; r < 4; r++)
+                    ASSERT_EQ(got[r], transform_row(m, r, pos)) << "edge " << i << " " << j << " " << k << " row " << r;
+            }
 }
 
 // A sphere of random size and place through random perspective matrices, drawn as indexed

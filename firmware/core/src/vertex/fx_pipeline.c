@@ -242,6 +242,30 @@ void fx_pipeline_set_color(fx_pipeline *p, uint8_t r, uint8_t g, uint8_t b, uint
  * product is split so the int64 sum cannot overflow, whatever the inputs. */
 static fx32 dot4(fx32 m0, fx32 x, fx32 m1, fx32 y, fx32 m2, fx32 z, fx32 m3)
 {
+#if FX_MUL_HALVES
+    /* ARMv6-M: the exact sum S = m0 x + m1 y + m2 z + m3 2^16 + 2^15 in three 32-bit words
+     * w2:w1:w0 (two's complement, carries by comparison), then floor(S / 2^16): the same
+     * bits, without the 64-bit temporaries gcc keeps on the stack there */
+    const fx32 a[3] = {m0, m1, m2}, b[3] = {x, y, z};
+    uint32_t w0 = ((uint32_t)m3 << 16) + 0x8000u, w1 = (uint32_t)(m3 >> 16), w2 = (uint32_t)(m3 >> 31);
+    int i;
+    for (i = 0; i < 3; i++) {
+        const uint64_t p = (uint64_t)fx_mul64(a[i], b[i]);
+        const uint32_t lo = (uint32_t)p, hi = (uint32_t)(p >> 32);
+        uint32_t c;
+        w0 += lo;
+        c = w0 < lo;
+        w1 += c;
+        c = w1 < c;
+        w1 += hi;
+        c += w1 < hi;
+        w2 += (uint32_t)((int32_t)hi >> 31) + c;
+    }
+    /* S / 2^16 fits int32 when S is in [-2^47, 2^47), else saturate by its sign */
+    if (w2 == 0 ? w1 < 0x8000u : (w2 == 0xFFFFFFFFu && w1 >= 0xFFFF8000u))
+        return (fx32)((w1 << 16) | (w0 >> 16));
+    return (int32_t)w2 < 0 ? INT32_MIN : INT32_MAX;
+#else
     int64_t p0 = fx_mul64(m0, x), p1 = fx_mul64(m1, y), p2 = fx_mul64(m2, z);
     int64_t hi = (p0 >> 16) + (p1 >> 16) + (p2 >> 16) + (int64_t)m3;   /* m3 * 1.0 */
     int64_t lo = (p0 & 0xffff) + (p1 & 0xffff) + (p2 & 0xffff);
@@ -249,6 +273,7 @@ static fx32 dot4(fx32 m0, fx32 x, fx32 m1, fx32 y, fx32 m2, fx32 z, fx32 m3)
     if (s > INT32_MAX) return INT32_MAX;
     if (s < INT32_MIN) return INT32_MIN;
     return (fx32)s;
+#endif
 }
 
 static FX_NOINLINE void transform_general(const fx_pipeline *p, const fx32 *pos, fx32 c[4])
