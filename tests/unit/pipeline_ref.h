@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "pipeline_spy.h"
@@ -153,8 +154,20 @@ inline void check_draws(fx_pipeline &p, std::mt19937 &rng, int n)
     }
 }
 
+// One position through fx_pipeline_transform_vertex under the MVP m, against the exact sum.
+inline void check_transform_one(fx_pipeline &p, const fx_mat4 &m, const fx32 pos[3], const std::string &what)
+{
+    fx_pipeline_set_mvp(&p, &m);
+    fx_vertex_arrays va = {pos, nullptr, nullptr, nullptr, 1};
+    fx_clip_vertex c;
+    ASSERT_EQ(fx_pipeline_transform_vertex(&p, &va, 0, &c), FX_OK);
+    const fx32 got[4] = {c.x, c.y, c.z, c.w};
+    for (int r = 0; r < 4; r++)
+        ASSERT_EQ(got[r], transform_row(m, r, pos)) << what << " row " << r;
+}
+
 // The transform: random matrices (in and out of the fast form's range) and positions,
-// through fx_pipeline_transform_vertex and a draw call, against the exact sum.
+// against the exact sum.
 inline void check_transform(fx_pipeline &p, std::mt19937 &rng, int n)
 {
     std::uniform_int_distribution<int32_t> any(INT32_MIN, INT32_MAX);
@@ -171,13 +184,9 @@ inline void check_transform(fx_pipeline &p, std::mt19937 &rng, int n)
             int32_t v = any(rng);
             pos[i] = kind == 0 ? v : v >> (kind == 3 ? 14 : sh(rng));
         }
-        fx_pipeline_set_mvp(&p, &m);
-        fx_vertex_arrays va = {pos, nullptr, nullptr, nullptr, 1};
-        fx_clip_vertex c;
-        ASSERT_EQ(fx_pipeline_transform_vertex(&p, &va, 0, &c), FX_OK);
-        const fx32 got[4] = {c.x, c.y, c.z, c.w};
-        for (int r = 0; r < 4; r++)
-            ASSERT_EQ(got[r], transform_row(m, r, pos)) << "iter " << iter << " row " << r;
+        check_transform_one(p, m, pos, "iter " + std::to_string(iter));
+        if (::testing::Test::HasFatalFailure())
+            return;
     }
     // The edges the random draws hardly reach: sums at and around the saturation bounds
     // (results near +-2^31, and 2^31 - 2^16 where the high word's top bits change), and the
@@ -196,13 +205,10 @@ inline void check_transform(fx_pipeline &p, std::mt19937 &rng, int n)
                     m.m[12 + r] = L[(k + r) % nl] >> (r == 1 ? 20 : 0);
                 }
                 const fx32 pos[3] = {L[j], L[(j + k) % nl], L[(2 * i + k) % nl]};
-                fx_pipeline_set_mvp(&p, &m);
-                fx_vertex_arrays va = {pos, nullptr, nullptr, nullptr, 1};
-                fx_clip_vertex c;
-                ASSERT_EQ(fx_pipeline_transform_vertex(&p, &va, 0, &c), FX_OK);
-                const fx32 got[4] = {c.x, c.y, c.z, c.w};
-                for (int r = 0; r < 4; r++)
-                    ASSERT_EQ(got[r], transform_row(m, r, pos)) << "edge " << i << " " << j << " " << k << " row " << r;
+                check_transform_one(p, m, pos, "edge " + std::to_string(i) + " " + std::to_string(j) + " " +
+                                                   std::to_string(k));
+                if (::testing::Test::HasFatalFailure())
+                    return;
             }
 }
 
