@@ -8,7 +8,8 @@ chunk's end sample taken one pixel too far does). Issue 8 asks that the bench's 
 the same where the arithmetic is meant to be the same: these tests are that check, for the
 -O2 host runner (fixel-bench), the -Os one (fixel-bench-Os: the FX_OPT_SIZE code paths), the
 one on a core without its fast forms ($B/host-nofast/fixel-bench: FX_CONFIG_FAST_PATHS and
-FX_CONFIG_FAST_TRANSFORM at 0, so the general forms alone) and the 32 KB banded configuration. The Cortex-M frames equal the host's (test_bench_qemu.py).
+FX_CONFIG_FAST_TRANSFORM at 0, so the general forms alone) and the 32 KB banded
+configuration. The Cortex-M frames equal the host's (test_bench_qemu.py).
 
 A deliberate change of the arithmetic (a new rounding, another interpolation) changes these
 values: update GOLDEN with the new ones and say in the commit and in docs/bench.md what
