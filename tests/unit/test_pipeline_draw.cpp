@@ -272,26 +272,28 @@ TEST_F(PipelineDraw, VertexCacheMatchesNoCache)
                 ASSERT_TRUE(same_vertex(runs[r][t].v[k], runs[0][t].v[k])) << "run " << r << " tri " << t;
     }
     // With a cache that holds the mesh, each used vertex was transformed into its own slot
-    // once (its tag: the first draw call's generation, 1 << 17: the indexed list's direct
-    // mapping; a non-indexed draw's generation | index + 1), and unused slots stayed empty.
+    // once (its tag: the first draw call's generation, 1 << 17, where the indexed list's
+    // inline loop maps directly — a fast form, FX_CONFIG_FAST_PATHS; otherwise, and for a
+    // non-indexed draw, the generation | index + 1), and unused slots stayed empty.
+    const auto indexed_tag = [](uint32_t gen, uint32_t i) { return FX_CONFIG_FAST_PATHS ? gen << 17 : gen << 17 | (i + 1); };
     init(200);
     const uint16_t few[] = {3, 17, 40, 3, 40, 99};
     ASSERT_EQ(fx_draw_triangles(&p, &va, few, 6), FX_OK);
     for (uint32_t i = 0; i < 144; i++) {
         bool used = i == 3 || i == 17 || i == 40 || i == 99;
-        EXPECT_EQ(scratch[i].tag, used ? (1u << 17) : 0u) << i;
+        EXPECT_EQ(scratch[i].tag, used ? indexed_tag(1, i) : 0u) << i;
     }
     ASSERT_EQ(fx_draw_triangles(&p, &va, nullptr, 6), FX_OK);   // generation 2, plain
     for (uint32_t i = 0; i < 144; i++) {
         bool used = i == 3 || i == 17 || i == 40 || i == 99;
-        EXPECT_EQ(scratch[i].tag, i < 6 ? (2u << 17 | (i + 1)) : used ? (1u << 17) : 0u) << i;
+        EXPECT_EQ(scratch[i].tag, i < 6 ? (2u << 17 | (i + 1)) : used ? indexed_tag(1, i) : 0u) << i;
     }
     // The same slots again in a third draw call: transformed again (no stale hit), with
     // the same result as a fresh pipeline.
     spy().clear();
     ASSERT_EQ(fx_draw_triangles(&p, &va, few, 6), FX_OK);
     const std::vector<SpyTri> again = spy().tris;
-    EXPECT_EQ(scratch[3].tag, 3u << 17);
+    EXPECT_EQ(scratch[3].tag, indexed_tag(3, 3));
     init(0);
     ASSERT_EQ(fx_draw_triangles(&p, &va, few, 6), FX_OK);
     ASSERT_EQ(spy().tris.size(), again.size());
