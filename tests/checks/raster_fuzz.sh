@@ -6,6 +6,8 @@
 # once found a bug: tests/fuzz/raster_regress/). Each input is drawn full-frame,
 # in bands and in bin mode; the frames must be byte-identical and the guard bytes around
 # every caller buffer intact, under ASan + UBSan. RASTER_FUZZ_RUNS overrides the 1500 runs.
+# Then a third as many runs of the same target on the core's ARMv6-M arithmetic
+# (fuzz_raster_halves: FX_MUL64_HALVES, the products of 16-bit halves the Cortex-M0+ uses).
 # First a self-test: the variant with a planted write one byte past a colour band must be
 # reported by the guard check.
 # Fails if clang's libFuzzer is missing (the bootstrap installs clang + libclang-rt-14-dev),
@@ -18,7 +20,7 @@ TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 
 if ! make --no-print-directory B="$B" "$B/fuzz/fuzz_raster" "$B/fuzz/fuzz_raster_selftest" \
-        "$B/bin/fixel-raster-seeds" > "$TMP/build.log" 2>&1; then
+        "$B/fuzz/fuzz_raster_halves" "$B/bin/fixel-raster-seeds" > "$TMP/build.log" 2>&1; then
     echo "FAIL: cannot build the raster libFuzzer target (clang -fsanitize=fuzzer: packages clang, libclang-rt-14-dev):"
     tail -20 "$TMP/build.log" | sed 's/^/    /'
     exit 1
@@ -66,4 +68,20 @@ if [ -z "$done_line" ]; then
     exit 1
 fi
 echo "seeds: $nseeds files, $nregress regression inputs; $RUNS runs in ${secs} s; $done_line"
+# The ARMv6-M arithmetic: the regression inputs, then a third as many runs.
+HRUNS=$(( RUNS / 3 ))
+mkdir -p "$TMP/corpus-halves"
+if ! timeout 300 "$B/fuzz/fuzz_raster_halves" -runs="$HRUNS" -seed=2 -max_len=4096 -artifact_prefix="$TMP/halves-" \
+        "$TMP/corpus-halves" "$TMP/seeds" tests/fuzz/raster_regress > "$TMP/halves.log" 2>&1; then
+    echo "FAIL: the fuzzer on the ARMv6-M arithmetic (fuzz_raster_halves) stopped with an error:"
+    grep -E "CHECK FAILED|ERROR|SUMMARY|runtime error|Test unit written" "$TMP/halves.log" | head -20 | sed 's/^/    /'
+    exit 1
+fi
+hdone=$(grep -E "^#[0-9]+.*DONE" "$TMP/halves.log" | tail -1)
+if [ -z "$hdone" ]; then
+    echo "FAIL: fuzz_raster_halves did not report completing its runs"
+    tail -20 "$TMP/halves.log" | sed 's/^/    /'
+    exit 1
+fi
+echo "ARMv6-M arithmetic (fuzz_raster_halves): $HRUNS runs; $hdone"
 echo "PASS"
