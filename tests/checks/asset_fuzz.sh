@@ -15,7 +15,7 @@ if ! make --no-print-directory B="$B" "$B/fuzz/fuzz_asset" "$B/fuzz/fuzz_asset_s
     tail -20 "$TMP/build.log" | sed 's/^/    /'
     exit 1
 fi
-mkdir -p "$TMP/seeds" "$TMP/corpus"
+mkdir -p "$TMP/seeds"
 "$B/bin/fixel-asset-seeds" "$TMP/seeds" || { echo "FAIL: fixel-asset-seeds"; exit 1; }
 nseeds=$(ls "$TMP/seeds" | wc -l)
 if [ "$nseeds" -lt 5 ]; then
@@ -32,20 +32,7 @@ if timeout 60 "$B/fuzz/fuzz_asset_selftest" -runs=100 -artifact_prefix="$TMP/sel
     exit 1
 fi
 echo "self-test: a planted out-of-bounds read is reported (heap-buffer-overflow), as it should be"
-start=$(date +%s)
-if ! timeout 120 "$B/fuzz/fuzz_asset" -runs=20000 -seed=1 -max_len=4096 -artifact_prefix="$TMP/" \
-        "$TMP/corpus" "$TMP/seeds" > "$TMP/fuzz.log" 2>&1; then
-    echo "FAIL: the fuzzer stopped with an error:"
-    grep -E "ERROR|SUMMARY|runtime error|Test unit written" "$TMP/fuzz.log" | head -20 | sed 's/^/    /'
-    tail -30 "$TMP/fuzz.log" | sed 's/^/    /'
-    exit 1
-fi
-secs=$(( $(date +%s) - start ))
-done_line=$(grep -E "^#[0-9]+.*DONE" "$TMP/fuzz.log" | tail -1)
-if [ -z "$done_line" ]; then
-    echo "FAIL: the fuzzer did not report completing its runs"
-    tail -20 "$TMP/fuzz.log" | sed 's/^/    /'
-    exit 1
-fi
+. tests/checks/lib/fuzz_run.sh
+fuzz_run fuzz_asset 20000 1 120 "$TMP/seeds"
 echo "seeds: $nseeds files; 20000 runs in ${secs} s; $done_line"
 echo "PASS"

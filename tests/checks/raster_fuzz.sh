@@ -25,7 +25,7 @@ if ! make --no-print-directory B="$B" "$B/fuzz/fuzz_raster" "$B/fuzz/fuzz_raster
     tail -20 "$TMP/build.log" | sed 's/^/    /'
     exit 1
 fi
-mkdir -p "$TMP/seeds" "$TMP/corpus"
+mkdir -p "$TMP/seeds"
 "$B/bin/fixel-raster-seeds" "$TMP/seeds" || { echo "FAIL: fixel-raster-seeds"; exit 1; }
 nseeds=$(ls "$TMP/seeds" | wc -l)
 if [ "$nseeds" -lt 100 ]; then
@@ -52,36 +52,10 @@ if [ -d tests/fuzz/raster_regress ] && ls tests/fuzz/raster_regress/*.bin > /dev
         exit 1
     fi
 fi
-start=$(date +%s)
-if ! timeout 300 "$B/fuzz/fuzz_raster" -runs="$RUNS" -seed=1 -max_len=4096 -artifact_prefix="$TMP/" \
-        "$TMP/corpus" "$TMP/seeds" tests/fuzz/raster_regress > "$TMP/fuzz.log" 2>&1; then
-    echo "FAIL: the fuzzer stopped with an error:"
-    grep -E "CHECK FAILED|ERROR|SUMMARY|runtime error|Test unit written" "$TMP/fuzz.log" | head -20 | sed 's/^/    /'
-    tail -30 "$TMP/fuzz.log" | sed 's/^/    /'
-    exit 1
-fi
-secs=$(( $(date +%s) - start ))
-done_line=$(grep -E "^#[0-9]+.*DONE" "$TMP/fuzz.log" | tail -1)
-if [ -z "$done_line" ]; then
-    echo "FAIL: the fuzzer did not report completing its runs"
-    tail -20 "$TMP/fuzz.log" | sed 's/^/    /'
-    exit 1
-fi
+. tests/checks/lib/fuzz_run.sh
+fuzz_run fuzz_raster "$RUNS" 1 300 "$TMP/seeds" tests/fuzz/raster_regress
 echo "seeds: $nseeds files, $nregress regression inputs; $RUNS runs in ${secs} s; $done_line"
-# The ARMv6-M arithmetic: the regression inputs, then a third as many runs.
-HRUNS=$(( RUNS / 3 ))
-mkdir -p "$TMP/corpus-halves"
-if ! timeout 300 "$B/fuzz/fuzz_raster_halves" -runs="$HRUNS" -seed=2 -max_len=4096 -artifact_prefix="$TMP/halves-" \
-        "$TMP/corpus-halves" "$TMP/seeds" tests/fuzz/raster_regress > "$TMP/halves.log" 2>&1; then
-    echo "FAIL: the fuzzer on the ARMv6-M arithmetic (fuzz_raster_halves) stopped with an error:"
-    grep -E "CHECK FAILED|ERROR|SUMMARY|runtime error|Test unit written" "$TMP/halves.log" | head -20 | sed 's/^/    /'
-    exit 1
-fi
-hdone=$(grep -E "^#[0-9]+.*DONE" "$TMP/halves.log" | tail -1)
-if [ -z "$hdone" ]; then
-    echo "FAIL: fuzz_raster_halves did not report completing its runs"
-    tail -20 "$TMP/halves.log" | sed 's/^/    /'
-    exit 1
-fi
-echo "ARMv6-M arithmetic (fuzz_raster_halves): $HRUNS runs; $hdone"
+# The ARMv6-M arithmetic: a third as many runs.
+fuzz_run fuzz_raster_halves $(( RUNS / 3 )) 2 300 "$TMP/seeds" tests/fuzz/raster_regress
+echo "ARMv6-M arithmetic (fuzz_raster_halves): $(( RUNS / 3 )) runs in ${secs} s; $done_line"
 echo "PASS"
