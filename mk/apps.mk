@@ -140,9 +140,9 @@ run: ## the demo in fixel-sim's window; without a display headless: $(B)/out/dem
 
 # The builds of the code-size part that may fail (a switch that breaks the build is reported,
 # not fatal): each switch at 0, then the minimal configuration's link. A failed build leaves
-# no archive or map behind, so no stale figure is read.
+# no archive or map behind, so no stale figure is read (the minimal link is redone each time).
 define bench_size_optional
-	@mkdir -p $(B)/size && rm -f $(B)/m0plus-min/anchor_link.map
+	@mkdir -p $(B)/size && rm -f $(B)/m0plus-min/anchor_link.map $(B)/m0plus-min/anchor_link.elf
 	@for s in $(FX_SWITCHES); do rm -f $(B)/size/no-$$s/libfixel.a; \
 	  $(MAKE) --no-print-directory -j$(JOBS) $(B)/size/no-$$s/libfixel.a >$(B)/size/no-$$s.log 2>&1 || \
 	  echo "bench: the core does not build with FX_CONFIG_$$s=0 (see $(B)/size/no-$$s.log); its cost is left out"; \

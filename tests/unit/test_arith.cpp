@@ -7,6 +7,7 @@
 #define FX_HAVE_DIV32 0
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 
@@ -19,6 +20,30 @@ uint32_t exact_recip(uint32_t d)
 {
     uint64_t r = ((uint64_t)1 << 63) / d;
     return r > 0xFFFFFFFFu ? 0xFFFFFFFFu : (uint32_t)r;
+}
+
+// Both first estimates of the reciprocals (fx__recip_est16: the table's, and the line's of
+// the minimal configuration, test_arith_line.cpp) for every dh: below 2^32 / dh by less than
+// 68,644 / dh units, the envelope within which the exact reciprocals' later steps were
+// checked for every input (the error of the table form, 88 .. 68,644, is pinned too, so that a
+// change to either form is seen here).
+TEST(Arith, ReciprocalEstimateIsWithinItsBounds)
+{
+    int64_t lo = INT64_MAX, hi = INT64_MIN;
+    for (uint32_t dh = 0x8000u; dh < 0x10000u; dh++) {
+        const uint32_t y = fx__recip_est16(dh);
+        const int64_t err = ((int64_t)1 << 32) - (int64_t)dh * y;
+        ASSERT_GT(err, 0) << dh;
+        ASSERT_LE(err, 68644) << dh;
+        lo = std::min(lo, err), hi = std::max(hi, err);
+    }
+#if FX__RECIP_TABLE
+    EXPECT_EQ(lo, 88);
+    EXPECT_EQ(hi, 68644);
+#else
+    EXPECT_EQ(lo, 1);
+    EXPECT_EQ(hi, 65176);
+#endif
 }
 
 TEST(Arith, ReciprocalIsTheExactFloor)

@@ -24,8 +24,10 @@
  *                          bits for less work: the set-up's planes (32-bit cross products,
  *                          one-product gradients), indexed triangle lists assembled from the
  *                          cache inline, the buffer fill's block stores, ARMv6-M's leading-
- *                          zero table. Without them only the general forms: the same pixels,
- *                          smaller, slower                                      default 1
+ *                          zero table, and (when FX_CONFIG_PERSPECTIVE and FX_CONFIG_TEXTURE
+ *                          are 0 too) the reciprocals' 512-byte table of first guesses.
+ *                          Without them only the general forms: the same pixels, smaller,
+ *                          slower                                               default 1
  *   FX_CONFIG_FAST_TRANSFORM  the vertex transform's and projection's fast form (32-bit
  *                          words for coordinates in range, the same bits); without it every
  *                          vertex takes the general form: smaller, the vertex stage several
@@ -154,6 +156,7 @@
 #if defined(__GNUC__)
 #define FX_INLINE __attribute__((__always_inline__)) inline
 #define FX_NOINLINE __attribute__((__noinline__))
+#define FX_FLATTEN __attribute__((__flatten__)) /* every call in the function inlined */
 #define FX_HAVE_BUILTIN_CLZ 1
 #define FX_HAVE_MAY_ALIAS 1
 #define FX_MAY_ALIAS __attribute__((__may_alias__))
@@ -163,6 +166,7 @@
 #else
 #define FX_INLINE inline
 #define FX_NOINLINE
+#define FX_FLATTEN
 #define FX_HAVE_BUILTIN_CLZ 0
 #define FX_HAVE_MAY_ALIAS 0
 #define FX_MAY_ALIAS

@@ -55,7 +55,7 @@ static inline fx32 fx_sub(fx32 a, fx32 b) { return fx_sat64((int64_t)a - b); }
 #if FX_MUL_HALVES   /* fixel/fx_config.h */
 /* The words are formed with 32-bit operations only (carries by comparison): gcc keeps
  * 64-bit temporaries on the stack on ARMv6-M. */
-static inline uint64_t fx_umul64(uint32_t a, uint32_t b)
+static inline uint64_t fx__umul64_halves(uint32_t a, uint32_t b)
 {
     uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
     uint32_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
@@ -64,13 +64,27 @@ static inline uint64_t fx_umul64(uint32_t a, uint32_t b)
     uint32_t hi = hh + (mid >> 16) + (mid < lh ? 0x10000u : 0u) + (lo < ll);
     return ((uint64_t)hi << 32) | lo;
 }
-static inline int64_t fx_mul64(int32_t a, int32_t b)
+/* The same, out of line in src/math/fx_math.c: where the code is built for size (-Os) the
+ * compiler would otherwise keep a copy of each in every file that uses them. */
+uint64_t fx__umul64_shared(uint32_t a, uint32_t b);
+int64_t fx__mul64_shared(int32_t a, int32_t b);
+#if FX_OPT_SIZE
+static inline uint64_t fx_umul64(uint32_t a, uint32_t b) { return fx__umul64_shared(a, b); }
+#else
+static inline uint64_t fx_umul64(uint32_t a, uint32_t b) { return fx__umul64_halves(a, b); }
+#endif
+static FX_INLINE int64_t fx__mul64_halves(int32_t a, int32_t b)
 {
     uint64_t p = fx_umul64((uint32_t)a, (uint32_t)b);
     /* two's complement: the unsigned product less b 2^32 when a < 0, a 2^32 when b < 0 */
     uint32_t hi = (uint32_t)(p >> 32) - (a < 0 ? (uint32_t)b : 0u) - (b < 0 ? (uint32_t)a : 0u);
     return (int64_t)(((uint64_t)hi << 32) | (uint32_t)p);
 }
+#if FX_OPT_SIZE
+static inline int64_t fx_mul64(int32_t a, int32_t b) { return fx__mul64_shared(a, b); }
+#else
+static inline int64_t fx_mul64(int32_t a, int32_t b) { return fx__mul64_halves(a, b); }
+#endif
 #else
 static inline uint64_t fx_umul64(uint32_t a, uint32_t b) { return (uint64_t)a * b; }
 static inline int64_t fx_mul64(int32_t a, int32_t b) { return (int64_t)a * b; }

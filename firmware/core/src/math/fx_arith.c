@@ -1,8 +1,8 @@
 /*
- * fx_arith.c — the reciprocal of fx_arith.h for cores without a 64-bit divide: a table of
- * 256 first guesses (9 bits), two Newton steps in 32-bit fixed point (about 30 bits), and
- * a correction to the exact floor (at most a few steps of one), so every core agrees;
- * and on ARMv6-M the leading-zero table.
+ * fx_arith.c — the reciprocal of fx_arith.h for cores without a 64-bit divide: a 16-bit
+ * first estimate (fx__recip_est16: the table of 256 first guesses kept here, or a line),
+ * a Newton step in 32-bit fixed point (about 30 bits), and a correction to the exact floor
+ * (at most a few steps of one), so every core agrees; and on ARMv6-M the leading-zero table.
  */
 #include "math/fx_arith.h"
 
@@ -18,8 +18,9 @@ const uint8_t fx__clz8[256] = {
     0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
 #endif
 
+#if FX__RECIP_TABLE
 /* round(2^16 / x) - 2^16 for x the middle of [(256 + i) / 512, (257 + i) / 512): the first
- * guess of both reciprocals. */
+ * guess of the reciprocals (fx__recip_est16). */
 const uint16_t fx__recip_table[256] = {
 65280, 64772, 64268, 63768, 63272, 62779, 62290, 61805, 61324, 60846, 60372, 59901,
 59434, 58970, 58510, 58053, 57600, 57149, 56702, 56259, 55818, 55381, 54947, 54516,
@@ -43,25 +44,21 @@ const uint16_t fx__recip_table[256] = {
 3720, 3577, 3435, 3294, 3153, 3012, 2873, 2733, 2595, 2457, 2319, 2182,
 2046, 1910, 1775, 1640, 1506, 1372, 1239, 1106, 974, 843, 712, 581,
 451, 322, 193, 64};
+#endif
 
 #if !FX_HAVE_DIV64
 
 
 uint32_t fx__recip32(uint32_t d)
 {
-    /* y approximates 2^63 / d = 2^31 / x for x = d / 2^32 in [1/2, 1): the table (9 bits),
-     * one Newton step on the top 16 bits of d (16 x 16-bit products: about 16 bits), one on
-     * the exact remainder (about 30 bits), then the correction to the floor */
-    const uint32_t dh = d >> 16;                                        /* 2^15 .. 2^16 - 1 */
-    uint32_t yh = (uint32_t)fx__recip_table[(d >> 23) & 0xFFu] + 65536u; /* 2^32 / dh, 9 bits */
-    uint32_t y;
+    /* y approximates 2^63 / d = 2^31 / x for x = d / 2^32 in [1/2, 1): fx__recip_est16 on
+     * the top 16 bits of d (about 16 bits), one Newton step on the exact remainder (about 30
+     * bits), then the correction to the floor */
+    const uint32_t yh = fx__recip_est16(d >> 16); /* 2^32 / (d >> 16), 16 bits */
+    uint32_t y = yh >= 0x20000u ? 0xFFFFFFFFu : yh << 15;
     uint64_t p;
     int64_t err;
     int32_t e;
-    /* y' = y + y (1 - x y), 1 - x y = e1 / 2^32 with |e1| < 2^22.2 (the table's 1/1024) */
-    const int32_t e1 = (int32_t)(0u - dh * yh);
-    yh += (uint32_t)(((int32_t)(yh >> 1) * (e1 >> 8)) >> 23);
-    y = yh >= 0x20000u ? 0xFFFFFFFFu : yh << 15;
     /* y' = y + y (2^63 - d y) / 2^63, with the remainder exact */
     p = fx__umul(d, y);
     err = (int64_t)(((uint64_t)1 << 63) - p);                           /* |err| < 2^49 */

@@ -214,8 +214,39 @@ static FX_INLINE uint32_t fx__recip_norm(uint32_t v, int *s)
     return fx__recip32(v << n);
 }
 
-/* The first guesses of the reciprocals (fx_arith.c). */
+/* The reciprocals' first guesses come from a table of 256 (fx_arith.c) wherever the
+ * perspective divides (fx__recip16, whose bits follow its guess) or the fast forms are in;
+ * otherwise (the minimal configuration) from a line and two more Newton steps, 512 bytes
+ * less. Both lie within the bounds the exact reciprocals' later steps rely on, so those give
+ * the same bits either way (tests/unit/test_arith.cpp checks every dh). */
+#if FX_CONFIG_FAST_PATHS || FX_CONFIG_PERSPECTIVE || FX_CONFIG_TEXTURE
+#define FX__RECIP_TABLE 1
 extern const uint16_t fx__recip_table[256];
+#else
+#define FX__RECIP_TABLE 0
+#endif
+
+/* 2^32 / dh to about 16 bits for 2^15 <= dh < 2^16 (the top half of a normalised d): y in
+ * [2^16, 2^17), always below the quotient: 2^32 - dh y in (0, 2^16.1) (every dh checked).
+ * The table's 9-bit guess or the line 2^32 (48 - 32 x) / 17 (x = dh / 2^16, 4 bits) and
+ * two steps at coarser scales, then one Newton step y + y (2^32 - dh y) / 2^32 in 16 x
+ * 16-bit products. */
+static FX_INLINE uint32_t fx__recip_est16(uint32_t dh)
+{
+    uint32_t y;
+    int32_t e;
+#if FX__RECIP_TABLE
+    y = (uint32_t)fx__recip_table[(dh >> 7) & 0xFFu] + 65536u;
+#else
+    y = 185043u - ((dh * 30840u) >> 14);
+    e = (int32_t)(0u - dh * y);                              /* |e| < 2^28 */
+    y += (uint32_t)(((int32_t)(y >> 1) * (e >> 16)) >> 15);  /* 8 bits */
+    e = (int32_t)(0u - dh * y);                              /* |e| < 2^24 */
+    y += (uint32_t)(((int32_t)(y >> 1) * (e >> 10)) >> 21);
+#endif
+    e = (int32_t)(0u - dh * y);                              /* |e| < 2^22.2 */
+    return y + (uint32_t)(((int32_t)(y >> 1) * (e >> 8)) >> 23);
+}
 
 /* floor(a * b / 2^32) for a signed, b unsigned: the high word of the exact product. On
  * ARMv6-M four 16 x 16 multiplies with the carries of the low half (no 64-bit temporary). */
@@ -249,15 +280,12 @@ static FX_INLINE uint32_t fx__recip29(uint32_t w, int *s)
         return (w & (w - 1u)) ? fx__recip32(w << (n + 3)) >> 3 : 1u << 29;
     {
         const uint32_t wn = w << n;            /* 2^28 .. 2^29 - 1 */
-        const uint32_t dh = wn >> 13;          /* 2^15 .. 2^16 - 1 */
         uint32_t y;
         int32_t rem;
 #if FX_HAVE_DIV32
-        y = 0xFFFFFFFFu / dh;                  /* ~ 2^32 / dh = 2^45 / wn */
+        y = 0xFFFFFFFFu / (wn >> 13);          /* ~ 2^32 / dh = 2^45 / wn (dh = wn >> 13) */
 #else
-        const uint32_t y0 = (uint32_t)fx__recip_table[(wn >> 20) & 0xFFu] + 65536u;
-        const int32_t e = (int32_t)(0u - dh * y0);            /* the step of fx__recip16 */
-        y = y0 + (uint32_t)(((int32_t)(y0 >> 1) * (e >> 8)) >> 23);
+        y = fx__recip_est16(wn >> 13);
 #endif
         rem = (int32_t)(0u - wn * y);          /* 2^45 - wn y, |.| < 4 wn */
         y = (y << 12) + (uint32_t)(((rem >> 16) * (int32_t)(y >> 1) + 16384) >> 16);
@@ -288,16 +316,13 @@ static FX_INLINE uint64_t fx__umul16(uint32_t a, uint32_t m)
 }
 
 /* A reciprocal of q >= 1 to about 2^-16 (relative): 1/q ~ m 2^(s - 47) with m in
- * [2^15, 2^16] — the table and one Newton step on the top 16 bits, 16 x 16-bit products
- * only, the same computation on every core (no divide instruction: every core agrees).
+ * [2^15, 2^16] — fx__recip_est16 (the table and one Newton step on the top 16 bits, 16 x
+ * 16-bit products only), the same computation on every core (no divide instruction: every core agrees).
  * The perspective divides use it: a chunk's values need no more (fx_span_body.h). */
 static FX_INLINE uint32_t fx__recip16(uint32_t q, int *s)
 {
     const int n = fx__clz32(q);
-    const uint32_t d = q << n, dh = d >> 16;
-    uint32_t y = (uint32_t)fx__recip_table[(d >> 23) & 0xFFu] + 65536u; /* 2^32 / dh, 9 bits */
-    const int32_t e = (int32_t)(0u - dh * y);                            /* |e| < 2^22.2 */
-    y += (uint32_t)(((int32_t)(y >> 1) * (e >> 8)) >> 23);                /* 16 bits */
+    const uint32_t y = fx__recip_est16((q << n) >> 16);
     *s = n;
     return (y + 1) >> 1;
 }

@@ -8,6 +8,20 @@
 
 /* ---- multiply, divide ------------------------------------------------------------- */
 
+#if FX_MUL_HALVES
+/* The exact products' one shared copy (fixel/fx_math.h: fx_umul64 and fx_mul64 call them
+ * where the code is built for size). */
+FX_FLATTEN uint64_t fx__umul64_shared(uint32_t a, uint32_t b)
+{
+    return fx__umul64_halves(a, b);
+}
+
+int64_t fx__mul64_shared(int32_t a, int32_t b)
+{
+    return fx__mul64_halves(a, b); /* the unsigned product from fx__umul64_shared */
+}
+#endif
+
 fx32 fx_mul(fx32 a, fx32 b)
 {
     return fx_sat64((fx_mul64(a, b) + 0x8000) >> FX_SHIFT);

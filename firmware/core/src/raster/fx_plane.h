@@ -21,7 +21,12 @@ typedef struct fx_area_recip {
 static inline int fx__bitlen64(uint64_t v)
 {
     const uint32_t hi = (uint32_t)(v >> 32), lo = (uint32_t)v;
+#if FX_OPT_SIZE || !FX_CONFIG_FAST_PATHS
+    const uint32_t top = hi ? hi : lo; /* one leading-zero count (a long one on ARMv6-M) */
+    return top ? (hi ? 64 : 32) - fx__clz32(top) : 0;
+#else
     return hi ? 64 - fx__clz32(hi) : lo ? 32 - fx__clz32(lo) : 0;
+#endif
 }
 
 /* The top 32 bits of m > 0 with the leading one at bit 31: m = result 2^(bitlen - 32). */
