@@ -42,6 +42,12 @@ uint32_t fx__pipe_depth(const fx_pipeline *p, uint32_t t)
     return (uint32_t)clamp64(d, 0, (int64_t)65535 * 65536);
 }
 
+/* ndc = floor(c y / 2^sh), clamped to +-lim. */
+static FX_SPEED_INLINE int64_t ndc_of(int32_t c, int32_t y, int sh, int64_t lim)
+{
+    return clamp64(fx__sar64(fx__smul(c, y), sh), -lim, lim);
+}
+
 void fx__pipe_project(const fx_pipeline *p, const fx_clip_vertex *v, fx_raster_vertex *out,
                       int32_t *fine_x, int32_t *fine_y)
 {
@@ -50,10 +56,9 @@ void fx__pipe_project(const fx_pipeline *p, const fx_clip_vertex *v, fx_raster_v
     int s;
     const int32_t y = (int32_t)fx__recip29((uint32_t)w, &s);
     const int sh = 27 - s;                  /* 3 .. 29 */
-    const int64_t ndc_x = clamp64(fx__sar64(fx__smul(v->x, y), sh), -lim, lim);
-    const int64_t ndc_y = clamp64(fx__sar64(fx__smul(v->y, y), sh), -lim, lim);
-    const int64_t ndc_z = clamp64(fx__sar64(fx__smul(v->z, y), sh), -((int64_t)1 << 30),
-                                  (int64_t)1 << 30);
+    const int64_t ndc_x = ndc_of(v->x, y, sh, lim);
+    const int64_t ndc_y = ndc_of(v->y, y, sh, lim);
+    const int64_t ndc_z = ndc_of(v->z, y, sh, (int64_t)1 << 30);
     /* Cut points carry rounding that 1/w magnifies when w is tiny; never hand the
      * rasteriser a coordinate outside its guard band (that would drop the primitive). */
     const int32_t fx = (int32_t)clamp64(p->center_x + scale19(ndc_x, p->viewport.width),
