@@ -148,7 +148,18 @@ TEST(Arith, ProductsAndShiftsFromHalves)
         int r = 1 + (int)(rng() % 64);
         unsigned __int128 want = (((unsigned __int128)v + ((unsigned __int128)1 << (r - 1))) >> r);
         ASSERT_EQ(fx__shr64_round(v, r), (uint64_t)want) << r;
+        // signed: floor, and rounded halves up (1 <= s <= 62, |v| below 2^62 so the sum fits)
+        const int64_t sv = (int64_t)v >> (1 + rng() % 40);
+        const int t = (int)(rng() % 64), q = 1 + (int)(rng() % 62);
+        ASSERT_EQ(fx__sar64(sv, t), (int64_t)((__int128)sv >> t)) << sv << " " << t;
+        ASSERT_EQ(fx__round_shift64(sv, q), (int64_t)(((__int128)sv + ((__int128)1 << (q - 1))) >> q))
+            << sv << " " << q;
     }
+    for (int q = 1; q <= 62; q++)   // every shift at the ties and the extremes
+        for (int64_t sv : {(int64_t)0, (int64_t)1, (int64_t)-1, ((int64_t)1 << (q - 1)), -((int64_t)1 << (q - 1)),
+                           ((int64_t)1 << (q - 1)) - 1, ((int64_t)1 << 61) + 12345, -((int64_t)1 << 61) - 12345})
+            ASSERT_EQ(fx__round_shift64(sv, q), (int64_t)(((__int128)sv + ((__int128)1 << (q - 1))) >> q))
+                << sv << " " << q;
 }
 
 // The set-up's cross products a b - c d from 32-bit products (fx__cross14), for |b|, |d| <=

@@ -151,7 +151,13 @@ static FX_INLINE int64_t fx__sar64(int64_t v, int s)
 /* v / 2^s rounded to nearest (halves up), 1 <= s <= 62. */
 static FX_INLINE int64_t fx__round_shift64(int64_t v, int s)
 {
+#if FX_MUL_HALVES
+    /* the half 2^(s - 1) from a 32-bit shift (a variable 64-bit one is a libgcc call) */
+    const uint64_t half = s <= 32 ? (uint64_t)(1u << (s - 1)) : (uint64_t)(1u << (s - 33)) << 32;
+    return fx__sar64((int64_t)((uint64_t)v + half), s);
+#else
     return fx__sar64(v + ((int64_t)1 << (s - 1)), s);
+#endif
 }
 
 /* The low 32 bits of fx__round_shift64(v, s) for 1 <= s <= 31 (a narrowing rounding shift):
