@@ -322,9 +322,10 @@ static FX_INLINE uint64_t fx__umul16(uint32_t a, uint32_t m)
 }
 
 /* A reciprocal of q >= 1 to about 2^-16 (relative): 1/q ~ m 2^(s - 47) with m in
- * [2^15, 2^16] — fx__recip_est16 (the table and one Newton step on the top 16 bits, 16 x
- * 16-bit products only), the same computation on every core (no divide instruction: every core agrees).
- * The perspective divides use it: a chunk's values need no more (fx_span_body.h). */
+ * [2^15, 2^16] — fx__recip_est16 on the top 16 bits (the table and one Newton step, 16 x
+ * 16-bit products only), the same computation on every core (no divide instruction: every
+ * core agrees). The perspective divides use it: a chunk's values need no more
+ * (fx_span_body.h). */
 static FX_INLINE uint32_t fx__recip16(uint32_t q, int *s)
 {
     const int n = fx__clz32(q);

@@ -18,7 +18,7 @@ FX_FLATTEN uint64_t fx__umul64_shared(uint32_t a, uint32_t b)
 
 int64_t fx__mul64_shared(int32_t a, int32_t b)
 {
-    return fx__mul64_halves(a, b); /* the unsigned product from fx__umul64_shared */
+    return fx__mul64_halves(a, b); /* (at -Os its unsigned product is fx__umul64_shared's) */
 }
 #endif
 
