@@ -115,7 +115,8 @@ MUTANTS = [
                      (C + "fx_raster_tri.c", "(int64_t)v[2]->b * 65536, (int64_t)prov->b * 65536, FX_BIAS);",
                       "(int64_t)v[2]->b * 65536, (int64_t)prov->b * 65536, 0);")],
             "staged": [(C + "raster/fx_setup.c", "plane(S, T, FX_AR + ch, c[0], c[1], c[2], 23, 1u << 22, pc);",
-                        "plane(S, T, FX_AR + ch, c[0], c[1], c[2], 23, 0, pc);")],
+                        "plane(S, T, FX_AR + ch, c[0], c[1], c[2], 23, 0, pc);"),
+                       (C + "raster/fx_setup.c", "((uint32_t)c0 << 23) + (1u << 22));", "((uint32_t)c0 << 23));", 2)],
         },
         "tests": ["test_conformance_gouraud", "test_conformance_depth"],
     },
@@ -126,8 +127,9 @@ MUTANTS = [
             "flat": [(C + "fx_raster_tri.c", "#define FX_BIAS 0x8000u", "#define FX_BIAS 0u")],
             "staged": [(C + "raster/fx_setup.c", "plane(S, T, FX_AR + ch, c[0], c[1], c[2], 23, 1u << 22, pc);",
                         "plane(S, T, FX_AR + ch, c[0], c[1], c[2], 23, 0, pc);"),
-                       (C + "raster/fx_setup.c", "plane(&S, &T, FX_AZ, z[0], z[1], z[2], 0, 1u << 14,",
-                        "plane(&S, &T, FX_AZ, z[0], z[1], z[2], 0, 0,")],
+                       (C + "raster/fx_setup.c", "((uint32_t)c0 << 23) + (1u << 22));", "((uint32_t)c0 << 23));", 2),
+                       (C + "raster/fx_setup.c", "(int32_t)((z2 > zc ? zc : z2) >> 1), 1u << 14,",
+                        "(int32_t)((z2 > zc ? zc : z2) >> 1), 0,")],
         },
         "tests": ["test_conformance_gouraud", "test_conformance_depth"],
     },
@@ -227,9 +229,27 @@ MUTANTS = [
         "id": "modulate-565-by-256",
         "what": "the RGB565 MODULATE shortcut divides t c by 256 instead of 255",
         "edits": {
-            "staged": [(C + "span/fx_span_body.h", "+ 128u) * 257u)", "+ 128u) * 256u)", 3)],
+            "staged": [(C + "texture/fx_texture.c", "& 255) * 257)", "& 255) * 256)", 2),
+                       (C + "span/fx_span_body.h", "+ 32896u)", "+ 32768u)", 3)],
         },
         "tests": ["test_texture_raster", "test_texture_conformance"],
+    },
+    {
+        "id": "recip-line-intercept",
+        "what": "the reciprocals' table-free first estimate starts from a line 0.5 % low (the minimal configuration)",
+        "edits": {
+            "staged": [(C + "math/fx_arith.h", "y = 185043u - ((dh * 30840u) >> 14);",
+                        "y = 184043u - ((dh * 30840u) >> 14);")],
+        },
+        "tests": ["test_arith_line"],
+    },
+    {
+        "id": "round-shift-half-high",
+        "what": "ARMv6-M's fx__round_shift64 adds 2^s instead of 2^(s - 1) for shifts above 32",
+        "edits": {
+            "staged": [(C + "math/fx_arith.h", "(uint64_t)(1u << (s - 33)) << 32;", "(uint64_t)(1u << (s - 32)) << 32;")],
+        },
+        "tests": ["test_arith"],
     },
 ]
 
