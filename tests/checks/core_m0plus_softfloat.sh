@@ -8,6 +8,9 @@
 #    the library), linked with --gc-sections, contains none either (its symbol table).
 # 4. firmware/core has no floating-point type names and no <math.h>.
 # 5. Its only external references are memcpy, memset, memcmp and libgcc helpers (README).
+# 6. No 64-bit divide helper (__aeabi_ldivmod, __aeabi_uldivmod, __udivmoddi4...) in the
+#    M0+ and M4F libraries or the linked program: the core divides 64-bit values itself
+#    (math/fx_arith.h, fx__udiv64), which saves about 1 KB of every Cortex-M link.
 # A negative self-test first proves the scan catches a helper: a scratch file with a
 # floating-point operation, compiled the same way in a temp dir, must be flagged.
 set -u
@@ -137,6 +140,30 @@ if [ -n "$other" ]; then
     fail=1
 else
     echo "library: external references only memcpy, memset, memcmp and libgcc helpers ($(printf '%s\n' "$ext" | grep -c .) symbols)"
+fi
+
+# --- 6. no 64-bit divide helper ------------------------------------------------------------
+DIV64='__aeabi_u?ldivmod|__(u|)(div|mod)di3|__u?divmoddi4|__gnu_ldivmod_helper'
+printf 'long long d(long long a, long long b) { return a / b; }\n' > "$TMP/div.c"
+$CC $FLAGS -c "$TMP/div.c" -o "$TMP/div.o" || { echo "FAIL: cannot compile the divide self-test"; exit 1; }
+if ! $NM -u "$TMP/div.o" | grep -qE "$DIV64"; then
+    echo "FAIL: the scan did not catch the 64-bit divide helper of the self-test object"
+    exit 1
+fi
+div_hits=""
+for lib in "$LIB" "$B/m4f/libfixel.a"; do
+    [ -f "$lib" ] || continue
+    h=$($NM -A -u "$lib" | grep -E "$DIV64" || true)
+    [ -n "$h" ] && div_hits="$div_hits$h"$'\n'
+done
+h=$($NM "$TMP/prog.elf" | grep -E "$DIV64" || true)
+[ -n "$h" ] && div_hits="$div_hits linked program: $h"
+if [ -n "$div_hits" ]; then
+    echo "64-bit divide helpers referenced (the core has its own, fx__udiv64):"
+    printf '%s\n' "$div_hits" | grep -v '^$' | sed 's/^/    /'
+    fail=1
+else
+    echo "no 64-bit divide helper in the M0+ or M4F library or the linked program (self-test: caught in a scratch object)"
 fi
 
 if [ $fail -ne 0 ]; then

@@ -239,4 +239,56 @@ TEST(Arith, FloorDivisions)
     }
 }
 
+// The core's own 64-bit divides (no libgcc __aeabi_uldivmod on the 32-bit cores): quotient
+// and remainder against the host's, for dividends and divisors of every length — below and
+// above 2^32 (the one-digit and the wide loops), dividends whose high word is below, equal
+// to or above the divisor, divisors with the top bit set (the step's carry), and the
+// extremes — and the signed floor form of the edge set-up.
+TEST(Arith, Udiv64IsTheExactQuotient)
+{
+    std::mt19937_64 rng(61);
+    const uint64_t edges[] = {0, 1, 2, 3, 0x7FFFFFFFu, 0x80000000u, 0xFFFFFFFFu, 0x100000000ull, 0x100000001ull,
+                              0x7FFFFFFFFFFFFFFFull, 0x8000000000000000ull, 0xFFFFFFFFFFFFFFFFull,
+                              0xFFFFFFFF00000000ull, 0x00000000FFFFFFFEull};
+    auto check = [](uint64_t n, uint64_t d) {
+        uint64_t r = 12345;
+        const uint64_t q = fx__udiv64(n, d, &r);
+        ASSERT_EQ(q, n / d) << n << " / " << d;
+        ASSERT_EQ(r, n % d) << n << " % " << d;
+        ASSERT_EQ(fx__udiv64(n, d, nullptr), n / d);
+        if (!(d >> 32)) {
+            uint32_t r32 = 12345;
+            ASSERT_EQ(fx__udiv64_32(n, (uint32_t)d, &r32), n / d) << n << " / " << d;
+            ASSERT_EQ(r32, n % d) << n << " % " << d;
+        }
+    };
+    for (uint64_t n : edges)
+        for (uint64_t d : edges)
+            if (d)
+                check(n, d);
+    for (int i = 0; i < 2000000; i++) {
+        const uint64_t x = rng(), y = rng();
+        const uint64_t n = x >> (y % 64), d = rng() >> ((y >> 6) % 64);
+        if (d)
+            check(n, d);
+        if (d >> 32)
+            check(n % d, d); /* remainder-sized dividends */
+        if ((uint32_t)d)
+            check(((uint64_t)((uint32_t)(x >> 32) % (uint32_t)d) << 32) | (uint32_t)x, (uint32_t)d); /* high word < d */
+    }
+    for (int i = 0; i < 1000000; i++) {
+        const uint64_t x = rng();
+        const int64_t n = (int64_t)(x >> 1) >> ((x >> 8) % 62) * ((x & 1) ? 1 : 0);
+        const int64_t sn = (x >> 7) & 1 ? -n : n;
+        const uint32_t d = (uint32_t)(rng() >> (32 + (x >> 20) % 32)) | 1u;
+        uint32_t rem = 0;
+        const int64_t q = fx__sdiv64_floor(sn, d, &rem);
+        int64_t want_q = sn / (int64_t)d, want_r = sn % (int64_t)d;
+        if (want_r < 0)
+            want_q--, want_r += d;
+        ASSERT_EQ(q, want_q) << sn << " / " << d;
+        ASSERT_EQ((int64_t)rem, want_r) << sn << " / " << d;
+    }
+}
+
 }  // namespace

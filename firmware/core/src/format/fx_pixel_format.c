@@ -171,7 +171,17 @@ void fx__fill16(uint16_t *p, size_t n, uint16_t v)
             return; /* (a band's rows are often whole blocks) */
     }
 #endif
-    w = (fx_fill_word)v2 | (fx_fill_word)v2 << 16 << 16; /* v in every lane (<< 32 in two steps: w may be 32 bits) */
+    {
+        /* v in every lane, each word stored apart: gcc forms v2 | v2 << 32 as a multiply by
+         * 2^32 + 1 (a libgcc __aeabi_lmul call on ARMv6-M) */
+        union {
+            fx_fill_word w;
+            uint32_t h[sizeof(fx_fill_word) / 4];
+        } u;
+        for (i = 0; i < sizeof u.h / sizeof u.h[0]; i++)
+            u.h[i] = v2;
+        w = u.w;
+    }
     while (n && ((uintptr_t)p % sizeof(fx_fill_word))) {
         *p++ = v;
         n--;

@@ -6,6 +6,7 @@
 
 #include "format/fx_pixel_pack.h"
 #include "frame/fx_frame_internal.h"
+#include "math/fx_arith.h"
 #include "span/fx_span.h"
 #include "fixel/fx_texture.h"
 
@@ -212,7 +213,7 @@ fx_status fx_set_wbuffer_range(fx_context *ctx, fx32 near_w, fx32 far_w)
     ctx->wnear = near_w;
     ctx->wrange = (uint32_t)far_w - (uint32_t)near_w;
     /* 65535 depth units (Q16.15) per wrange of w, as a normalised 32-bit multiplier */
-    scale = ((uint64_t)65535 << 47) / ctx->wrange; /* 2^32 = shift 32 */
+    scale = fx__udiv64_32((uint64_t)65535 << 47, ctx->wrange, NULL); /* 2^32 = shift 32 */
     while (scale >= ((uint64_t)1 << 32))
         scale >>= 1, shift--;
     while (scale < ((uint64_t)1 << 31))

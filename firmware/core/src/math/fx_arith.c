@@ -2,7 +2,8 @@
  * fx_arith.c — the reciprocal of fx_arith.h for cores without a 64-bit divide: a 16-bit
  * first estimate (fx__recip_est16: the table of 256 first guesses kept here, or a line),
  * a Newton step in 32-bit fixed point (about 30 bits), and a correction to the exact floor
- * (at most a few steps of one), so every core agrees; and on ARMv6-M the leading-zero table.
+ * (at most a few steps of one), so every core agrees; on ARMv6-M the leading-zero table;
+ * and the exact 64-bit divide of those cores (fx__udiv64), in place of libgcc's.
  */
 #include "math/fx_arith.h"
 
@@ -77,4 +78,68 @@ uint32_t fx__recip32(uint32_t d)
     return y;
 }
 
+#endif
+
+#if !FX_HAVE_DIV64
+/* (hi 2^32 + lo) / d for hi < d: the quotient (below 2^32), one bit a step, the remainder
+ * kept below d (top: the bit shifted out of it, when d >= 2^31). */
+static uint32_t udiv_word(uint32_t hi, uint32_t lo, uint32_t d, uint32_t *rem)
+{
+    int i;
+    for (i = 0; i < 32; i++) {
+        const uint32_t top = hi >> 31;
+        hi = (hi << 1) | (lo >> 31);
+        lo <<= 1;
+        if (top || hi >= d) {
+            hi -= d;
+            lo |= 1u;
+        }
+    }
+    *rem = hi;
+    return lo;
+}
+
+uint64_t fx__udiv64_32(uint64_t n, uint32_t d, uint32_t *rem)
+{
+    /* long division by one 32-bit digit: the high word's quotient (when it has one), then
+     * the low word's from that remainder */
+    const uint32_t nh = (uint32_t)(n >> 32);
+    uint32_t qh = 0, r = nh, ql;
+    if (nh >= d)
+        qh = udiv_word(0, nh, d, &r);
+    ql = udiv_word(r, (uint32_t)n, d, &r);
+    if (rem)
+        *rem = r;
+    return ((uint64_t)qh << 32) | ql;
+}
+
+uint64_t fx__udiv64(uint64_t n, uint64_t d, uint64_t *rem)
+{
+    uint64_t r;
+    uint32_t q;
+    int i;
+    if (!(d >> 32)) {
+        uint32_t r32;
+        const uint64_t q64 = fx__udiv64_32(n, (uint32_t)d, &r32);
+        if (rem)
+            *rem = r32;
+        return q64;
+    }
+    /* d >= 2^32: the quotient is below 2^32, and the remainder after the high word is that
+     * word; the low word's 32 bits one at a time. r < d <= 2^63 never carries out; a d
+     * above 2^63 leaves r = n >> (32 - i) < 2^63 until the last step. */
+    r = n >> 32;
+    q = (uint32_t)n;
+    for (i = 0; i < 32; i++) {
+        r = (r << 1) | (q >> 31);
+        q <<= 1;
+        if (r >= d) {
+            r -= d;
+            q |= 1u;
+        }
+    }
+    if (rem)
+        *rem = r;
+    return q;
+}
 #endif

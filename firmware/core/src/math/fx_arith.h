@@ -12,6 +12,7 @@
 #ifndef FIXEL_FX_ARITH_H
 #define FIXEL_FX_ARITH_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #include "fixel/fx_config.h"
@@ -183,6 +184,45 @@ static FX_INLINE uint32_t fx__recip32(uint32_t d)
 #else
 uint32_t fx__recip32(uint32_t d);
 #endif
+
+/* floor(n / d) for d != 0, and the remainder in *rem (when not NULL): exact on every core.
+ * One divide instruction where the core has a 64-bit one; elsewhere fx_arith.c's
+ * shift-subtract loops in 32-bit words, since libgcc's __aeabi_uldivmod / __aeabi_ldivmod
+ * would link 0.8-1.2 KB of Cortex-M flash for the core's few 64-bit divides, all off the
+ * pixel path (the w-buffer scale, a clip parameter, an edge far outside the frame, a
+ * matrix inverse or projection). About 10 instructions a quotient bit on ARMv6-M.
+ * fx__udiv64_32 for a 32-bit divisor (the common case, a smaller function of its own). */
+#if FX_HAVE_DIV64
+static FX_INLINE uint64_t fx__udiv64_32(uint64_t n, uint32_t d, uint32_t *rem)
+{
+    if (rem)
+        *rem = (uint32_t)(n % d);
+    return n / d;
+}
+static FX_INLINE uint64_t fx__udiv64(uint64_t n, uint64_t d, uint64_t *rem)
+{
+    if (rem)
+        *rem = n % d;
+    return n / d;
+}
+#else
+uint64_t fx__udiv64_32(uint64_t n, uint32_t d, uint32_t *rem);
+uint64_t fx__udiv64(uint64_t n, uint64_t d, uint64_t *rem);
+#endif
+
+/* floor(n / d) for d > 0 and |n| < 2^63, with *rem = n - d floor(n / d) in [0, d). */
+static FX_INLINE int64_t fx__sdiv64_floor(int64_t n, uint32_t d, uint32_t *rem)
+{
+    const int neg = n < 0;
+    uint32_t r;
+    const uint64_t q = fx__udiv64_32(neg ? 0u - (uint64_t)n : (uint64_t)n, d, &r);
+    if (!neg) {
+        *rem = r;
+        return (int64_t)q;
+    }
+    *rem = r ? d - r : 0u;
+    return -(int64_t)q - (r != 0);
+}
 
 /* fx__recip32(d) for 2^31 < d < 2^32, floor(2^63 / d), from two 32-bit divides: long
  * division of 2^63 in base 2^16 by d's two digits (Knuth's algorithm D, as Hacker's

@@ -5,6 +5,7 @@
 #include "fixel/fx_math.h"
 
 #include "fx_math_internal.h"
+#include "math/fx_arith.h"
 
 /* ---- multiply, divide ------------------------------------------------------------- */
 
@@ -31,12 +32,12 @@ int64_t fx__div64_round(int64_t num, int64_t den)
 {
     uint64_t un = num < 0 ? 0u - (uint64_t)num : (uint64_t)num;
     uint64_t ud = den < 0 ? 0u - (uint64_t)den : (uint64_t)den;
-    uint64_t q;
+    uint64_t q, r;
     int neg = (num < 0) != (den < 0);
     if (ud == 0)
         return num < 0 ? -INT64_MAX : INT64_MAX;
-    q = un / ud;
-    if (un - q * ud >= ud - (un - q * ud))   /* remainder >= half the divisor: round up */
+    q = fx__udiv64(un, ud, &r);
+    if (r >= ud - r)   /* remainder >= half the divisor: round up */
         q++;
     if (q > (uint64_t)INT64_MAX)
         q = (uint64_t)INT64_MAX;
@@ -490,7 +491,7 @@ int64_t fx__ratio_q32(int64_t n, int64_t d, int e)
     while (un < ((uint64_t)1 << 30)) { un <<= 1; sh--; }
     while (ud >= ((uint64_t)1 << 31)) { ud >>= 1; sh--; }
     while (ud < ((uint64_t)1 << 30)) { ud <<= 1; sh++; }
-    q = ((un << 31) + ud / 2) / ud;
+    q = fx__udiv64_32((un << 31) + ud / 2, (uint32_t)ud, NULL);
     sh += e;
     if (sh >= 0) {
         if (sh > 16)

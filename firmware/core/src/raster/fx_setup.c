@@ -219,12 +219,9 @@ static FX_SPEED_INLINE void edge_init(fx_edge *E, int32_t ax, int32_t ay, int32_
     }
 #endif
     {
-        const int64_t n = m + d - 1;
-        int64_t x = n / d, rem = n % d;
-        if (rem < 0)
-            x--, rem += d;
-        E->x = (int32_t)x;
-        E->e = (int32_t)(d - 1 - rem);
+        uint32_t rem;
+        E->x = (int32_t)fx__sdiv64_floor(m + d - 1, (uint32_t)d, &rem);
+        E->e = d - 1 - (int32_t)rem;
     }
 }
 

@@ -7,6 +7,7 @@
  * so two triangles sharing an edge compute the same cut point (no cracks).
  */
 #include "fx_pipeline_internal.h"
+#include "math/fx_arith.h"
 
 #define Q32(v) ((int64_t)(v) * 65536)
 
@@ -17,10 +18,10 @@ static int64_t plane_dist(const fx_pipeline *p, int plane, const fx_clip_vertex 
     case 0: return Q32((int64_t)v->w - FX_PIPELINE_W_MIN);
     case 1: return Q32((int64_t)v->z + v->w);
     case 2: return Q32((int64_t)v->w - v->z);
-    case 3: return (int64_t)p->guard_kx * v->w + Q32(v->x);
-    case 4: return (int64_t)p->guard_kx * v->w - Q32(v->x);
-    case 5: return (int64_t)p->guard_ky * v->w + Q32(v->y);
-    case 6: return (int64_t)p->guard_ky * v->w - Q32(v->y);
+    case 3: return fx__smul(p->guard_kx, v->w) + Q32(v->x);
+    case 4: return fx__smul(p->guard_kx, v->w) - Q32(v->x);
+    case 5: return fx__smul(p->guard_ky, v->w) + Q32(v->y);
+    case 6: return fx__smul(p->guard_ky, v->w) - Q32(v->y);
     case 7: return Q32((int64_t)v->w + v->x);
     case 8: return Q32((int64_t)v->w - v->x);
     case 9: return Q32((int64_t)v->w + v->y);
@@ -44,12 +45,12 @@ uint32_t fx__pipe_outcode(const fx_pipeline *p, const fx_clip_vertex *v)
     if (v->y < -w) code |= FX_VIEW_B;
     if (v->y > w) code |= FX_VIEW_T;
     if ((code & (FX_VIEW_L | FX_VIEW_R)) || p->guard_kx < FX_ONE) {
-        int64_t g = (int64_t)p->guard_kx * v->w, x = Q32(v->x);
+        int64_t g = fx__smul(p->guard_kx, v->w), x = Q32(v->x);
         if (g + x < 0) code |= FX_CLIP_GL;
         if (g - x < 0) code |= FX_CLIP_GR;
     }
     if ((code & (FX_VIEW_B | FX_VIEW_T)) || p->guard_ky < FX_ONE) {
-        int64_t g = (int64_t)p->guard_ky * v->w, y = Q32(v->y);
+        int64_t g = fx__smul(p->guard_ky, v->w), y = Q32(v->y);
         if (g + y < 0) code |= FX_CLIP_GB;
         if (g - y < 0) code |= FX_CLIP_GT;
     }
@@ -104,20 +105,20 @@ static int32_t ratio_q30(int64_t num, int64_t den)
         return 0;
     if (num >= den)
         return (int32_t)1 << 30;
-    return (int32_t)(((uint64_t)num << 30) / (uint64_t)den);
+    return (int32_t)fx__udiv64_32((uint64_t)num << 30, (uint32_t)den, NULL);
 }
 
-/* Out of line: clipping is rare, and ten inlined copies cost ~0.5 KB on Cortex-M0+. */
+/* Out of line: clipping is rare, and ten inlined copies cost ~0.5 KB on Cortex-M0+. The
+ * products are the core's 32 x 32 -> 64 ones (fx__smul: no libgcc __aeabi_lmul on
+ * ARMv6-M); (b - a) t, |b - a| < 2^32, as b t - a t, each within 2^61. */
 static FX_NOINLINE fx32 lerp_fx(fx32 a, fx32 b, int32_t t)
 {
-    int64_t d = (int64_t)b - a;   /* |d| < 2^32, d * t < 2^62 */
-    return (fx32)(a + ((d * t + ((int64_t)1 << 29)) >> 30));
+    return (fx32)(a + ((fx__smul(b, t) - fx__smul(a, t) + ((int64_t)1 << 29)) >> 30));
 }
 
 static FX_NOINLINE uint8_t lerp_u8(uint8_t a, uint8_t b, int32_t t)
 {
-    int64_t d = (int64_t)b - a;
-    return (uint8_t)(a + ((d * t + ((int64_t)1 << 29)) >> 30));
+    return (uint8_t)(a + ((fx__smul((int32_t)b - a, t) + ((int64_t)1 << 29)) >> 30));
 }
 
 /* out = a + (b - a) * t, every attribute, t in Q30. */
@@ -139,7 +140,7 @@ static void lerp_vertex(const fx_clip_vertex *a, const fx_clip_vertex *b, int32_
 /* k * w in Q16.16 rounded toward zero, for w > 0: the guard plane's |x| at that w. */
 static fx32 guard_at(fx32 k, fx32 w)
 {
-    return (fx32)(((int64_t)k * w) >> 16);
+    return (fx32)(fx__smul(k, w) >> 16);
 }
 
 /* Puts a cut point exactly on (the inside of) its plane. Rounding the interpolated w
