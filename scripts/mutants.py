@@ -251,6 +251,22 @@ MUTANTS = [
         },
         "tests": ["test_arith"],
     },
+    {
+        "id": "udiv64-no-carry",
+        "what": "the core's 64-bit divide drops the bit shifted out of the remainder (divisors >= 2^31 go wrong)",
+        "edits": {
+            "staged": [(C + "math/fx_arith.c", "        if (top || hi >= d) {", "        if ((top & 0u) || hi >= d) {")],
+        },
+        "tests": ["test_arith"],
+    },
+    {
+        "id": "sdiv64-floor-rem",
+        "what": "the edge set-up's signed 64-bit floor division keeps a negative dividend's remainder unreflected",
+        "edits": {
+            "staged": [(C + "math/fx_arith.h", "    *rem = r ? d - r : 0u;", "    *rem = r;")],
+        },
+        "tests": ["test_arith"],
+    },
 ]
 
 DROP_PREFIXES = ("GTEST_", "TESTBRIDGE_")
