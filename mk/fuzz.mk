@@ -5,7 +5,7 @@
 #   $(B)/bin/fixel-raster-seeds DIR   writes the raster fuzzer's seed corpus (tests/fuzz/raster_seeds.c)
 #   $(B)/fuzz/fuzz_raster             libFuzzer target for fx_raster_*, fx_draw_* and fx_draw_clip_*
 #                                     (tests/fuzz/fuzz_raster.c: guard bytes, bands == bin == full frame)
-#   $(B)/fuzz/fuzz_raster_halves      the same on the core's ARMv6-M arithmetic (FX_MUL64_HALVES)
+#   $(B)/fuzz/fuzz_raster_halves      the same on the core's ARMv6-M arithmetic (FUZZ_HALVES_FLAGS)
 #   make fuzz [FUZZ_TIME=60]          fuzzes the loader, then the rasteriser, FUZZ_TIME seconds
 #                                     each; new inputs
 #                                     go to $(B)/fuzz/corpus and $(B)/fuzz/raster-corpus, crashes to
@@ -73,13 +73,15 @@ $(B)/fuzz/core/%.o: firmware/core/src/%.c
 	$(FUZZ_CC) $(FUZZ_OBJ_FLAGS) -std=c99 -Wall -Wextra $(FUZZ_ALL_INC) -MMD -MP -c $< -o $@
 -include $(FUZZ_ALL_OBJS:.o=.d)
 
-# The same core with the ARMv6-M arithmetic (FX_MUL64_HALVES, fx_config.h: the 64-bit
-# products composed of 16-bit halves, as the Cortex-M0+ builds compute them), so that the
-# sanitizers see those forms too (fuzz_raster_halves).
+# The same core with the ARMv6-M arithmetic (fx_config.h: FX_MUL64_HALVES, the 64-bit
+# products composed of 16-bit halves; no divide instruction, so the reciprocals from their
+# table and the 64-bit divides from the core's own loops), as the Cortex-M0+ builds compute
+# them, so that the sanitizers see those forms too (fuzz_raster_halves).
+FUZZ_HALVES_FLAGS := -DFX_MUL64_HALVES=1 -DFX_HAVE_DIV64=0 -DFX_HAVE_DIV32=0
 FUZZ_HALVES_OBJS := $(FUZZ_ALL_SRCS:firmware/core/src/%.c=$(B)/fuzz/core-halves/%.o)
 $(B)/fuzz/core-halves/%.o: firmware/core/src/%.c
 	@mkdir -p $(@D)
-	$(FUZZ_CC) $(FUZZ_OBJ_FLAGS) -DFX_MUL64_HALVES=1 -std=c99 -Wall -Wextra $(FUZZ_ALL_INC) -MMD -MP -c $< -o $@
+	$(FUZZ_CC) $(FUZZ_OBJ_FLAGS) $(FUZZ_HALVES_FLAGS) -std=c99 -Wall -Wextra $(FUZZ_ALL_INC) -MMD -MP -c $< -o $@
 -include $(FUZZ_HALVES_OBJS:.o=.d)
 
 # $(call raster_fuzzer,NAME,EXTRA_FLAGS,CORE_OBJS)
@@ -92,7 +94,7 @@ endef
 $(eval $(call raster_fuzzer,fuzz_raster,,$(FUZZ_ALL_OBJS)))
 # With a planted write past a colour band: raster_fuzz.sh proves the guard check reports it.
 $(eval $(call raster_fuzzer,fuzz_raster_selftest,-DFXR_SELFTEST,$(FUZZ_ALL_OBJS)))
-$(eval $(call raster_fuzzer,fuzz_raster_halves,-DFX_MUL64_HALVES=1,$(FUZZ_HALVES_OBJS)))
+$(eval $(call raster_fuzzer,fuzz_raster_halves,$(FUZZ_HALVES_FLAGS),$(FUZZ_HALVES_OBJS)))
 
 $(B)/bin/fixel-raster-seeds: tests/fuzz/raster_seeds.c tests/fuzz/raster_input.h $(CORE_HDRS) $(FX_CLI_DEPS)
 	@mkdir -p $(@D)

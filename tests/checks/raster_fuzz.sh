@@ -7,7 +7,8 @@
 # in bands and in bin mode; the frames must be byte-identical and the guard bytes around
 # every caller buffer intact, under ASan + UBSan. RASTER_FUZZ_RUNS overrides the 1500 runs.
 # Then a third as many runs of the same target on the core's ARMv6-M arithmetic
-# (fuzz_raster_halves: FX_MUL64_HALVES, the products of 16-bit halves the Cortex-M0+ uses).
+# (fuzz_raster_halves: the products of 16-bit halves and no divide instruction, as the
+# Cortex-M0+ computes them: FUZZ_HALVES_FLAGS in mk/fuzz.mk).
 # First a self-test: the variant with a planted write one byte past a colour band must be
 # reported by the guard check.
 # Fails if clang's libFuzzer is missing (the bootstrap installs clang + libclang-rt-14-dev),
