@@ -267,6 +267,24 @@ MUTANTS = [
         },
         "tests": ["test_arith"],
     },
+    {
+        "id": "edge-near-ceil",
+        "what": "the divide-free edge start (ARMv6-M) rounds an exact multiple of 16 up a pixel",
+        "edits": {
+            "staged": [(C + "raster/fx_setup.c", "    E->x = b ? (c >> 4) + 1 : (c + 15) >> 4;",
+                        "    E->x = b ? (c >> 4) + 1 : (c + 16) >> 4;")],
+        },
+        "tests": ["test_raster_setup_nodiv"],
+    },
+    {
+        "id": "edge-steep-bound",
+        "what": "the divide-free step of a steep edge (ARMv6-M) also takes dx = dy, whose quotient is 1",
+        "edits": {
+            "staged": [(C + "raster/fx_setup.c", "    if ((uint32_t)(dx + dy) < 2u * (uint32_t)dy) {",
+                        "    if ((uint32_t)(dx + dy) <= 2u * (uint32_t)dy) {")],
+        },
+        "tests": ["test_raster_setup_nodiv"],
+    },
 ]
 
 DROP_PREFIXES = ("GTEST_", "TESTBRIDGE_")

@@ -24,8 +24,9 @@
  *                          bits for less work: the set-up's planes (32-bit cross products,
  *                          one-product gradients), indexed triangle lists assembled from the
  *                          cache inline, the buffer fill's block stores, ARMv6-M's leading-
- *                          zero table, and (when FX_CONFIG_PERSPECTIVE and FX_CONFIG_TEXTURE
- *                          are 0 too) the reciprocals' 512-byte table of first guesses.
+ *                          zero table and edge starts without a divide, and, when the
+ *                          switches FX_CONFIG_PERSPECTIVE and FX_CONFIG_TEXTURE are 0 too,
+ *                          the reciprocals' 512-byte table of first guesses.
  *                          Without them only the general forms: the same pixels, smaller,
  *                          slower                                               default 1
  *   FX_CONFIG_FAST_TRANSFORM  the vertex transform's and projection's fast form (32-bit

@@ -185,28 +185,67 @@ static FX_SPEED_INLINE void edge_start32(fx_edge *E, int32_t n, int32_t d)
     E->e = d - 1 - rem;
 }
 
+#if FX_MUL_HALVES && !FX_HAVE_DIV32 && FX_CONFIG_FAST_PATHS
+/* edge_start32 without its divide, on cores that have none, for a first row at most a pixel
+ * below the edge's top (0 <= fy <= 16: every edge a band does not cut): with 16 dx = q d + r,
+ * 16 m = (fx + fy q) d + fy r, so x = ceil(m / d) = ceil((C + b0 / d) / 16) for fy r = b1 d +
+ * b0 (b1 < 16: four compare-and-subtract steps) and C = fx + fy q + b1; e = x d - m. The same
+ * x and e (both within 32 bits in the 1,024 px range the caller checked). */
+static FX_INLINE void edge_start_near(fx_edge *E, int32_t fx, int32_t fy, int32_t m, int32_t q, int32_t r, int32_t d)
+{
+    uint32_t b = (uint32_t)(fy * r), dk = (uint32_t)d << 3;
+    int32_t c = fx + fy * q, k;
+    for (k = 8; k; k >>= 1, dk >>= 1)
+        if (b >= dk)
+            b -= dk, c += k;
+    E->x = b ? (c >> 4) + 1 : (c + 15) >> 4;
+    E->e = (int32_t)((uint32_t)E->x * (uint32_t)d - (uint32_t)m);
+}
+#endif
+
 /* The edge from (ax, ay) to (bx, by), ay < by, on row `row`: x = ceil(m / d) for m = (ax -
  * 8) dy + (16 row + 8 - ay) dx, and e = x d - m; q = floor(16 dx / d) and r its remainder.
  * Each from one truncating divide and its remainder (the same divide instruction, or the
  * quotient and a multiply-subtract), the floor taken by stepping both once: x d - m is d -
- * 1 less the remainder of m + d - 1. */
+ * 1 less the remainder of m + d - 1. Where the core has no divide instruction (a libgcc call
+ * of ~45 instructions on ARMv6-M), a steep edge's q and r, and the first pixel of an edge
+ * whose first row is within a pixel of its top (edge_start_near), take none (fast forms:
+ * FX_CONFIG_FAST_PATHS). */
 static FX_SPEED_INLINE void edge_init(fx_edge *E, int32_t ax, int32_t ay, int32_t bx, int32_t by, int row)
 {
     const int32_t dy = by - ay, dx = bx - ax;
     const int32_t d = 16 * dy, step = 16 * dx; /* |16 dx|, 16 dy <= 2^22 */
     const int32_t fx = ax - 8, fy = 16 * row + 8 - ay;
-    int32_t q = step / d, r = step % d;
+    int32_t q, r;
     int64_t m;
-    if (r < 0)
-        q--, r += d;
+#if !FX_HAVE_DIV32 && FX_CONFIG_FAST_PATHS
+    if ((uint32_t)(dx + dy) < 2u * (uint32_t)dy) {
+        /* -dy <= dx < dy (a steep edge): the quotient is -1 or 0, no divide where the core
+         * has no divide instruction */
+        q = dx < 0 ? -1 : 0;
+        r = dx < 0 ? step + d : step;
+    } else
+#endif
+    {
+        q = step / d, r = step % d;
+        if (r < 0)
+            q--, r += d;
+    }
     E->d = d;
     E->q = q;
     E->r = r;
 #if FX_MUL_HALVES
-    if ((((uint32_t)fx + 16384u) | ((uint32_t)fy + 16384u) | ((uint32_t)dx + 32768u) | (uint32_t)dy) < 32768u) {
+    if ((((uint32_t)fx + 16384u) | ((uint32_t)fy + 16384u) | ((uint32_t)dx + 16384u) | (uint32_t)dy) < 32768u) {
         /* everything within 1024 px: |m| < 2^30, all in 32 bits (where 64-bit products
          * cost four multiplies) */
-        edge_start32(E, fx * dy + fy * dx + d - 1, d);
+        const int32_t m32 = fx * dy + fy * dx;
+#if !FX_HAVE_DIV32 && FX_CONFIG_FAST_PATHS
+        if ((uint32_t)fy <= 16u) {
+            edge_start_near(E, fx, fy, m32, q, r, d);
+            return;
+        }
+#endif
+        edge_start32(E, m32 + d - 1, d);
         return;
     }
 #endif
