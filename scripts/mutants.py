@@ -278,10 +278,10 @@ MUTANTS = [
     },
     {
         "id": "edge-steep-bound",
-        "what": "the divide-free step of a steep edge (ARMv6-M) also takes dx = dy, whose quotient is 1",
+        "what": "the divide-free step of an edge (ARMv6-M) also takes dx = 4 dy, whose quotient is 4",
         "edits": {
-            "staged": [(C + "raster/fx_setup.c", "    if ((uint32_t)(dx + dy) < 2u * (uint32_t)dy) {",
-                        "    if ((uint32_t)(dx + dy) <= 2u * (uint32_t)dy) {")],
+            "staged": [(C + "raster/fx_setup.c", "    if ((uint32_t)(dx + 4 * dy) < 8u * (uint32_t)dy) {",
+                        "    if ((uint32_t)(dx + 4 * dy) <= 8u * (uint32_t)dy) {")],
         },
         "tests": ["test_raster_setup_nodiv"],
     },

@@ -2,7 +2,7 @@
 // Cortex-M0+), compiled here from its source: the 64-bit products from halves, no 64-bit
 // divide, and no 32-bit one either, so the edges' first pixel comes from the step's quotient
 // (edge_start_near in fx_setup.c) wherever the first row is at most a pixel below the edge's
-// top, and a steep edge's step without one. Against the exact definitions:
+// top, and the step of an edge with |dx| < 4 dy without one. Against the exact definitions:
 // setup_fast_cases.h, and every edge shape directly.
 #define FX_MUL64_HALVES 1
 #define FX_HAVE_DIV64 0
@@ -20,8 +20,8 @@ TEST(RasterSetupNoDivide, TriSetupIsDefinition) { setup_fast::check_tri_setup(51
 
 // edge_init against the DDA of the header (edge_ref) for random edges within and beyond the
 // 1,024 px range, first rows from the top (fy = 0 .. 16, the divide-free start) to far below
-// it (a band's first row: the divide), steep (the divide-free step, -dy <= dx < dy, and its
-// bounds), shallow and vertical edges of both slopes.
+// it (a band's first row: the divide), steps with and without a divide (-4 dy <= dx < 4 dy
+// and its bounds), shallow, steep and vertical edges of both slopes.
 TEST(RasterSetupNoDivide, EdgeStartIsDefinition)
 {
     std::mt19937_64 rng(52);
@@ -34,10 +34,10 @@ TEST(RasterSetupNoDivide, EdgeStartIsDefinition)
         a.y = (int32_t)(rng() % (2u * span)) - span;
         const int kind = (int)((x >> 2) % 4);
         const int32_t dy = 1 + (int32_t)(rng() % (kind == 0 ? 16u : (uint32_t)span));
-        /* kind 1: dx next to a multiple of dy (-dy, 0, dy, 2 dy: the steep edges' quotients
-         * -1 and 0 and their bounds) */
+        /* kind 1: dx next to a multiple of dy (-5 dy .. 4 dy: the divide-free quotients -4 ..
+         * 3 and their bounds) */
         const int32_t dx = kind == 3   ? 0
-                           : kind == 1 ? dy * ((int32_t)(rng() % 4) - 2) + (int32_t)(rng() % 3) - 1
+                           : kind == 1 ? dy * ((int32_t)(rng() % 10) - 5) + (int32_t)(rng() % 3) - 1
                                        : (int32_t)(rng() % (2u * span + 1)) - span;
         b.x = a.x + dx;
         b.y = a.y + dy;

@@ -208,7 +208,7 @@ static FX_INLINE void edge_start_near(fx_edge *E, int32_t fx, int32_t fy, int32_
  * Each from one truncating divide and its remainder (the same divide instruction, or the
  * quotient and a multiply-subtract), the floor taken by stepping both once: x d - m is d -
  * 1 less the remainder of m + d - 1. Where the core has no divide instruction (a libgcc call
- * of ~45 instructions on ARMv6-M), a steep edge's q and r, and the first pixel of an edge
+ * of ~45 instructions on ARMv6-M), q and r when |dx| < 4 dy, and the first pixel of an edge
  * whose first row is within a pixel of its top (edge_start_near), take none (fast forms:
  * FX_CONFIG_FAST_PATHS). */
 static FX_SPEED_INLINE void edge_init(fx_edge *E, int32_t ax, int32_t ay, int32_t bx, int32_t by, int row)
@@ -219,11 +219,17 @@ static FX_SPEED_INLINE void edge_init(fx_edge *E, int32_t ax, int32_t ay, int32_
     int32_t q, r;
     int64_t m;
 #if !FX_HAVE_DIV32 && FX_CONFIG_FAST_PATHS
-    if ((uint32_t)(dx + dy) < 2u * (uint32_t)dy) {
-        /* -dy <= dx < dy (a steep edge): the quotient is -1 or 0, no divide where the core
-         * has no divide instruction */
-        q = dx < 0 ? -1 : 0;
-        r = dx < 0 ? step + d : step;
+    if ((uint32_t)(dx + 4 * dy) < 8u * (uint32_t)dy) {
+        /* -4 dy <= dx < 4 dy (most edges): the quotient is in [-4, 3], three compare-and-
+         * subtract steps where the core has no divide instruction */
+        r = step + 4 * d; /* [0, 8 d) */
+        q = -4;
+        if (r >= 4 * d)
+            r -= 4 * d, q += 4;
+        if (r >= 2 * d)
+            r -= 2 * d, q += 2;
+        if (r >= d)
+            r -= d, q += 1;
     } else
 #endif
     {
