@@ -188,9 +188,9 @@ uint32_t fx__recip32(uint32_t d);
 /* floor(n / d) for d != 0, and the remainder in *rem (when not NULL): exact on every core.
  * One divide instruction where the core has a 64-bit one; elsewhere fx_arith.c's
  * shift-subtract loops in 32-bit words, since libgcc's __aeabi_uldivmod / __aeabi_ldivmod
- * would link 0.8-1.2 KB of Cortex-M flash for the core's few 64-bit divides, all off the
+ * would link 0.9-1.2 KB of Cortex-M flash for the core's few 64-bit divides, all off the
  * pixel path (the w-buffer scale, a clip parameter, an edge far outside the frame, a
- * matrix inverse or projection). About 10 instructions a quotient bit on ARMv6-M.
+ * matrix inverse or projection). 13-15 instructions a quotient bit on ARMv6-M.
  * fx__udiv64_32 for a 32-bit divisor (the common case, a smaller function of its own). */
 #if FX_HAVE_DIV64
 static FX_INLINE uint64_t fx__udiv64_32(uint64_t n, uint32_t d, uint32_t *rem)
